@@ -1,0 +1,19 @@
+#pragma once
+// Shared pieces of the command line: JSON printing, list/range parsing.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace reckon::cli {
+
+// Prints one JSON document on stdout (NaN/Inf become null, never a number).
+void print_json(const nlohmann::json& doc);
+
+// "1,2.5,3" -> {1, 2.5, 3}; throws InputError naming `field` on a bad item.
+std::vector<double> parse_number_list(const std::string& field, const std::string& text);
+// "START:STOP:STEP" inclusive of STOP (within STEP/1e6); throws InputError.
+std::vector<double> parse_range(const std::string& field, const std::string& text);
+// A finite double; throws InputError naming `field`.
+double parse_number(const std::string& field, const std::string& text);
+
+}  // namespace reckon::cli

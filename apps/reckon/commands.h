@@ -1,0 +1,8 @@
+#pragma once
+// One register function per command family; each lives in its own cmd_*.cc.
+#include <CLI/CLI.hpp>
+
+namespace reckon::cli {
+void register_model_commands(CLI::App& app);  // model list|show, freq, predictor
+void register_lti_commands(CLI::App& app);    // lti c2d|kalman|step
+}  // namespace reckon::cli

@@ -1,0 +1,31 @@
+// reckon: the command line. Every analysis command takes --json and then
+// prints exactly one JSON document on stdout; errors are one line on stderr
+// and a non-zero exit.
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"reckon: predict, compensate and measure the effect of time delay on piloted aircraft"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "reckon 0.1.0");
+  reckon::cli::register_model_commands(app);
+  reckon::cli::register_lti_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const reckon::InputError& e) {
+    std::cerr << "reckon: error: " << e.what() << "\n";
+    return 2;
+  } catch (const reckon::NumericalError& e) {
+    std::cerr << "reckon: numerical error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "reckon: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

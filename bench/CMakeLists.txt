@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark); results are recorded in docs/performance.md.

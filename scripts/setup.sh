@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian package reckon needs. Idempotent: when everything is
+# present it only runs dpkg-query and returns within a second or two.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake g++ gfortran pkg-config
+  libeigen3-dev libslicot-dev liblapack-dev libblas-dev
+  libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev
+  libnlopt-cxx-dev libboost-math-dev libsqlite3-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  octave octave-control
+  clang libclang-rt-14-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+# gnuplot: any flavour will do (gnuplot-nox on servers, gnuplot-qt on desktops).
+command -v gnuplot >/dev/null 2>&1 || missing+=(gnuplot-nox)
+# Node.js and npm (for the independent MAVLink check): the base image ships
+# them as one package; Debian's own split packages are the fallback.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#PACKAGES[@]} packages present"
+fi

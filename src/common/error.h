@@ -1,0 +1,30 @@
+#pragma once
+// Typed errors for invalid input. The message always names the field and the
+// offending value so the command line can print one self-explaining line.
+#include <stdexcept>
+#include <string>
+
+namespace reckon {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(const std::string& field, const std::string& value, const std::string& why)
+      : std::runtime_error(field + " = " + value + ": " + why), field_(field), value_(value) {}
+  const std::string& field() const { return field_; }
+  const std::string& value() const { return value_; }
+
+ private:
+  std::string field_;
+  std::string value_;
+};
+
+// A numerical routine failed (no convergence, singular system) on input that
+// was otherwise well formed.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string format_number(double v);
+
+}  // namespace reckon

@@ -1,0 +1,5 @@
+reckon_module(lti
+  SOURCES state_space.cc transfer_function.cc connect.cc frequency_response.cc pade.cc
+          matrix_exponential.cc discretise.cc time_response.cc analysis.cc riccati.cc slicot.cc
+  DEPS reckon_common Eigen3::Eigen reckon_slicot)
+add_subdirectory(test)

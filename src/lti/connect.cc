@@ -1,0 +1,1 @@
+#include "lti/connect.h"

@@ -1,0 +1,1 @@
+#include "lti/frequency_response.h"

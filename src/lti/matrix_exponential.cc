@@ -1,0 +1,1 @@
+#include "lti/matrix_exponential.h"

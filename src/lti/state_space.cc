@@ -1,0 +1,1 @@
+#include "lti/state_space.h"

@@ -1,0 +1,3 @@
+#include "lti/state_space.h"
+
+#include <gtest/gtest.h>

@@ -1,0 +1,1 @@
+#include "lti/time_response.h"

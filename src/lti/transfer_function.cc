@@ -1,0 +1,1 @@
+#include "lti/transfer_function.h"

@@ -1,0 +1,2 @@
+# Tests of the command-line contracts and oracle comparisons live here;
+# unit tests sit beside their module in src/<module>/test.
