@@ -1,0 +1,34 @@
+#include "link/clock.h"
+
+#include <cerrno>
+#include <cmath>
+#include <ctime>
+
+namespace reckon::link {
+
+double monotonic_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+std::uint32_t monotonic_ms32() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  const auto ms = static_cast<std::uint64_t>(ts.tv_sec) * 1000u + static_cast<std::uint64_t>(ts.tv_nsec) / 1000000u;
+  return static_cast<std::uint32_t>(ms);
+}
+
+double ms32_difference_s(std::uint32_t a, std::uint32_t b) {
+  return 1e-3 * static_cast<double>(static_cast<std::int32_t>(a - b));
+}
+
+void sleep_until_s(double t_s) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(std::floor(t_s));
+  ts.tv_nsec = static_cast<long>((t_s - std::floor(t_s)) * 1e9);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+}  // namespace reckon::link

@@ -1,0 +1,19 @@
+#pragma once
+// Time stamps. The monotonic clock on Linux counts from the machine's boot,
+// so processes on one host share it: a sender's time_boot_ms and the
+// receiver's arrival time are on the same time base (one-way latency on
+// loopback or through a local relay is then directly measurable).
+#include <cstdint>
+
+namespace reckon::link {
+
+// Seconds on the monotonic clock.
+double monotonic_s();
+// Milliseconds on the monotonic clock, wrapped to 32 bits as in time_boot_ms.
+std::uint32_t monotonic_ms32();
+// a - b in seconds for two 32-bit millisecond stamps, assuming |a - b| < 24 days.
+double ms32_difference_s(std::uint32_t a, std::uint32_t b);
+// Sleeps until the monotonic clock reads t_s (returns at once if past).
+void sleep_until_s(double t_s);
+
+}  // namespace reckon::link

@@ -1,0 +1,168 @@
+#include "link/delay_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "common/error.h"
+
+namespace reckon::link {
+namespace {
+
+void require_delay(const std::string& field, double v) {
+  if (!std::isfinite(v) || v < 0.0) throw InputError(field, format_number(v), "must be a finite delay >= 0 s");
+}
+
+double number(const std::string& field, const std::string& whole, const std::string& part) {
+  char* end = nullptr;
+  const double v = std::strtod(part.c_str(), &end);
+  if (part.empty() || *end != '\0' || !std::isfinite(v))
+    throw InputError(field, "'" + whole + "'", "'" + part + "' is not a number");
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    auto pos = s.find(sep, start);
+    out.push_back(s.substr(start, pos - start));
+    if (pos == std::string::npos) return out;
+    start = pos + 1;
+  }
+}
+
+}  // namespace
+
+DelayProfile DelayProfile::fixed(double delay_s) {
+  require_delay("delay_s", delay_s);
+  DelayProfile p;
+  p.a_ = delay_s;
+  return p;
+}
+
+DelayProfile DelayProfile::ramp(double d0_s, double d1_s, double duration_s) {
+  require_delay("ramp start delay_s", d0_s);
+  require_delay("ramp end delay_s", d1_s);
+  if (!(duration_s > 0) || !std::isfinite(duration_s))
+    throw InputError("ramp duration_s", format_number(duration_s), "must be positive and finite");
+  DelayProfile p;
+  p.kind_ = Kind::ramp;
+  p.a_ = d0_s;
+  p.b_ = d1_s;
+  p.c_ = duration_s;
+  return p;
+}
+
+DelayProfile DelayProfile::steps(std::vector<std::pair<double, double>> schedule) {
+  if (schedule.empty()) throw InputError("steps", "[]", "needs at least one TIME=DELAY");
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    if (!std::isfinite(schedule[i].first))
+      throw InputError("steps time_s", format_number(schedule[i].first), "must be finite");
+    if (i > 0 && !(schedule[i].first > schedule[i - 1].first))
+      throw InputError("steps time_s", format_number(schedule[i].first), "times must increase");
+    require_delay("steps delay_s", schedule[i].second);
+  }
+  DelayProfile p;
+  p.kind_ = Kind::steps;
+  p.steps_ = std::move(schedule);
+  return p;
+}
+
+DelayProfile DelayProfile::square(double low_s, double high_s, double period_s) {
+  require_delay("square low delay_s", low_s);
+  require_delay("square high delay_s", high_s);
+  if (!(period_s > 0) || !std::isfinite(period_s))
+    throw InputError("square period_s", format_number(period_s), "must be positive and finite");
+  DelayProfile p;
+  p.kind_ = Kind::square;
+  p.a_ = low_s;
+  p.b_ = high_s;
+  p.c_ = period_s;
+  return p;
+}
+
+DelayProfile DelayProfile::parse(const std::string& field, const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  if (colon == std::string::npos) {
+    const double d = number(field, text, text);
+    if (d < 0) throw InputError(field, text, "must be a delay >= 0 s");
+    return fixed(d);
+  }
+  const auto parts = split(text.substr(colon + 1), ':');
+  try {
+    if (kind == "ramp" || kind == "square") {
+      if (parts.size() != 3)
+        throw InputError(field, "'" + text + "'", "expected " + kind + (kind == "ramp" ? ":D0:D1:DURATION" : ":LOW:HIGH:PERIOD"));
+      const double x = number(field, text, parts[0]), y = number(field, text, parts[1]),
+                   z = number(field, text, parts[2]);
+      return kind == "ramp" ? ramp(x, y, z) : square(x, y, z);
+    }
+    if (kind == "steps") {
+      std::vector<std::pair<double, double>> sched;
+      for (const auto& item : split(text.substr(colon + 1), ',')) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos) throw InputError(field, "'" + text + "'", "expected steps:TIME=DELAY,...");
+        sched.emplace_back(number(field, text, item.substr(0, eq)), number(field, text, item.substr(eq + 1)));
+      }
+      return steps(std::move(sched));
+    }
+  } catch (const InputError& e) {
+    if (e.field() == field) throw;
+    throw InputError(field, "'" + text + "'", e.what());
+  }
+  throw InputError(field, "'" + text + "'", "unknown profile '" + kind + "' (use a number, ramp:, steps: or square:)");
+}
+
+double DelayProfile::at(double t_s) const {
+  switch (kind_) {
+    case Kind::fixed: return a_;
+    case Kind::ramp: {
+      const double f = std::clamp(t_s / c_, 0.0, 1.0);
+      return a_ + f * (b_ - a_);
+    }
+    case Kind::steps: {
+      double d = steps_.front().second;
+      for (const auto& [t, v] : steps_)
+        if (t_s >= t) d = v;
+      return d;
+    }
+    case Kind::square: {
+      const double phase = t_s / c_ - std::floor(t_s / c_);
+      return phase < 0.5 ? a_ : b_;
+    }
+  }
+  return 0.0;
+}
+
+double DelayProfile::max_s() const {
+  switch (kind_) {
+    case Kind::fixed: return a_;
+    case Kind::ramp:
+    case Kind::square: return std::max(a_, b_);
+    case Kind::steps: {
+      double m = 0;
+      for (const auto& s : steps_) m = std::max(m, s.second);
+      return m;
+    }
+  }
+  return 0.0;
+}
+
+std::string DelayProfile::describe() const {
+  switch (kind_) {
+    case Kind::fixed: return format_number(a_);
+    case Kind::ramp: return "ramp:" + format_number(a_) + ":" + format_number(b_) + ":" + format_number(c_);
+    case Kind::square: return "square:" + format_number(a_) + ":" + format_number(b_) + ":" + format_number(c_);
+    case Kind::steps: {
+      std::string s = "steps:";
+      for (std::size_t i = 0; i < steps_.size(); ++i)
+        s += (i ? "," : "") + format_number(steps_[i].first) + "=" + format_number(steps_[i].second);
+      return s;
+    }
+  }
+  return "";
+}
+
+}  // namespace reckon::link

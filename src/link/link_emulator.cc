@@ -1,0 +1,19 @@
+#include "link/link_emulator.h"
+
+#include "common/error.h"
+
+namespace reckon::link {
+
+void EmulationConfig::validate() const {
+  auto probability = [](const char* field, double p) {
+    if (!(p >= 0.0 && p <= 1.0)) throw InputError(field, format_number(p), "must be a probability in [0, 1]");
+  };
+  probability("loss", loss);
+  probability("duplicate", duplicate);
+  if (!(jitter_s >= 0.0) || !std::isfinite(jitter_s))
+    throw InputError("jitter_s", format_number(jitter_s), "must be finite and >= 0");
+  if (!(quantum_s >= 0.0) || !std::isfinite(quantum_s))
+    throw InputError("quantum_s", format_number(quantum_s), "must be finite and >= 0");
+}
+
+}  // namespace reckon::link

@@ -1,0 +1,150 @@
+// Delay profiles and the in-process link emulator, against closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "common/error.h"
+#include "link/delay_profile.h"
+#include "link/link_emulator.h"
+
+using namespace reckon::link;
+using reckon::InputError;
+
+TEST(DelayProfile, ShapesAndParsing) {
+  EXPECT_DOUBLE_EQ(DelayProfile::parse("--delay", "0.25").at(7.0), 0.25);
+  const auto ramp = DelayProfile::parse("--delay", "ramp:0.1:0.4:30");
+  EXPECT_DOUBLE_EQ(ramp.at(-1.0), 0.1);
+  EXPECT_DOUBLE_EQ(ramp.at(15.0), 0.25);
+  EXPECT_DOUBLE_EQ(ramp.at(30.0), 0.4);
+  EXPECT_DOUBLE_EQ(ramp.at(99.0), 0.4);
+  const auto steps = DelayProfile::parse("--delay", "steps:0=0.25,10=0.6,20=0.25");
+  EXPECT_DOUBLE_EQ(steps.at(9.999), 0.25);
+  EXPECT_DOUBLE_EQ(steps.at(10.0), 0.6);
+  EXPECT_DOUBLE_EQ(steps.at(25.0), 0.25);
+  EXPECT_DOUBLE_EQ(steps.max_s(), 0.6);
+  const auto sq = DelayProfile::parse("--delay", "square:0.1:0.7:4");
+  EXPECT_DOUBLE_EQ(sq.at(1.0), 0.1);
+  EXPECT_DOUBLE_EQ(sq.at(3.0), 0.7);
+  EXPECT_DOUBLE_EQ(sq.at(5.0), 0.1);
+  EXPECT_EQ(steps.describe(), "steps:0=0.25,10=0.6,20=0.25");
+}
+
+TEST(DelayProfile, BadTextNamesTheField) {
+  for (const char* bad : {"-0.1", "abc", "ramp:0.1:0.4", "ramp:0.1:0.4:0", "steps:5=0.1,1=0.2", "steps:",
+                          "warp:1", "nan", "square:0.1:x:1"}) {
+    try {
+      DelayProfile::parse("--delay", bad);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "--delay") << bad;
+    }
+  }
+}
+
+TEST(Emulator, FixedDelayIsExact) {
+  EmulationConfig cfg;
+  cfg.delay = DelayProfile::fixed(0.2);
+  LinkEmulator<int> link(cfg);
+  for (int i = 0; i < 10; ++i) link.push(i, 0.01 * i);
+  int v = -1;
+  EXPECT_FALSE(link.pop(0.1999, v));
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_FALSE(link.pop(0.2 + 0.01 * i - 1e-9, v)) << i;
+    ASSERT_TRUE(link.pop(0.2 + 0.01 * i, v));
+    EXPECT_EQ(v, i);
+  }
+}
+
+TEST(Emulator, FrameQuantisedDelayLandsOnFrameBoundaries) {
+  // 60 Hz frames: an item sent at 0.001 s with 0.1 s delay is due at 0.101,
+  // delivered at the next boundary 7/60 = 0.11667 s.
+  EmulationConfig cfg;
+  cfg.delay = DelayProfile::fixed(0.1);
+  cfg.quantum_s = 1.0 / 60.0;
+  LinkEmulator<int> link(cfg);
+  link.push(1, 0.001);
+  EXPECT_NEAR(*link.next_due_s(), 7.0 / 60.0, 1e-12);
+}
+
+TEST(Emulator, RampDelayFollowsProfileAndStaysFifo) {
+  // A 400 -> 100 ms ramp over 0.1 s shrinks the delay faster than time passes:
+  // late items would overtake early ones; FIFO holds them back instead.
+  EmulationConfig cfg;
+  cfg.delay = DelayProfile::ramp(0.4, 0.1, 0.1);
+  LinkEmulator<int> link(cfg);
+  for (int i = 0; i <= 10; ++i) link.push(i, 0.01 * i);
+  std::vector<int> order;
+  int v;
+  double t = 0.0;
+  while (link.in_flight()) {
+    t = *link.next_due_s();
+    while (link.pop(t, v)) order.push_back(v);
+  }
+  for (int i = 0; i <= 10; ++i) EXPECT_EQ(order[i], i);
+  EXPECT_EQ(link.stats().reordered, 0u);
+  EXPECT_DOUBLE_EQ(t, 0.4);  // everything queued behind the first item
+}
+
+TEST(Emulator, LossAndDuplicationRatesMatchProbabilities) {
+  EmulationConfig cfg;
+  cfg.loss = 0.2;
+  cfg.duplicate = 0.1;
+  cfg.seed = 42;
+  LinkEmulator<int> link(cfg);
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) link.push(i, 1e-3 * i);
+  int v;
+  std::uint64_t got = 0;
+  while (link.pop(1e9, v)) ++got;
+  // Binomial: 4 standard deviations.
+  const double sd_loss = std::sqrt(n * 0.2 * 0.8);
+  EXPECT_NEAR(static_cast<double>(link.stats().lost), 0.2 * n, 4 * sd_loss);
+  const double kept = n - static_cast<double>(link.stats().lost);
+  EXPECT_NEAR(static_cast<double>(link.stats().duplicated), 0.1 * kept, 4 * std::sqrt(kept * 0.09));
+  EXPECT_EQ(got, n - link.stats().lost + link.stats().duplicated);
+}
+
+TEST(Emulator, JitterStatisticsAndReordering) {
+  EmulationConfig cfg;
+  cfg.delay = DelayProfile::fixed(0.2);
+  cfg.jitter_s = 0.02;
+  cfg.reorder = true;
+  cfg.seed = 7;
+  LinkEmulator<double> link(cfg);
+  const int n = 10000;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = 0.001 * i;
+    link.push(t, t);
+  }
+  double sent, last_due = 0;
+  int count = 0;
+  while (link.in_flight()) {
+    last_due = *link.next_due_s();
+    ASSERT_TRUE(link.pop(last_due, sent));
+    const double d = last_due - sent;
+    sum += d;
+    sum2 += d * d;
+    ++count;
+  }
+  const double mean = sum / count, sd = std::sqrt(sum2 / count - mean * mean);
+  EXPECT_NEAR(mean, 0.2, 4 * 0.02 / std::sqrt(n));
+  EXPECT_NEAR(sd, 0.02, 0.001);
+  // Items 1 ms apart with 20 ms jitter overtake each other often.
+  EXPECT_GT(link.stats().reordered, static_cast<std::uint64_t>(n / 4));
+}
+
+TEST(Emulator, InvalidConfigurationNamesTheField) {
+  EmulationConfig cfg;
+  cfg.loss = 1.5;
+  try {
+    LinkEmulator<int> l(cfg);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "loss");
+  }
+  cfg.loss = 0;
+  cfg.jitter_s = -1;
+  EXPECT_THROW(LinkEmulator<int>{cfg}, InputError);
+}

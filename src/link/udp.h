@@ -1,0 +1,63 @@
+#pragma once
+// Non-blocking IPv4 UDP sockets. Every received datagram carries its arrival
+// time on the monotonic clock.
+#include <netinet/in.h>
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace reckon::link {
+
+struct Endpoint {
+  sockaddr_in addr{};
+  std::string str() const;  // "127.0.0.1:14550"
+  std::uint16_t port() const;
+  bool operator==(const Endpoint& o) const;
+};
+
+// "HOST:PORT" (HOST a dotted quad or a name; "localhost" by default when only
+// ":PORT" is given). Throws InputError naming `field`.
+Endpoint parse_endpoint(const std::string& field, const std::string& text);
+// Checks a port number given on the command line; throws InputError.
+std::uint16_t parse_port(const std::string& field, double value, bool allow_zero = false);
+
+struct Datagram {
+  std::vector<std::uint8_t> bytes;
+  Endpoint from;
+  double rx_time_s = 0.0;  // monotonic
+};
+
+class UdpSocket {
+ public:
+  // Binds to host:port (port 0 picks a free one). Throws InputError naming
+  // `field` if the address cannot be bound.
+  UdpSocket(const std::string& field, const std::string& host, std::uint16_t port);
+  // An unbound (ephemeral port) socket for sending.
+  UdpSocket();
+  ~UdpSocket();
+  UdpSocket(const UdpSocket&) = delete;
+  UdpSocket& operator=(const UdpSocket&) = delete;
+  UdpSocket(UdpSocket&& o) noexcept;
+  UdpSocket& operator=(UdpSocket&& o) noexcept;
+
+  // Never blocks; returns false if the kernel would not take the datagram.
+  bool send_to(const Endpoint& to, std::span<const std::uint8_t> bytes);
+  // Never blocks; nullopt when nothing is waiting.
+  std::optional<Datagram> receive();
+  // Waits up to timeout_s for a datagram (poll); true if one is waiting.
+  bool wait_readable(double timeout_s) const;
+  std::uint16_t local_port() const;
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+};
+
+// Waits until any of the sockets is readable or timeout_s passes; returns
+// the indices of readable ones.
+std::vector<std::size_t> wait_any(std::span<UdpSocket* const> sockets, double timeout_s);
+
+}  // namespace reckon::link
