@@ -1,0 +1,3 @@
+reckon_test(airframe_test
+  SOURCES derivatives_test.cc
+  DEPS reckon_airframe)
