@@ -5,4 +5,5 @@
 namespace reckon::cli {
 void register_model_commands(CLI::App& app);  // model list|show, freq, predictor
 void register_lti_commands(CLI::App& app);    // lti c2d|kalman|step
+void register_link_commands(CLI::App& app);   // link listen|send|relay|messages
 }  // namespace reckon::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "reckon 0.1.0");
   reckon::cli::register_model_commands(app);
   reckon::cli::register_lti_commands(app);
+  reckon::cli::register_link_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
