@@ -74,31 +74,60 @@ class Table {
     return *v;
   }
 
-  // A quantity given as base_<unit> in exactly one of the listed units.
-  std::optional<double> quantity(const std::string& base, const std::vector<UnitOption>& opts) const {
-    std::optional<double> out;
-    std::string found;
+  // A quantity given as base_<unit> in exactly one of the listed units:
+  // the SI value, and the key and value as written (for error messages).
+  struct Found {
+    double si;
+    double written;
+    std::string field;
+  };
+  std::optional<Found> find_quantity(const std::string& base, const std::vector<UnitOption>& opts) const {
+    std::optional<Found> out;
     for (const UnitOption& o : opts) {
       const std::string key = base + "_" + o.suffix;
       if (auto v = number(key)) {
-        if (out) throw InputError(field(key), format_number(*v), "given twice (also as " + found + ")");
-        out = *v * o.to_si;
-        found = field(key);
+        if (out) throw InputError(out->field, format_number(out->written), "given twice (also as " + field(key) + ")");
+        out = Found{*v * o.to_si, *v, field(key)};
       }
     }
     return out;
   }
 
+  std::optional<double> quantity(const std::string& base, const std::vector<UnitOption>& opts) const {
+    auto f = find_quantity(base, opts);
+    return f ? std::optional<double>(f->si) : std::nullopt;
+  }
+
+  Found required_found(const std::string& base, const std::vector<UnitOption>& opts) const {
+    auto f = find_quantity(base, opts);
+    if (!f) throw InputError(field(join_names(base, opts)), "(missing)", "required field");
+    return *f;
+  }
+
   double required_quantity(const std::string& base, const std::vector<UnitOption>& opts) const {
-    auto v = quantity(base, opts);
-    if (!v) throw InputError(field(join_names(base, opts)), "(missing)", "required field");
-    return *v;
+    return required_found(base, opts).si;
   }
 
   double positive_quantity(const std::string& base, const std::vector<UnitOption>& opts) const {
-    const double v = required_quantity(base, opts);
-    if (!(v > 0.0)) throw InputError(field(join_names(base, opts)), format_number(v), "must be greater than zero");
-    return v;
+    const Found f = required_found(base, opts);
+    if (!(f.si > 0.0)) throw InputError(f.field, format_number(f.written), "must be greater than zero");
+    return f.si;
+  }
+
+  // Absent -> fallback; present -> must be >= 0.
+  double non_negative_quantity(const std::string& base, const std::vector<UnitOption>& opts, double fallback) const {
+    auto f = find_quantity(base, opts);
+    if (!f) return fallback;
+    if (f->si < 0.0) throw InputError(f->field, format_number(f->written), "must not be negative");
+    return f->si;
+  }
+
+  // Absent -> nullopt; present -> must be > 0.
+  std::optional<double> optional_positive_quantity(const std::string& base, const std::vector<UnitOption>& opts) const {
+    auto f = find_quantity(base, opts);
+    if (!f) return std::nullopt;
+    if (!(f->si > 0.0)) throw InputError(f->field, format_number(f->written), "must be greater than zero");
+    return f->si;
   }
 
   std::optional<std::string> string(const std::string& key) const {
@@ -228,13 +257,8 @@ Aircraft build(const toml::table& root, const std::string& source_name) {
 
   const Table flight = top.required_table("flight_condition");
   a.flight_condition.airspeed_m_s = flight.positive_quantity("airspeed", kSpeed);
-  if (auto q = flight.quantity("dynamic_pressure", kPressure)) {
-    if (!(*q > 0.0))
-      throw InputError(flight.field(join_names("dynamic_pressure", kPressure)), format_number(*q), "must be greater than zero");
-    a.flight_condition.dynamic_pressure_pa = *q;
-  }
-  if (auto rho = flight.quantity("density", kDensity)) {
-    if (!(*rho > 0.0)) throw InputError(flight.field(join_names("density", kDensity)), format_number(*rho), "must be greater than zero");
+  if (auto q = flight.optional_positive_quantity("dynamic_pressure", kPressure)) a.flight_condition.dynamic_pressure_pa = *q;
+  if (auto rho = flight.optional_positive_quantity("density", kDensity)) {
     if (a.flight_condition.dynamic_pressure_pa > 0.0)
       throw InputError(flight.field("density"), format_number(*rho), "give either dynamic_pressure or density, not both");
     const double u0 = a.flight_condition.airspeed_m_s;
@@ -252,7 +276,7 @@ Aircraft build(const toml::table& root, const std::string& source_name) {
     const Table geo = top.required_table("geometry");
     MassProperties mp{mass.positive_quantity("mass", kMass), mass.positive_quantity("Iyy", kInertia)};
     Geometry g{geo.positive_quantity("wing_area", kArea), geo.positive_quantity("chord", kLength),
-               geo.quantity("span", kLength).value_or(0.0)};
+               geo.optional_positive_quantity("span", kLength).value_or(0.0)};
     if (!(a.flight_condition.dynamic_pressure_pa > 0.0))
       throw InputError(flight.field(join_names("dynamic_pressure", kPressure)), "(missing)",
                        "required with [stability_derivatives] (or give density)");
@@ -270,12 +294,9 @@ Aircraft build(const toml::table& root, const std::string& source_name) {
   }
 
   const Table control = top.required_table("control");
-  a.delay_s = control.required_quantity("delay", kSeconds);
-  if (a.delay_s < 0.0) throw InputError(control.field("delay_s"), format_number(a.delay_s), "must not be negative");
-  a.elevator_deadband_rad = control.quantity("elevator_deadband", kAngle).value_or(0.0);
-  if (a.elevator_deadband_rad < 0.0)
-    throw InputError(control.field(join_names("elevator_deadband", kAngle)), format_number(a.elevator_deadband_rad),
-                     "must not be negative");
+  control.required_found("delay", kSeconds);
+  a.delay_s = control.non_negative_quantity("delay", kSeconds, 0.0);
+  a.elevator_deadband_rad = control.non_negative_quantity("elevator_deadband", kAngle, 0.0);
   a.elevator_limit_rad = control.positive_quantity("elevator_limit", kAngle);
   a.stick_gain = control.positive_quantity("stick_gain", kStickGain);
   a.stick_unit = control.string("stick_unit").value_or("1");
