@@ -1,0 +1,124 @@
+#include "airframe/literal_factor_fit.h"
+
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+#include <vector>
+
+#include "airframe/units.h"
+#include "airframe/validate.h"
+#include "common/error.h"
+
+namespace reckon::airframe {
+
+namespace {
+
+// stab_dir of navion.m: [M_q, M_alpha_dot, Z_alpha, M_alpha, Z_delta_e].
+std::vector<double> to_vector(const DimensionalDerivatives& d) {
+  return {d.M_q_per_s, d.M_alpha_dot_per_s, d.Z_alpha_m_s2, d.M_alpha_per_s2, d.Z_delta_e_m_s2};
+}
+
+DimensionalDerivatives from_vector(const std::vector<double>& x, double u0_m_s, double M_delta_e) {
+  DimensionalDerivatives d;
+  d.u0_m_s = u0_m_s;
+  d.M_q_per_s = x[0];
+  d.M_alpha_dot_per_s = x[1];
+  d.Z_alpha_m_s2 = x[2];
+  d.M_alpha_per_s2 = x[3];
+  d.Z_delta_e_m_s2 = x[4];
+  d.M_delta_e_per_s2 = M_delta_e;
+  return d;
+}
+
+struct Problem {
+  double u0_m_s;
+  double M_delta_e;
+  LiteralFactors target;
+  FitWeights weights;
+  int evaluations = 0;
+};
+
+double objective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  ++p->evaluations;
+  return fit_cost(from_vector(x, p->u0_m_s, p->M_delta_e), p->target, p->weights);
+}
+
+}  // namespace
+
+double T_theta2_from_nz_alpha(double u0_m_s, double nz_alpha_g_per_rad) {
+  require_positive(u0_m_s, "airspeed");
+  require_positive(nz_alpha_g_per_rad, "nz_alpha");
+  return u0_m_s / units::g_m_s2 / nz_alpha_g_per_rad;  // eq. A.12
+}
+
+DimensionalDerivatives navion_start(double u0_m_s, double density_kg_m3) {
+  require_positive(u0_m_s, "airspeed");
+  require_positive(density_kg_m3, "density");
+  NondimensionalDerivatives c;
+  c.CL_alpha = 4.44;
+  c.CD0 = 0.05;
+  c.CL_delta_e = 0.355;  // Z_delta_e = Cz_delta_e Q S / m with Cz_delta_e = -0.355
+  c.Cm_alpha = -0.683;
+  c.Cm_alpha_dot = -4.36;
+  c.Cm_q = -9.96;
+  c.Cm_delta_e = 0.0;
+  const double ft = units::m_per_ft;
+  const MassProperties mass{2750.0 / units::g_thesis_ft_s2 * units::kg_per_slug, 3000.0 * units::kg_m2_per_slug_ft2};
+  const Geometry geometry{184.0 * ft * ft, 5.7 * ft, 33.4 * ft};
+  const FlightCondition flight{u0_m_s, 0.5 * density_kg_m3 * u0_m_s * u0_m_s};
+  return dimensional_derivatives(c, mass, geometry, flight);
+}
+
+double fit_cost(const DimensionalDerivatives& d, const LiteralFactors& target, const FitWeights& w) {
+  const ShortPeriodPolynomials p = short_period_polynomials(d);
+  if (!(p.den_s0 > 0.0) || p.num_s0 == 0.0 || !std::isfinite(p.num_s1 / p.num_s0))
+    return std::numeric_limits<double>::infinity();
+  const double omega = std::sqrt(p.den_s0);       // A.13
+  const double zeta = p.den_s1 / (2.0 * omega);   // A.14
+  const double T = p.num_s1 / p.num_s0;           // A.3 ratio
+  const double e_w = omega - target.omega_sp_rad_s, e_z = zeta - target.zeta_sp, e_t = T - target.T_theta2_s;
+  return w.omega * e_w * e_w + w.zeta * e_z * e_z + w.T_theta2 * e_t * e_t;  // A.15
+}
+
+FitResult fit_literal_factors(const PublishedShortPeriod& published, double u0_m_s, const DimensionalDerivatives& start,
+                              const FitOptions& options) {
+  require_finite(published.M_delta_e_per_s2, "M_delta_e");
+  require_positive(published.omega_sp_rad_s, "omega_sp_rad_s");
+  require_positive(published.zeta_sp, "zeta_sp");
+  require_positive(u0_m_s, "airspeed");
+  validate(start, "start");
+
+  Problem problem{u0_m_s, published.M_delta_e_per_s2, {}, options.weights};
+  problem.target.omega_sp_rad_s = published.omega_sp_rad_s;
+  problem.target.zeta_sp = published.zeta_sp;
+  problem.target.T_theta2_s = T_theta2_from_nz_alpha(u0_m_s, published.nz_alpha_g_per_rad);
+
+  std::vector<double> x = to_vector(start);
+  std::vector<double> step(x.size());
+  for (size_t i = 0; i < x.size(); ++i)
+    step[i] = x[i] != 0.0 ? options.initial_step_fraction * std::abs(x[i]) : 0.00025;  // fmins' zero_term_delta
+
+  nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(x.size()));
+  opt.set_min_objective(objective, &problem);
+  opt.set_initial_step(step);
+  opt.set_ftol_abs(options.ftol_abs);
+  opt.set_xtol_rel(options.xtol_rel);
+  opt.set_maxeval(options.max_evaluations);
+  double cost = 0.0;
+  try {
+    opt.optimize(x, cost);
+  } catch (const std::exception& e) {
+    throw NumericalError(std::string("literal-factor fit (NLopt Nelder-Mead) failed: ") + e.what());
+  }
+
+  FitResult r;
+  r.derivatives = from_vector(x, u0_m_s, published.M_delta_e_per_s2);
+  r.literal_factors = literal_factors(r.derivatives);
+  r.target = problem.target;
+  r.cost = cost;
+  r.evaluations = problem.evaluations;
+  return r;
+}
+
+}  // namespace reckon::airframe
