@@ -1,1 +1,2 @@
 add_subdirectory(reckon)
+add_subdirectory(reckon-uav)

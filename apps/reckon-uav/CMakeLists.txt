@@ -1,0 +1,11 @@
+# reckon-uav: a simulated aircraft speaking MAVLink v2 over UDP.
+add_library(reckon_uav_plant STATIC uav_plant.cc)
+target_include_directories(reckon_uav_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reckon_uav_plant PUBLIC reckon_airframe reckon_lti)
+reckon_warnings(reckon_uav_plant)
+
+add_executable(reckon-uav main.cc)
+target_link_libraries(reckon-uav PRIVATE reckon_uav_plant reckon_link CLI11::CLI11 nlohmann_json::nlohmann_json)
+reckon_warnings(reckon-uav)
+
+reckon_test(uav_plant_test SOURCES uav_plant_test.cc DEPS reckon_uav_plant)
