@@ -1,3 +1,16 @@
 reckon_test(link_test
   SOURCES codec_test.cc transport_test.cc emulation_test.cc
   DEPS reckon_link)
+
+# Independent check against node-mavlink over loopback UDP (tests/link_node):
+# installs the pinned package into the build folder with npm ci when needed.
+find_program(RECKON_NODE node)
+find_program(RECKON_NPM npm)
+if(RECKON_BUILD_TESTS AND RECKON_NODE AND RECKON_NPM)
+  add_test(NAME link.node_mavlink
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/link_node/run.sh ${CMAKE_BINARY_DIR}/link_node
+            $<TARGET_FILE:reckon> $<TARGET_FILE:reckon-uav>)
+  set_tests_properties(link.node_mavlink PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "node/npm not found: the node-mavlink check (link.node_mavlink) is not registered")
+endif()
