@@ -5,6 +5,7 @@
 #include <nlopt.hpp>
 #include <vector>
 
+#include "airframe/fmins.h"
 #include "airframe/units.h"
 #include "airframe/validate.h"
 #include "common/error.h"
@@ -99,17 +100,34 @@ FitResult fit_literal_factors(const PublishedShortPeriod& published, double u0_m
   for (size_t i = 0; i < x.size(); ++i)
     step[i] = x[i] != 0.0 ? options.initial_step_fraction * std::abs(x[i]) : 0.00025;  // fmins' zero_term_delta
 
-  nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(x.size()));
-  opt.set_min_objective(objective, &problem);
-  opt.set_initial_step(step);
-  opt.set_ftol_abs(options.ftol_abs);
-  opt.set_xtol_rel(options.xtol_rel);
-  opt.set_maxeval(options.max_evaluations);
   double cost = 0.0;
-  try {
-    opt.optimize(x, cost);
-  } catch (const std::exception& e) {
-    throw NumericalError(std::string("literal-factor fit (NLopt Nelder-Mead) failed: ") + e.what());
+  if (options.method == FitMethod::matlab_fmins) {
+    // fmins' tol_x is absolute, so run it in the thesis's units (Z terms in
+    // ft/s^2) to follow the same path.
+    const std::vector<double> to_thesis{1.0, 1.0, 1.0 / units::m_per_ft, 1.0, 1.0 / units::m_per_ft};
+    std::vector<double> x_thesis(x.size());
+    for (size_t i = 0; i < x.size(); ++i) x_thesis[i] = x[i] * to_thesis[i];
+    const auto res = fmins(
+        [&](const std::vector<double>& v) {
+          std::vector<double> si(v.size()), unused;
+          for (size_t i = 0; i < v.size(); ++i) si[i] = v[i] / to_thesis[i];
+          return objective(si, unused, &problem);
+        },
+        x_thesis, options.fmins_tol_x, options.fmins_tol_f);
+    for (size_t i = 0; i < x.size(); ++i) x[i] = res.x[i] / to_thesis[i];
+    cost = res.f;
+  } else {
+    nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(x.size()));
+    opt.set_min_objective(objective, &problem);
+    opt.set_initial_step(step);
+    opt.set_ftol_abs(options.ftol_abs);
+    opt.set_xtol_rel(options.xtol_rel);
+    opt.set_maxeval(options.max_evaluations);
+    try {
+      opt.optimize(x, cost);
+    } catch (const std::exception& e) {
+      throw NumericalError(std::string("literal-factor fit (NLopt Nelder-Mead) failed: ") + e.what());
+    }
   }
 
   FitResult r;

@@ -9,7 +9,10 @@
 // where the hatted values come from eq. A.13, A.14 and the A.3 ratio, and
 // T_theta2 = u0 / (g n_z_alpha) (eq. A.12). NLopt's Nelder-Mead (LN_NELDERMEAD)
 // starts from the Navion values of navion.m with a simplex of 5 % steps
-// (the initial simplex of MATLAB's fmins that the thesis used).
+// (the initial simplex of MATLAB's fmins that the thesis used). Because the
+// problem is under-determined, K_theta depends on the optimiser's path;
+// FitMethod::matlab_fmins follows the thesis's optimiser and reproduces
+// Table A.2's K_theta column (docs/airframe.md).
 #include "airframe/derivatives.h"
 #include "airframe/literal_factors.h"
 
@@ -39,12 +42,22 @@ struct FitWeights {  // eq. A.15
   double T_theta2 = 36.0;
 };
 
+enum class FitMethod {
+  nlopt_nelder_mead,  // NLopt LN_NELDERMEAD, converged tightly (default)
+  matlab_fmins,       // the thesis's MATLAB fmins rules and tolerances (fmins.h)
+};
+
 struct FitOptions {
+  FitMethod method = FitMethod::nlopt_nelder_mead;
   FitWeights weights;
+  // NLopt only:
   double initial_step_fraction = 0.05;  // fmins' usual_delta
   double ftol_abs = 1e-14;
   double xtol_rel = 1e-10;
   int max_evaluations = 20000;
+  // matlab_fmins only (fmins' defaults, options(2) and options(3)):
+  double fmins_tol_x = 1e-4;
+  double fmins_tol_f = 1e-4;
 };
 
 struct FitResult {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "airframe/fmins.h"
 #include "airframe/literal_factor_fit.h"
 #include "airframe/units.h"
 #include "common/error.h"
@@ -110,6 +111,51 @@ TEST(LiteralFactorFit, ReproducesTableA2) {
     // (6.354/6.322, 8.312/8.300, 12.347/12.34, 12.444/12.40).
     EXPECT_NEAR(lf.K_theta, std::stod(row.at("k_theta")), 0.006 * std::stod(row.at("k_theta")));
   }
+}
+
+// With the thesis's own optimiser (MATLAB fmins rules and default
+// tolerances, run in ft/s units) the fit stops where the thesis's did: all
+// four K_theta of Table A.2 to the printed digits.
+TEST(LiteralFactorFit, MatlabFminsReproducesTableA2KTheta) {
+  const auto navion = test::read_parameters("a2_navion_parameters.csv");
+  const auto published = test::read_thesis_csv("a2_vra_literal_factors.csv");
+  const auto loes = test::read_thesis_csv("a2_vra_loes.csv");
+  FitOptions fmins_options;
+  fmins_options.method = FitMethod::matlab_fmins;
+  for (const auto& row : loes) {
+    const Case c{std::stod(row.at("airspeed_kias")), std::stod(row.at("altitude_ft"))};
+    const test::CsvRow* pub = nullptr;
+    for (const auto& p : published)
+      if (std::stod(p.at("airspeed_kias")) == c.kias) pub = &p;
+    ASSERT_NE(pub, nullptr);
+    const PublishedShortPeriod in{std::stod(pub->at("m_de_per_s2")), std::stod(pub->at("omega_sp_rad_s")),
+                                  std::stod(pub->at("zeta_sp")), std::stod(pub->at("nz_alpha_g_rad"))};
+    const double u0 = u0_m_s(c, navion);
+    const FitResult r = fit_literal_factors(in, u0, navion_start(u0, rho_kg_m3(c, navion)), fmins_options);
+    const auto& lf = r.literal_factors;
+    std::printf("Table A.2 (fmins) %3.0f KIAS %5.0f ft: omega %.4f (%s) zeta %.4f (%s) T_theta2 %.5f (%s) "
+                "K_theta %.4f (%s) J = %.2e, %d evaluations\n",
+                c.kias, c.altitude_ft, lf.omega_sp_rad_s, row.at("omega_sp_rad_s").c_str(), lf.zeta_sp,
+                row.at("zeta_sp").c_str(), lf.T_theta2_s, row.at("t_theta2_s").c_str(), lf.K_theta,
+                row.at("k_theta").c_str(), r.cost, r.evaluations);
+    expect_printed(lf.omega_sp_rad_s, row.at("omega_sp_rad_s"), "omega_sp");
+    expect_printed(lf.zeta_sp, row.at("zeta_sp"), "zeta_sp");
+    expect_printed(lf.K_theta, row.at("k_theta"), "K_theta");
+    if (c.kias == 86)  // the same known one-digit difference as above: 0.61038 vs 0.6103
+      EXPECT_NEAR(lf.T_theta2_s, 0.61038, 1e-5);
+    else
+      expect_printed(lf.T_theta2_s, row.at("t_theta2_s"), "T_theta2");
+  }
+}
+
+TEST(Fmins, MinimisesRosenbrockLikeMatlab) {
+  // fmins('banana', [-1.2 1]) converges to [1 1] (MATLAB's demo).
+  const auto r = fmins([](const std::vector<double>& x) {
+    return 100 * (x[1] - x[0] * x[0]) * (x[1] - x[0] * x[0]) + (1 - x[0]) * (1 - x[0]);
+  }, {-1.2, 1.0}, 1e-8, 1e-8, 2000);
+  EXPECT_NEAR(r.x[0], 1.0, 1e-4);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-4);
+  EXPECT_LT(r.f, 1e-8);
 }
 
 }  // namespace
