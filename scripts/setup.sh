@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake g++ gfortran pkg-config
+  build-essential cmake g++ gfortran pkg-config python3
   libeigen3-dev libslicot-dev liblapack-dev libblas-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev
   libnlopt-cxx-dev libboost-math-dev libsqlite3-dev

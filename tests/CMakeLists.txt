@@ -1,2 +1,18 @@
 # Tests of the command-line contracts and oracle comparisons live here;
 # unit tests sit beside their module in src/<module>/test.
+
+# GNU Octave's control package as an independent oracle (run live, not
+# checked-in numbers): see tests/octave/oracle.m.
+find_program(OCTAVE_EXECUTABLE octave-cli octave)
+if(OCTAVE_EXECUTABLE)
+  add_test(NAME octave_oracle
+    COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/oracle.m
+            $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/octave_work)
+  set_tests_properties(octave_oracle PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "octave not found: the Octave oracle test is not registered (scripts/setup.sh installs it)")
+endif()
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
+set_tests_properties(cli_contracts PROPERTIES TIMEOUT 300)
