@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "airframe/catalogue.h"
 #include "airframe/short_period.h"
@@ -102,6 +103,9 @@ TEST(Catalogue, F8LiteralFactorsReproduceTableA1) {
   const char* names[] = {"f8-dfbw-landing", "f8-dfbw-formation"};
   for (int i = 0; i < 2; ++i) {
     const auto lf = load_catalogue_aircraft(names[i]).literal_factors();
+    std::printf("Table A.1 %-18s omega %.4f (%s) zeta %.4f (%s) T_theta2 %.4f (%s) K_theta %.4f (%s)\n", names[i],
+                lf.omega_sp_rad_s, rows[i].at("omega_sp_rad_s").c_str(), lf.zeta_sp, rows[i].at("zeta_sp").c_str(),
+                lf.T_theta2_s, rows[i].at("t_theta2_s").c_str(), lf.K_theta, rows[i].at("k_theta").c_str());
     expect_printed(lf.omega_sp_rad_s, rows[i].at("omega_sp_rad_s"), std::string(names[i]) + " omega_sp");
     expect_printed(lf.zeta_sp, rows[i].at("zeta_sp"), std::string(names[i]) + " zeta_sp");
     expect_printed(lf.T_theta2_s, rows[i].at("t_theta2_s"), std::string(names[i]) + " T_theta2");
@@ -162,7 +166,22 @@ TEST(Catalogue, F8SasClosesTheWashedOutPitchRateLoop) {
     for (Eigen::Index i = 0; i < ev.size(); ++i)
       if (ev(i).imag() > 0.5 && ev(i).imag() < 10.0) best_zeta = -ev(i).real() / std::abs(ev(i));
     EXPECT_GT(best_zeta, a.literal_factors().zeta_sp + 0.1) << mode;
+    // Octave (control 3.x, feedback(G*act, [0 Kq*s/(s+1)], +1)): zeta = 0.844 at Kq = 0.2.
+    EXPECT_NEAR(best_zeta, 0.844, 0.0006) << mode;
   }
+}
+
+TEST(Catalogue, F8LandingSasDamping) {
+  // Octave: the landing short-period pair with Kq = 0.2 has zeta 0.729 at 1.975 rad/s.
+  const Eigen::VectorXcd ev = load_catalogue_aircraft("f8-dfbw-landing").pitch_model().A().eigenvalues();
+  int found = 0;
+  for (Eigen::Index i = 0; i < ev.size(); ++i)
+    if (ev(i).imag() > 0.5 && ev(i).imag() < 10.0) {
+      ++found;
+      EXPECT_NEAR(-ev(i).real() / std::abs(ev(i)), 0.729, 0.0006);
+      EXPECT_NEAR(std::abs(ev(i)), 1.975, 0.0006);
+    }
+  EXPECT_EQ(found, 1);
 }
 
 TEST(Catalogue, DefaultModeIsSas) {
