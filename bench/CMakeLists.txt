@@ -1,1 +1,5 @@
 # Benchmarks (Google Benchmark); results are recorded in docs/performance.md.
+# Speed is measured here, never asserted in a unit test.
+add_executable(bench_lti bench_lti.cc)
+target_link_libraries(bench_lti PRIVATE reckon_lti benchmark::benchmark)
+reckon_warnings(bench_lti)
