@@ -35,7 +35,15 @@ lti::StateSpace airframe_states_first(const lti::StateSpace& sys) {
       if (sys.states[i].name == name) order.push_back(i);
   for (int i = 0; i < sys.n_states(); ++i)
     if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
-  return permute_states(sys, order);
+  const lti::StateSpace p = permute_states(sys, order);
+  // x + 0.0 turns the -0.0 of products like 0 * (-K_G) into +0.0, so files
+  // and JSON do not show "-0.0".
+  lti::StateSpace out(p.A().array() + 0.0, p.B().array() + 0.0, p.C().array() + 0.0, p.D().array() + 0.0, p.delay_s());
+  out.name = p.name;
+  out.inputs = p.inputs;
+  out.outputs = p.outputs;
+  out.states = p.states;
+  return out;
 }
 
 }  // namespace

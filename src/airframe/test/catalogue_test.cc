@@ -41,6 +41,7 @@ TEST(Catalogue, ListsTheSevenBuiltInAircraft) {
     EXPECT_EQ(m.outputs[0].name, "theta");
     EXPECT_EQ(m.inputs[0].name, "stick");
     EXPECT_EQ(m.delay_s(), a.delay_s);
+    EXPECT_FALSE(std::signbit(m.D()(0, 0))) << n << ": D = -0";
     // Pilot's sign: aft stick gives a positive steady pitch rate, i.e.
     // lim_{s->0} s theta/x_s > 0 (theta/x_s has one integrator).
     const cd s(0.0, 1e-6);
