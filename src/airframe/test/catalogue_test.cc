@@ -9,6 +9,7 @@
 #include "airframe/catalogue.h"
 #include "airframe/short_period.h"
 #include "airframe/units.h"
+#include "lti/frequency_response.h"
 #include "common/error.h"
 #include "response.h"
 #include "thesis_csv.h"
@@ -183,6 +184,17 @@ TEST(Catalogue, F8LandingSasDamping) {
       EXPECT_NEAR(std::abs(ev(i)), 1.975, 0.0006);
     }
   EXPECT_EQ(found, 1);
+}
+
+TEST(Catalogue, BaselineDelayIsInTheLtiFrequencyResponse) {
+  // lti::freq_response includes the model's own delay: the UAV's 0.183 s.
+  const Aircraft a = load_catalogue_aircraft("utility-uav");
+  const auto pm = a.pilot_model();
+  const auto th = theta_per_elevator(a.derivatives);
+  for (double w : {0.5, 3.0, 12.0}) {
+    const cd expected = -a.stick_gain * eval_tf(th, cd(0, w)) * std::exp(cd(0, -w * 0.183));
+    EXPECT_LT(std::abs(lti::freq_response(pm, w) - expected), 1e-10 * std::abs(expected)) << w;
+  }
 }
 
 TEST(Catalogue, DefaultModeIsSas) {
