@@ -119,6 +119,29 @@ stick_gain_rad_per_unit = 0.3
   EXPECT_EQ(b.pilot_model().delay_s(), 0.1);
 }
 
+TEST(AircraftToml, BadLiteralFactors) {
+  const std::string lit = R"(
+name = "lit"
+[flight_condition]
+airspeed_ft_s = 126.67
+[literal_factors]
+omega_sp_rad_s = 2.6
+zeta_sp = 0.77
+T_theta2_s = 0.7805
+K_theta_per_s2 = 6.322
+[control]
+delay_s = 0.1
+elevator_limit_rad = 0.3
+stick_gain_rad_per_unit = 0.3
+)";
+  parse_aircraft_toml(lit, "lit.toml");  // valid as written
+  expect_error(std::regex_replace(lit, std::regex("omega_sp_rad_s = 2.6"), "omega_sp_rad_s = 0"),
+               "literal_factors.omega_sp_rad_s", "0");
+  expect_error(std::regex_replace(lit, std::regex("T_theta2_s = 0.7805"), "T_theta2_s = -1"), "literal_factors.T_theta2_s",
+               "-1");
+  expect_error(std::regex_replace(lit, std::regex("zeta_sp = 0.77"), "zeta_sp = nan"), "literal_factors.zeta_sp", "NaN");
+}
+
 TEST(AircraftToml, MalformedToml) {
   try {
     parse_aircraft_toml("name = \"x\"\n[flight_condition\nairspeed_ft_s = 1\n", "bad.toml");
@@ -146,6 +169,8 @@ TEST(AircraftToml, NanAndInf) {
 
 TEST(AircraftToml, NonPhysicalValues) {
   expect_error(edit("mass_slug", "mass_slug = 0"), "mass.mass_slug", "0");
+  expect_error(edit("mass_slug", "mass_slug = -1.426"), "mass.mass_slug", "-1.426");
+  expect_error(edit("Iyy_slug_ft2", "Iyy_slug_ft2 = 0"), "mass.Iyy_slug_ft2", "0");
   expect_error(edit("Iyy_slug_ft2", "Iyy_slug_ft2 = -5.25"), "mass.Iyy_slug_ft2", "-5.25");
   expect_error(edit("delay_s", "delay_s = -0.01"), "control.delay_s", "-0.01");
   expect_error(edit("chord_ft", "chord_ft = 0.0"), "geometry.chord_ft", "0");
