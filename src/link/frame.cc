@@ -54,17 +54,20 @@ void FrameParser::feed_datagram(std::span<const std::uint8_t> bytes) {
   datagram_end_ = true;
 }
 
-bool FrameParser::valid_frame_at(std::size_t pos) const {
+FrameParser::Candidate FrameParser::frame_at(std::size_t pos) const {
   const std::size_t avail = buf_.size() - pos;
-  if (avail < kHeaderBytes + 2) return false;
+  const Candidate incomplete = datagram_end_ ? Candidate::no : Candidate::need_more;
+  if (avail < kHeaderBytes) return incomplete;
   const std::uint8_t* f = buf_.data() + pos;
   const std::size_t len = f[1];
-  if ((f[2] & ~kFlagSigned) || avail < kHeaderBytes + len + 2) return false;
+  if (f[2] & ~kFlagSigned) return Candidate::no;
   const MessageDef* def = find_message(f[7] | (static_cast<std::uint32_t>(f[8]) << 8) | (static_cast<std::uint32_t>(f[9]) << 16));
-  if (!def) return false;
+  if (!def) return Candidate::no;
+  if (avail < kHeaderBytes + len + 2) return incomplete;
   std::uint16_t crc = crc_accumulate(f + 1, kHeaderBytes - 1 + len, kCrcInit);
   crc = crc_accumulate(def->crc_extra, crc);
-  return crc == static_cast<std::uint16_t>(f[kHeaderBytes + len] | (f[kHeaderBytes + len + 1] << 8));
+  return crc == static_cast<std::uint16_t>(f[kHeaderBytes + len] | (f[kHeaderBytes + len + 1] << 8)) ? Candidate::yes
+                                                                                                      : Candidate::no;
 }
 
 bool FrameParser::next(Message& out) {
@@ -108,13 +111,19 @@ bool FrameParser::next(Message& out) {
       // Its CRC_EXTRA is unknown, so it cannot be checked: skip it whole, as
       // real vehicles send many messages reckon does not decode -- unless a
       // checked frame starts inside it, which means this "header" was garbage.
-      ++dropped_.unknown_id;
+      // (In a stream, wait until such a frame is complete before deciding, so
+      // the result does not depend on where the stream was cut.)
       std::size_t skip = total;
-      for (std::size_t i = 1; i < total; ++i)
-        if (f[i] == kMagicV2 && valid_frame_at(begin_ + i)) {
+      for (std::size_t i = 1; i < total; ++i) {
+        if (f[i] != kMagicV2) continue;
+        const Candidate c = frame_at(begin_ + i);
+        if (c == Candidate::need_more) return false;
+        if (c == Candidate::yes) {
           skip = i;
           break;
         }
+      }
+      ++dropped_.unknown_id;
       begin_ += skip;
       continue;
     }

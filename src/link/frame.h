@@ -47,7 +47,9 @@ class FrameParser {
 
  private:
   void compact();
-  bool valid_frame_at(std::size_t pos) const;  // a complete, CRC-valid known frame
+  // Whether a complete, CRC-valid frame of a known message starts at pos.
+  enum class Candidate { no, yes, need_more };
+  Candidate frame_at(std::size_t pos) const;
   std::vector<std::uint8_t> buf_;
   std::size_t begin_ = 0;  // first unconsumed byte
   bool datagram_end_ = false;

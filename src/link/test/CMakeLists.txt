@@ -14,3 +14,14 @@ if(RECKON_BUILD_TESTS AND RECKON_NODE AND RECKON_NPM)
 else()
   message(WARNING "node/npm not found: the node-mavlink check (link.node_mavlink) is not registered")
 endif()
+
+# libFuzzer + ASan/UBSan on the frame parser for a bounded 30 s (tests/link_fuzz,
+# built with clang as its own small project).
+find_program(RECKON_CLANGXX NAMES clang++-14 clang++)
+if(RECKON_BUILD_TESTS AND RECKON_CLANGXX)
+  add_test(NAME link.fuzz_frame
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/link_fuzz/run.sh ${CMAKE_BINARY_DIR}/link_fuzz 30)
+  set_tests_properties(link.fuzz_frame PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "clang++ not found: the frame-parser fuzzer (link.fuzz_frame) is not registered")
+endif()
