@@ -40,8 +40,8 @@ void validate(const LiteralFactors& lf, const std::string& prefix) {
   require_positive(lf.omega_sp_rad_s, prefix + ".omega_sp_rad_s");
   require_finite(lf.zeta_sp, prefix + ".zeta_sp");
   require_positive(lf.T_theta2_s, prefix + ".T_theta2_s");
-  require_finite(lf.K_theta, prefix + ".K_theta");
-  if (lf.K_theta == 0.0) throw InputError(prefix + ".K_theta", "0", "must not be zero");
+  require_finite(lf.K_theta, prefix + ".K_theta_per_s2");
+  if (lf.K_theta == 0.0) throw InputError(prefix + ".K_theta_per_s2", "0", "must not be zero");
 }
 
 DimensionalDerivatives equivalent_derivatives(const LiteralFactors& lf, double u0_m_s) {

@@ -140,6 +140,8 @@ stick_gain_rad_per_unit = 0.3
   expect_error(std::regex_replace(lit, std::regex("T_theta2_s = 0.7805"), "T_theta2_s = -1"), "literal_factors.T_theta2_s",
                "-1");
   expect_error(std::regex_replace(lit, std::regex("zeta_sp = 0.77"), "zeta_sp = nan"), "literal_factors.zeta_sp", "NaN");
+  expect_error(std::regex_replace(lit, std::regex("K_theta_per_s2 = 6.322"), "K_theta_per_s2 = 0"),
+               "literal_factors.K_theta_per_s2", "0");
 }
 
 TEST(AircraftToml, MalformedToml) {
