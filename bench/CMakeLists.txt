@@ -3,3 +3,7 @@
 add_executable(bench_lti bench_lti.cc)
 target_link_libraries(bench_lti PRIVATE reckon_lti benchmark::benchmark)
 reckon_warnings(bench_lti)
+
+add_executable(bench_link bench_link.cc)
+target_link_libraries(bench_link PRIVATE reckon_link benchmark::benchmark)
+reckon_warnings(bench_link)
