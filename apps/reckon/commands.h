@@ -6,4 +6,5 @@ namespace reckon::cli {
 void register_model_commands(CLI::App& app);  // model list|show, freq, predictor
 void register_lti_commands(CLI::App& app);    // lti c2d|kalman|step
 void register_link_commands(CLI::App& app);   // link listen|send|relay|messages
+void register_stats_commands(CLI::App& app);  // stats describe|ttest|chi2|rsm, reproduce stats
 }  // namespace reckon::cli

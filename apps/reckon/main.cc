@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   reckon::cli::register_model_commands(app);
   reckon::cli::register_lti_commands(app);
   reckon::cli::register_link_commands(app);
+  reckon::cli::register_stats_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

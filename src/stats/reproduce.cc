@@ -32,10 +32,15 @@ Agreement compare_printed(double ours, double published, int decimals) {
   return Agreement::differs;
 }
 
-std::size_t StatsReproduction::count(Agreement a) const {
+std::size_t StatsReproduction::count_values(Agreement a) const {
   std::size_t n = 0;
   for (const auto& t : tables)
     for (const auto& v : t.values) n += v.agreement == a;
+  return n;
+}
+
+std::size_t StatsReproduction::count_terms(Agreement a) const {
+  std::size_t n = 0;
   for (const auto& m : models)
     for (const auto& t : m.terms) n += t.agreement == a;
   return n;

@@ -60,7 +60,8 @@ struct ModelReproduction {
 struct StatsReproduction {
   std::vector<DescriptiveReproduction> tables;
   std::vector<ModelReproduction> models;
-  std::size_t count(Agreement a) const;  // over descriptive values and model terms
+  std::size_t count_values(Agreement a) const;  // descriptive-table values
+  std::size_t count_terms(Agreement a) const;   // printed model coefficients
 };
 
 StatsReproduction reproduce_stats(const std::filesystem::path& thesis_dir);

@@ -1,0 +1,154 @@
+// reckon reproduce stats: Appendix F regenerated from the raw tables, published
+// against ours. `reproduce` is shared with other families (reproduce sim ...):
+// whoever registers first creates it, the others find it.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "common/data_dir.h"
+#include "common/error.h"
+#include "stats/figures.h"
+#include "stats/reproduce.h"
+#include "stats_json.h"
+
+namespace reckon::cli {
+
+using nlohmann::json;
+namespace st = reckon::stats;
+
+namespace {
+
+CLI::App* reproduce_command(CLI::App& app) {
+  try {
+    return app.get_subcommand("reproduce");
+  } catch (const CLI::OptionNotFound&) {
+    auto* r = app.add_subcommand("reproduce", "regenerate the thesis's published numbers and compare");
+    r->require_subcommand(1);
+    return r;
+  }
+}
+
+struct Args {
+  std::string data_dir, figures;
+  bool json = false, all = false;
+};
+
+json value_json(const st::ValueComparison& v) {
+  json j{{"group", v.group},
+         {"key", v.key.empty() ? json(nullptr) : key_value(v.key)},
+         {"statistic", v.statistic},
+         {"published", v.published},
+         {"published_text", v.published_text},
+         {"ours", opt(v.ours)},
+         {"difference", opt(v.difference)},
+         {"agreement", st::to_string(v.agreement)}};
+  if (!v.reason.empty()) j["reason"] = v.reason;
+  return j;
+}
+
+void run(const Args& a) {
+  const std::filesystem::path dir = a.data_dir.empty() ? reckon::data_dir() / "thesis" : std::filesystem::path(a.data_dir);
+  const st::StatsReproduction r = st::reproduce_stats(dir);
+  std::vector<st::FigureFile> figures;
+  if (!a.figures.empty()) figures = st::write_thesis_figures(dir, a.figures);
+
+  std::size_t values = 0;
+  for (const auto& t : r.tables) values += t.values.size();
+  std::size_t n_terms = 0, same_terms = 0;
+  for (const auto& m : r.models) n_terms += m.terms.size(), same_terms += m.same_terms;
+  json summary{{"descriptive_values", values},
+               {"exact", r.count_values(st::Agreement::exact)},
+               {"within_rounding", r.count_values(st::Agreement::within_rounding)},
+               {"not_reproducible", r.count_values(st::Agreement::not_reproducible)},
+               {"differs", r.count_values(st::Agreement::differs)},
+               {"model_coefficients", n_terms},
+               {"model_coefficients_exact", r.count_terms(st::Agreement::exact)},
+               {"model_coefficients_differ", r.count_terms(st::Agreement::differs)},
+               {"models", r.models.size()},
+               {"models_with_same_terms", same_terms}};
+  if (a.json) {
+    json tables = json::array();
+    for (const auto& t : r.tables) {
+      json vals = json::array();
+      for (const auto& v : t.values) vals.push_back(value_json(v));
+      tables.push_back({{"table", t.spec.id}, {"title", t.spec.title}, {"raw", t.spec.raw_file},
+                        {"published_file", t.spec.published_file}, {"values", vals}});
+    }
+    json models = json::array();
+    for (const auto& m : r.models) {
+      json terms = json::array();
+      for (const auto& t : m.terms) {
+        json j{{"term", t.name}, {"published", t.published}, {"ours", t.ours}, {"difference", t.difference},
+               {"agreement", st::to_string(t.agreement)}};
+        if (!t.reason.empty()) j["reason"] = t.reason;
+        terms.push_back(j);
+      }
+      models.push_back({{"equation", m.spec.id}, {"raw", m.spec.raw_file}, {"response", m.spec.response},
+                        {"published_model", m.spec.printed}, {"ours", m.ours_printed},
+                        {"published_terms", m.published_terms}, {"selected_terms", m.selected_terms},
+                        {"blocks", m.selection.blocks}, {"same_terms", m.same_terms}, {"terms", terms},
+                        {"best", fit_json(m.selection.best, 0.10)}});
+    }
+    json figs = json::array();
+    for (const auto& f : figures) {
+      json files = json::array();
+      for (const auto& p : f.files) files.push_back(p.string());
+      figs.push_back({{"figure", f.figure}, {"title", f.title}, {"files", files}});
+    }
+    print_json({{"data_dir", dir.string()}, {"descriptive", tables}, {"models", models}, {"figures", figs},
+                {"summary", summary}});
+    return;
+  }
+  for (const auto& t : r.tables) {
+    std::size_t counts[4] = {0, 0, 0, 0};
+    for (const auto& v : t.values) ++counts[static_cast<int>(v.agreement)];
+    std::printf("Table %-5s %-45s %4zu values: %zu exact, %zu within rounding, %zu not reproducible, %zu differ\n",
+                t.spec.id.c_str(), t.spec.title.c_str(), t.values.size(), counts[0], counts[1], counts[2], counts[3]);
+    for (const auto& v : t.values) {
+      if (!a.all && v.agreement == st::Agreement::exact) continue;
+      std::printf("    %-6s %-4s %-9s published %-10s ours %-10s diff %+.4f  %s%s\n", v.group.c_str(), v.key.c_str(),
+                  v.statistic.c_str(), v.published_text.c_str(), v.ours ? std::to_string(*v.ours).substr(0, 10).c_str() : "-",
+                  v.difference.value_or(0.0), st::to_string(v.agreement),
+                  v.reason.empty() ? "" : (": " + v.reason).c_str());
+    }
+  }
+  for (const auto& m : r.models) {
+    std::printf("Equation %-5s published: %s\n               ours:      %s   (best-model terms %s)\n", m.spec.id.c_str(),
+                m.spec.printed.c_str(), m.ours_printed.c_str(), m.same_terms ? "agree" : "DIFFER");
+    if (!m.same_terms) {
+      std::string sel;
+      for (const auto& s : m.selected_terms) sel += " " + s;
+      std::printf("               our selection:%s\n", sel.empty() ? " (intercept only)" : sel.c_str());
+    }
+    for (const auto& t : m.terms)
+      if (t.agreement != st::Agreement::exact)
+        std::printf("               %-12s published %.4f ours %.4f: %s%s\n", t.name.c_str(), t.published, t.ours,
+                    st::to_string(t.agreement), t.reason.empty() ? "" : (" (" + t.reason + ")").c_str());
+  }
+  std::printf("summary: %zu descriptive values: %zu exact, %zu within rounding, %zu not reproducible, %zu differ\n",
+              values, r.count_values(st::Agreement::exact), r.count_values(st::Agreement::within_rounding),
+              r.count_values(st::Agreement::not_reproducible), r.count_values(st::Agreement::differs));
+  std::printf("         %zu models: %zu select the published terms; %zu printed coefficients: %zu exact, %zu differ\n",
+              r.models.size(), same_terms, n_terms, r.count_terms(st::Agreement::exact),
+              r.count_terms(st::Agreement::differs));
+  for (const auto& f : figures)
+    for (const auto& p : f.files)
+      if (p.extension() == ".png" || p.extension() == ".svg") std::printf("figure %s: %s\n", f.figure.c_str(), p.c_str());
+}
+
+}  // namespace
+
+void register_reproduce_stats_commands(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  auto* c = reproduce_command(app)->add_subcommand(
+      "stats", "Tables F.2, F.4-F.6, F.8, F.11-F.14, F.16-F.19 and models F.3-F.10 from the raw tables");
+  c->add_option("--data-dir", a->data_dir, "folder of the thesis CSVs (default: the data folder's thesis/)");
+  c->add_option("--figures", a->figures, "also draw Figures 5.1-5.8 (PNG and SVG) into this folder");
+  c->add_flag("--all", a->all, "text output: list every value, not only those that are not exact");
+  c->add_flag("--json", a->json, "print one JSON document");
+  c->callback([a] { run(*a); });
+}
+
+}  // namespace reckon::cli
