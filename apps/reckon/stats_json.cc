@@ -8,7 +8,10 @@ namespace reckon::cli {
 nlohmann::json key_value(const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (!text.empty() && *end == '\0' && std::isfinite(v)) return v;
+  if (!text.empty() && *end == '\0' && std::isfinite(v)) {
+    if (v == std::floor(v) && std::fabs(v) < 1e15) return static_cast<long long>(v);  // 33, not 33.0
+    return v;
+  }
   return text;
 }
 
