@@ -75,7 +75,7 @@ void register_lti_commands(CLI::App& app) {
     auto r_text = std::make_shared<std::string>();
     auto json_out = std::make_shared<bool>(false);
     opts->add_to(cmd);
-    cmd->add_option("--measure", *measure, "all (every state) or theta (the last state)")->default_val("all");
+    cmd->add_option("--measure", *measure, "all (every state) or theta (the state named theta, else the last state)")->default_val("all");
     cmd->add_option("--q", *q, "process noise intensity E{ww'} (times I for several inputs)")->required();
     cmd->add_option("--r", *r_text, "measurement noise intensities R1[,R2,...], one per measurement")->required();
     cmd->add_flag("--json", *json_out, "print one JSON document");
@@ -87,8 +87,13 @@ void register_lti_commands(CLI::App& app) {
       if (*measure == "all") {
         C = lti::Matrix::Identity(n, n);
       } else if (*measure == "theta") {
+        // The state named theta (aircraft models put actuator states after
+        // it); a plain state-space file's last state otherwise.
+        Eigen::Index theta = n - 1;
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (m.sys.states[static_cast<std::size_t>(i)].name == "theta") theta = i;
         C = lti::Matrix::Zero(1, n);
-        C(0, n - 1) = 1.0;
+        C(0, theta) = 1.0;
       } else {
         throw InputError("--measure", *measure, "must be 'all' or 'theta'");
       }
