@@ -1,0 +1,75 @@
+#pragma once
+// Delay lines and sample-and-hold (issue 5 item 1).
+//
+// DelayLine: a signal sampled on a regular grid t_k = t0 + k dt (k = 0, 1,
+// ...) and read back at any earlier time, either linearly interpolated
+// between samples (a continuous transport delay of a sampled signal; exact
+// for ramps) or held (the latest sample at or before the time, i.e. a delayed
+// sample stream). Before the first sample the initial value is returned.
+// Storage is a ring allocated once at construction: push/read never allocate.
+//
+// FrameDelay: the thesis's video buffer (Section 5.1.2): a signal updated
+// once per display frame comes out N frames later, N x 33.3 ms at 30 Hz.
+//
+// SampleHold: holds a value between updates.
+#include <cstddef>
+#include <vector>
+
+namespace reckon::sim {
+
+enum class DelayInterpolation { linear, hold };
+
+class DelayLine {
+ public:
+  DelayLine() = default;
+  // dt_s: sample period; max_delay_s: the largest delay that will be read.
+  // InputError for non-positive dt or negative/non-finite max delay.
+  DelayLine(double dt_s, double max_delay_s, double initial = 0.0, double t0_s = 0.0,
+            DelayInterpolation mode = DelayInterpolation::linear);
+  void reset(double initial = 0.0);
+  // Appends the sample for the next grid time.
+  void push(double value);
+  // Signal value at time t_s (<= time of the last sample). Times before the
+  // oldest retained sample return that sample (the capacity covers
+  // max_delay_s behind the newest sample).
+  double value_at(double t_s) const;
+  // Time of the newest sample (t0 - dt before any push).
+  double last_time_s() const { return t0_ + (static_cast<double>(count_) - 1.0) * dt_; }
+  double dt_s() const { return dt_; }
+  std::size_t capacity() const { return buf_.size(); }
+
+ private:
+  double sample(long long k) const;  // k in [count_ - size, count_ - 1]
+  std::vector<double> buf_;
+  double dt_ = 1.0, t0_ = 0.0, initial_ = 0.0;
+  long long count_ = 0;
+  DelayInterpolation mode_ = DelayInterpolation::linear;
+};
+
+class FrameDelay {
+ public:
+  explicit FrameDelay(int frames = 0, double initial = 0.0);
+  void reset(double initial = 0.0);
+  // Pushes this frame's value, returns the one pushed `frames` frames ago.
+  double step(double value);
+  int frames() const { return static_cast<int>(buf_.size()) - 1; }
+
+ private:
+  std::vector<double> buf_;
+  std::size_t head_ = 0;
+};
+
+// Number of frames nearest to delay_s at frame period frame_s (>= 0).
+int frames_for_delay(double delay_s, double frame_s);
+
+class SampleHold {
+ public:
+  explicit SampleHold(double initial = 0.0) : v_(initial) {}
+  void set(double v) { v_ = v; }
+  double get() const { return v_; }
+
+ private:
+  double v_;
+};
+
+}  // namespace reckon::sim

@@ -1,0 +1,313 @@
+#include "sim/experiment.h"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "airframe/aircraft_toml.h"
+#include "airframe/catalogue.h"
+#include "common/error.h"
+
+namespace reckon::sim {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kFt = 0.3048;
+
+std::string node_text(const toml::node& n) {
+  std::ostringstream os;
+  if (auto s = n.as_string()) os << s->get();
+  else n.visit([&](auto&& v) { os << v; });
+  return os.str();
+}
+
+class Table {
+ public:
+  Table(const toml::table* t, std::string prefix) : t_(t), prefix_(std::move(prefix)) {}
+  bool has(const std::string& k) const { return t_ && t_->contains(k); }
+  std::string field(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+  double number(const std::string& k, double def) {
+    seen_.insert(k);
+    if (!has(k)) return def;
+    const toml::node& n = *t_->get(k);
+    double v = 0;
+    if (auto i = n.as_integer()) v = static_cast<double>(i->get());
+    else if (auto f = n.as_floating_point()) v = f->get();
+    else throw InputError(field(k), node_text(n), "must be a number");
+    if (!std::isfinite(v)) throw InputError(field(k), node_text(n), "must be finite");
+    return v;
+  }
+  int integer(const std::string& k, int def) {
+    seen_.insert(k);
+    if (!has(k)) return def;
+    const toml::node& n = *t_->get(k);
+    auto i = n.as_integer();
+    if (!i) throw InputError(field(k), node_text(n), "must be an integer");
+    if (i->get() < -2147483647 || i->get() > 2147483647) throw InputError(field(k), node_text(n), "out of range");
+    return static_cast<int>(i->get());
+  }
+  bool boolean(const std::string& k, bool def) {
+    seen_.insert(k);
+    if (!has(k)) return def;
+    const toml::node& n = *t_->get(k);
+    auto b = n.as_boolean();
+    if (!b) throw InputError(field(k), node_text(n), "must be true or false");
+    return b->get();
+  }
+  std::string string(const std::string& k, const std::string& def) {
+    seen_.insert(k);
+    if (!has(k)) return def;
+    const toml::node& n = *t_->get(k);
+    auto s = n.as_string();
+    if (!s) throw InputError(field(k), node_text(n), "must be a string");
+    return s->get();
+  }
+  std::vector<double> numbers(const std::string& k) {
+    seen_.insert(k);
+    std::vector<double> out;
+    if (!has(k)) return out;
+    const toml::node& n = *t_->get(k);
+    auto a = n.as_array();
+    if (!a) throw InputError(field(k), node_text(n), "must be an array of numbers");
+    for (const auto& e : *a) {
+      if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
+      else if (auto f = e.as_floating_point()) out.push_back(f->get());
+      else throw InputError(field(k), node_text(n), "must be an array of numbers");
+    }
+    return out;
+  }
+  // A quantity given in one of several units: {suffix, factor}.
+  double quantity(const std::string& base, const std::vector<std::pair<std::string, double>>& units, double def_si) {
+    std::string found;
+    double v = def_si;
+    for (const auto& [suffix, f] : units) {
+      const std::string k = base + "_" + suffix;
+      if (has(k)) {
+        if (!found.empty()) throw InputError(field(k), node_text(*t_->get(k)), "given twice (also " + found + ")");
+        found = field(k);
+        v = number(k, 0) * f;
+      } else {
+        seen_.insert(k);
+      }
+    }
+    return v;
+  }
+  void mark(const std::string& k) { seen_.insert(k); }
+  void reject_unknown() const {
+    if (!t_) return;
+    for (const auto& [k, v] : *t_) {
+      const std::string key(k.str());
+      if (!seen_.count(key)) throw InputError(field(key), node_text(v), "unknown key");
+    }
+  }
+  const toml::table* sub(const std::string& k) {
+    seen_.insert(k);
+    if (!has(k)) return nullptr;
+    auto s = t_->get(k)->as_table();
+    if (!s) throw InputError(field(k), node_text(*t_->get(k)), "must be a table");
+    return s;
+  }
+
+ private:
+  const toml::table* t_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace
+
+Experiment parse_experiment(const std::string& text, const std::filesystem::path& base_dir,
+                            const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream where;
+    where << source_name << ":" << e.source().begin.line;
+    throw InputError(where.str(), "TOML", std::string(e.description()));
+  }
+  Experiment ex;
+  Table top(&root, "");
+  ex.name = top.string("name", "experiment");
+  top.string("description", "");
+  top.mark("meta");
+  ex.seed = static_cast<std::uint64_t>(top.integer("seed", 1));
+  ex.runs = top.integer("runs", 1);
+  if (ex.runs < 1 || ex.runs > 10000000) throw InputError("runs", std::to_string(ex.runs), "must be in 1..10000000");
+  LoopConfig& c = ex.config;
+  c.duration_s = top.number("duration_s", 0.0);
+  if (c.duration_s < 0) throw InputError("duration_s", format_number(c.duration_s), "must be >= 0");
+
+  const std::string ac = top.string("aircraft", "");
+  const std::string ac_file = top.string("aircraft_file", "");
+  if (ac.empty() == ac_file.empty())
+    throw InputError("aircraft", ac.empty() ? "(missing)" : ac, "give exactly one of aircraft or aircraft_file");
+  if (!ac.empty()) {
+    c.aircraft = airframe::load_catalogue_aircraft(ac);
+    ex.aircraft_name = ac;
+  } else {
+    const auto p = base_dir / ac_file;
+    c.aircraft = airframe::load_aircraft_toml(p);
+    ex.aircraft_name = c.aircraft.name;
+  }
+
+  {
+    Table t(top.sub("delays"), "delays");
+    const double baseline = c.aircraft.delay_s;
+    c.delays.downlink_s = t.number("downlink_s", std::min(0.033, baseline));
+    c.delays.uplink_s = t.number("uplink_s", baseline - c.delays.downlink_s);
+    c.delays.additional_s = t.quantity("additional", {{"s", 1.0}, {"ms", 1e-3}}, 0.0);
+    const std::string mode = t.string("mode", "frames");
+    if (mode == "frames") c.delays.mode = AdditionalDelayMode::frames;
+    else if (mode == "interpolated") c.delays.mode = AdditionalDelayMode::interpolated;
+    else throw InputError("delays.mode", mode, "must be frames or interpolated");
+    const std::string interp = t.string("interpolation", "linear");
+    if (interp == "linear") c.delays.interpolation = DelayInterpolation::linear;
+    else if (interp == "hold") c.delays.interpolation = DelayInterpolation::hold;
+    else throw InputError("delays.interpolation", interp, "must be linear or hold");
+    t.reject_unknown();
+    c.delays.validate();
+  }
+  {
+    Table t(top.sub("rates"), "rates");
+    c.rates.stick_hz = t.integer("stick_hz", 120);
+    c.rates.telemetry_hz = t.integer("telemetry_hz", 130);
+    c.rates.display_hz = t.integer("display_hz", 30);
+    c.rates.plant_hz = t.integer("plant_hz", 120);
+    t.reject_unknown();
+    c.rates.validate();
+  }
+  {
+    const toml::table* pt = top.sub("pilot");
+    if (!pt) throw InputError("pilot", "(missing)", "an experiment needs a [pilot] table");
+    Table t(pt, "pilot");
+    const std::string model = t.string("model", "neal_smith");
+    PilotSpec& p = c.pilot;
+    p.delay_s = t.number("delay_s", 0.3);
+    p.stick_limit = t.number("stick_limit", 1.0);
+    p.lead_s = t.number("lead_s", 0.0);
+    p.lag_s = t.number("lag_s", 0.0);
+    if (model == "neal_smith") {
+      p.kind = PilotKind::neal_smith;
+      if (!t.has("gain")) throw InputError("pilot.gain", "(missing)", "a neal_smith pilot needs its gain");
+      p.gain = t.number("gain", 1.0);
+      p.fast_pole_rad_s = t.number("fast_pole_rad_s", 20.0);
+      p.integrator = t.boolean("integrator", false);
+    } else if (model == "crossover") {
+      p.kind = PilotKind::crossover;
+      p.omega_c_rad_s = t.number("omega_c_rad_s", 0.0);
+      p.neuromuscular_s = t.number("neuromuscular_s", 0.1);
+    } else if (model == "open_loop") {
+      c.open_loop = true;
+      p.gain = t.number("gain", 1.0);
+    } else {
+      throw InputError("pilot.model", model, "must be neal_smith, crossover or open_loop");
+    }
+    t.reject_unknown();
+    if (!c.open_loop) {
+      p.validate();
+      if (p.kind == PilotKind::crossover) {
+        lti::StateSpace yc = c.aircraft.pilot_model();
+        p = resolve_pilot(p, yc);
+      }
+    }
+  }
+  {
+    Table t(top.sub("task"), "task");
+    const std::string file = t.string("file", "");
+    const std::string name = t.string("name", file.empty() ? "mil1797a-1a" : "");
+    if (!file.empty() && !name.empty()) throw InputError("task.file", file, "give either task.name or task.file");
+    if (!file.empty()) {
+      c.task = load_task_file(base_dir / file);
+    } else if (name == "smoothed_step") {
+      c.task = smoothed_step_task(t.number("amplitude_deg", 10.0) * kDeg, t.number("omega_rad_s", 3.5),
+                                  t.number("start_s", 1.0), t.number("duration_s", 10.0));
+    } else if (name == "gust_rejection") {
+      c.task = gust_rejection_task(t.number("duration_s", 20.0));
+    } else if (name == "sum_of_sines") {
+      std::vector<double> a = t.numbers("amplitudes_deg");
+      for (double& x : a) x *= kDeg;
+      c.task = sum_of_sines_task(a, t.numbers("omegas_rad_s"), t.number("duration_s", 45.0));
+    } else {
+      c.task = load_named_task(name);
+    }
+    t.reject_unknown();
+  }
+  {
+    Table t(top.sub("turbulence"), "turbulence");
+    c.turbulence.kind = turbulence_kind_from_string("turbulence.model", t.string("model", "none"));
+    c.turbulence.sigma_w_m_s = t.quantity("sigma_w", {{"m_s", 1.0}, {"ft_s", kFt}}, 0.0);
+    c.turbulence.scale_length_m = t.quantity("scale_length", {{"m", 1.0}, {"ft", kFt}}, 500 * kFt);
+    c.turbulence.intensity = t.number("intensity", 0.01);
+    t.reject_unknown();
+    c.turbulence.validate();
+  }
+  {
+    Table t(top.sub("gust"), "gust");
+    c.gust.peak_m_s = t.quantity("peak", {{"m_s", 1.0}, {"ft_s", kFt}}, 0.0);
+    c.gust.start_s = t.number("start_s", 0.0);
+    c.gust.omega_rad_s = t.number("omega_rad_s", 3.5);
+    c.gust.shape = t.string("shape", "bump");
+    t.reject_unknown();
+    c.gust.validate();
+  }
+  {
+    Table t(top.sub("sensor_noise"), "sensor_noise");
+    c.plant.noise_alpha_rad = t.number("alpha_deg", 0.0) * kDeg;
+    c.plant.noise_q_rad_s = t.number("q_deg_s", 0.0) * kDeg;
+    c.plant.noise_theta_rad = t.number("theta_deg", 0.0) * kDeg;
+    t.reject_unknown();
+  }
+  {
+    Table t(top.sub("plant"), "plant");
+    c.plant.deadband = t.boolean("deadband", true);
+    c.plant.limits = t.boolean("limits", true);
+    t.reject_unknown();
+    c.plant.validate();
+  }
+  {
+    Table t(top.sub("metrics"), "metrics");
+    c.metrics.desired_rad = t.number("desired_mil", 5.0) * 1e-3;
+    c.metrics.adequate_rad = t.number("adequate_mil", 10.0) * 1e-3;
+    c.metrics.pio_amplitude_rad = t.number("pio_amplitude_deg", 1.0) * kDeg;
+    c.metrics.pio_half_cycles = t.integer("pio_half_cycles", 6);
+    c.metrics.pio_max_half_period_s = t.number("pio_max_half_period_s", 2.0);
+    c.metrics.start_s = t.number("start_s", 0.0);
+    t.reject_unknown();
+    c.metrics.validate();
+  }
+  {
+    Table t(top.sub("compensator"), "compensator");
+    ex.compensator_spec = t.string("spec", "");
+    t.reject_unknown();
+  }
+  top.reject_unknown();
+  ex.file = base_dir;
+  if (!ex.compensator_spec.empty() && ex.compensator_spec != "none")
+    c.compensator = make_compensator_hook(ex.compensator_spec, c.aircraft, base_dir);
+  c.validate();
+  return ex;
+}
+
+Experiment load_experiment(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("experiment file", path.string(), "cannot be read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Experiment e = parse_experiment(ss.str(), path.parent_path(), path.filename().string());
+  e.file = path;
+  return e;
+}
+
+LoopConfig config_at_delay(const Experiment& e, double additional_s) {
+  LoopConfig c = e.config;
+  c.delays.additional_s = additional_s;
+  c.delays.validate();
+  return c;
+}
+
+}  // namespace reckon::sim

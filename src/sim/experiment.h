@@ -1,0 +1,66 @@
+#pragma once
+// TOML experiment files (issue 5 item 6). Every field is optional except
+// the aircraft and the pilot; unknown keys are errors naming the key (a
+// typo must not silently change a study), except inside [meta]. Units are in
+// the key names (SI inside the library).
+//
+//   name = "baseline 1A"
+//   aircraft = "utility-uav"        # catalogue name[:mode], or
+//   # aircraft_file = "my.toml"     # an aircraft TOML (relative to this file)
+//   seed = 1
+//   runs = 20
+//   duration_s = 45                 # default: the task's length
+//   [delays]   additional_ms = 100 (or additional_s), uplink_s = 0.150,
+//              downlink_s = 0.033 (default: baseline - 33 ms, 33 ms),
+//              mode = "frames" | "interpolated", interpolation = "linear" | "hold"
+//   [rates]    stick_hz = 120, telemetry_hz = 130, display_hz = 30, plant_hz = 120
+//   [pilot]    model = "neal_smith": gain, lead_s, lag_s, delay_s (0.3),
+//                fast_pole_rad_s (20), integrator (false), stick_limit (1)
+//              model = "crossover": omega_c_rad_s, lead_s, lag_s, neuromuscular_s, delay_s
+//   [task]     name = "mil1797a-1a" (a file in data/tasks) | "smoothed_step"
+//                (amplitude_deg 10, omega_rad_s 3.5, start_s 1, duration_s 10)
+//                | "gust_rejection" (duration_s) | "sum_of_sines" (amplitudes_deg,
+//                omegas_rad_s, duration_s); or file = "path.csv"
+//   [turbulence] model = "none" | "von_karman_5_1" | "dryden" | "thesis_monic_5_1",
+//                sigma_w_ft_s (or sigma_w_m_s), scale_length_ft (500) (or _m), intensity
+//   [gust]     peak_ft_s (or peak_m_s), start_s, omega_rad_s (3.5), shape = "bump" | "ramp"
+//   [sensor_noise] alpha_deg, q_deg_s, theta_deg (standard deviation per sample)
+//   [plant]    deadband = true, limits = true
+//   [compensator] spec = "kalman:measure=theta" (compensate/spec.h grammar)
+//   [metrics]  desired_mil (5), adequate_mil (10), pio_amplitude_deg (1),
+//              pio_half_cycles (6), pio_max_half_period_s (2), start_s (0)
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "sim/engine.h"
+
+namespace reckon::sim {
+
+struct Experiment {
+  std::string name;
+  std::filesystem::path file;
+  std::string aircraft_name;
+  std::uint64_t seed = 1;
+  int runs = 1;
+  std::string compensator_spec;  // empty: none
+  LoopConfig config;             // with config.delays.additional_s from the file
+};
+
+// InputError naming the field ("pilot.gain", "delays.additional_ms", ...)
+// and the value for anything malformed.
+Experiment load_experiment(const std::filesystem::path& path);
+Experiment parse_experiment(const std::string& toml_text, const std::filesystem::path& base_dir,
+                            const std::string& source_name = "experiment");
+
+// The experiment's loop at another additional delay (the compensator is
+// rebuilt for it).
+LoopConfig config_at_delay(const Experiment& e, double additional_s);
+
+// Compensator hook from a spec (compensate/spec.h), for `aircraft`.
+// InputError when the module was built without compensate.
+CompensatorHook make_compensator_hook(const std::string& spec, const airframe::Aircraft& aircraft,
+                                      const std::filesystem::path& base_dir);
+bool compensators_available();
+
+}  // namespace reckon::sim

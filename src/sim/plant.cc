@@ -1,0 +1,86 @@
+#include "sim/plant.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace reckon::sim {
+
+void PlantOptions::validate() const {
+  auto check = [](double v, const char* f) {
+    if (!(v >= 0) || !std::isfinite(v)) throw InputError(f, format_number(v), "must be finite and >= 0");
+  };
+  check(noise_alpha_rad, "sensor_noise.alpha");
+  check(noise_q_rad_s, "sensor_noise.q");
+  check(noise_theta_rad, "sensor_noise.theta");
+}
+
+Plant::Plant(const airframe::Aircraft& ac, const PlantOptions& options, double tick_s,
+             const std::vector<int>& dt_ticks)
+    : options_(options) {
+  options.validate();
+  const airframe::ControlMode* mode = ac.active_mode();
+  if (mode && !mode->prefilters.empty())
+    throw InputError("aircraft", ac.name + ":" + mode->name, "the simulation does not model stick prefilters yet");
+  const lti::StateSpace pm = ac.pitch_model();
+  if (pm.n_states() < 3 || pm.states[0].name != "alpha" || pm.states[1].name != "q" || pm.states[2].name != "theta")
+    throw InputError("aircraft", ac.name, "pitch model does not start with states alpha, q, theta");
+  if (pm.n_states() > kMaxStates) throw InputError("aircraft", ac.name, "pitch model has too many states");
+  n_ = pm.n_states();
+  V_ = ac.flight_condition.airspeed_m_s;
+  if (!(V_ > 0)) throw InputError("flight_condition.airspeed", format_number(V_), "must be > 0");
+  lti::Matrix B(n_, 2);
+  B.col(0) = pm.B().col(0);
+  B.col(1) = pm.A().col(0);  // B_g per rad of gust angle of attack w_g/V
+  model_ = lti::StateSpace(pm.A(), B, pm.C(), lti::Matrix::Zero(pm.n_outputs(), 2));
+  model_.inputs = {{"delta_e", "rad"}, {"alpha_gust", "rad"}};
+  model_.outputs = pm.outputs;
+  model_.states = pm.states;
+  model_.name = ac.name + " plant with gust input";
+  deadband_ = options.deadband ? ac.elevator_deadband_rad : 0.0;
+  limit_ = options.limits ? ac.elevator_limit_rad : 0.0;
+  int max_ticks = 0;
+  for (int t : dt_ticks) {
+    if (t <= 0) throw InputError("plant interval ticks", std::to_string(t), "must be > 0");
+    max_ticks = std::max(max_ticks, t);
+  }
+  index_.assign(static_cast<std::size_t>(max_ticks) + 1, -1);
+  for (int t : dt_ticks) {
+    if (index_[static_cast<std::size_t>(t)] >= 0) continue;
+    const lti::DiscreteStateSpace d = lti::c2d_zoh(model_, tick_s * t);
+    index_[static_cast<std::size_t>(t)] = static_cast<int>(steps_.size());
+    steps_.push_back({MatX(d.Ad), MatXin(d.Bd)});
+  }
+  x_ = VecX::Zero(n_);
+  tmp_ = VecX::Zero(n_);
+}
+
+void Plant::reset() {
+  x_.setZero();
+  elevator_ = 0;
+  gust_alpha_ = 0;
+}
+
+void Plant::set_elevator_command(double u) {
+  if (limit_ > 0) u = std::clamp(u, -limit_, limit_);
+  elevator_ = dead_zone(u, deadband_);
+}
+
+void Plant::advance(int ticks) {
+  const int i = (ticks >= 0 && ticks < static_cast<int>(index_.size())) ? index_[static_cast<std::size_t>(ticks)] : -1;
+  if (i < 0) throw InputError("plant interval ticks", std::to_string(ticks), "was not prepared");
+  const Step& s = steps_[static_cast<std::size_t>(i)];
+  tmp_.noalias() = s.Ad * x_;
+  tmp_.noalias() += s.Bd.col(0) * elevator_;
+  tmp_.noalias() += s.Bd.col(1) * gust_alpha_;
+  x_ = tmp_;
+}
+
+void Plant::measure(Rng& rng, double out[3]) const {
+  out[0] = x_(0) + (options_.noise_alpha_rad > 0 ? options_.noise_alpha_rad * rng.normal() : 0.0);
+  out[1] = x_(1) + (options_.noise_q_rad_s > 0 ? options_.noise_q_rad_s * rng.normal() : 0.0);
+  out[2] = x_(2) + (options_.noise_theta_rad > 0 ? options_.noise_theta_rad * rng.normal() : 0.0);
+}
+
+}  // namespace reckon::sim

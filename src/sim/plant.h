@@ -1,0 +1,77 @@
+#pragma once
+// The aircraft as the simulation flies it (issue 5 item 2; thesis Figure
+// 5.21): elevator command (rad, body sign: delta_e_cmd = -K_G x_s) ->
+// travel limit -> dead zone -> actuators + airframe (+ SAS) from
+// Aircraft::pitch_model(), with the vertical gust w_g entering through
+//   B_g = A(:, alpha) / V                                       (eq. 5.2)
+// (a vertical gust changes the aerodynamic angle of attack by w_g/V).
+// Integrated exactly by zero-order hold: for every distinct interval length
+// the engine uses, (e^{A h}, integral e^{As} ds [B, B_g]) is precomputed at
+// construction, so stepping is a fixed-size matrix-vector product.
+//
+// Sensors: alpha, q, theta (states 0, 1, 2 of pitch_model) plus optional
+// white Gaussian noise with a standard deviation per sample and channel.
+#include <string>
+#include <vector>
+
+#include "airframe/aircraft.h"
+#include "lti/discretise.h"
+#include "sim/random.h"
+#include "sim/types.h"
+
+namespace reckon::sim {
+
+struct PlantOptions {
+  bool deadband = true;  // the aircraft's elevator_deadband_rad
+  bool limits = true;    // the aircraft's elevator_limit_rad
+  // Sensor noise, standard deviation per telemetry sample (rad, rad/s, rad).
+  double noise_alpha_rad = 0.0, noise_q_rad_s = 0.0, noise_theta_rad = 0.0;
+  void validate() const;
+};
+
+// Dead zone of half-width d (Simulink: 0 inside, u - d sign(u) outside).
+inline double dead_zone(double u, double d) { return u > d ? u - d : (u < -d ? u + d : 0.0); }
+
+class Plant {
+ public:
+  // `dt_ticks`: every interval length (in ticks of tick_s) the engine will
+  // ask for. InputError when the aircraft's pitch model does not start with
+  // alpha, q, theta, has prefilters, or is too large.
+  Plant(const airframe::Aircraft& aircraft, const PlantOptions& options, double tick_s,
+        const std::vector<int>& dt_ticks);
+
+  void reset();  // trim: all states zero
+  // Elevator command (rad, body sign) through limit and dead zone; held until
+  // the next call.
+  void set_elevator_command(double delta_e_cmd_rad);
+  void set_gust(double w_g_m_s) { gust_alpha_ = w_g_m_s / V_; }
+  // Advances by `ticks` ticks with the held inputs (must be one of dt_ticks).
+  void advance(int ticks);
+
+  double alpha() const { return x_(0); }
+  double q() const { return x_(1); }
+  double theta() const { return x_(2); }
+  double elevator_rad() const { return elevator_; }  // after limit and dead zone
+  const VecX& state() const { return x_; }
+  // Measured (alpha, q, theta) with sensor noise drawn from rng.
+  void measure(Rng& rng, double out[3]) const;
+
+  int n_states() const { return n_; }
+  const lti::StateSpace& model() const { return model_; }  // inputs [delta_e, alpha_gust]
+
+ private:
+  struct Step {
+    MatX Ad;
+    MatXin Bd;
+  };
+  lti::StateSpace model_;
+  PlantOptions options_;
+  double deadband_ = 0, limit_ = 0, V_ = 1;
+  int n_ = 0;
+  std::vector<int> index_;  // ticks -> steps_ index, -1 = not prepared
+  std::vector<Step> steps_;
+  VecX x_, tmp_;
+  double elevator_ = 0, gust_alpha_ = 0;
+};
+
+}  // namespace reckon::sim
