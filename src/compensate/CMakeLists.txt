@@ -1,0 +1,10 @@
+# compensate: delay compensators (thesis Sections 2.5, 3.2-3.3, 4.2, 5.5):
+# lead/lag, McFarland velocity predictor, state predictors (full state,
+# Luenberger, Kalman with turbulence states), washout, display law, deadband
+# model, and the --compensator SPEC parser. Each design has a linear face
+# (pilot_view) and a discrete step.
+reckon_module(compensate
+  SOURCES lead_lag.cc washout.cc display_law.cc input_model.cc state_predictor.cc
+          observer_predictor.cc turbulence.cc kalman_predictor.cc velocity_predictor.cc spec.cc sensitivity.cc
+  DEPS reckon_lti reckon_airframe reckon_common)
+add_subdirectory(test)

@@ -1,0 +1,107 @@
+#include "compensate/kalman_predictor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/error.h"
+#include "lti/connect.h"
+#include "lti/riccati.h"
+
+namespace reckon::compensate {
+
+KalmanVariant parse_kalman_variant(const std::string& t) {
+  if (t == "alpha-q") return KalmanVariant::alpha_q;
+  if (t == "alpha-q-theta") return KalmanVariant::alpha_q_theta;
+  if (t == "theta" || t == "theta-kalman") return KalmanVariant::theta_kalman;
+  if (t == "alpha-q-theta-kalman") return KalmanVariant::alpha_q_theta_kalman;
+  throw InputError("measure", t, "unknown Section 5.5 variant; known: alpha-q, alpha-q-theta, theta, alpha-q-theta-kalman");
+}
+
+std::string to_string(KalmanVariant v) {
+  switch (v) {
+    case KalmanVariant::alpha_q: return "alpha-q";
+    case KalmanVariant::alpha_q_theta: return "alpha-q-theta";
+    case KalmanVariant::theta_kalman: return "theta";
+    case KalmanVariant::alpha_q_theta_kalman: return "alpha-q-theta-kalman";
+  }
+  return "?";
+}
+
+bool uses_kalman_filter(KalmanVariant v) {
+  return v == KalmanVariant::theta_kalman || v == KalmanVariant::alpha_q_theta_kalman;
+}
+
+std::vector<std::string> measured_states(KalmanVariant v) {
+  switch (v) {
+    case KalmanVariant::alpha_q: return {"alpha", "q"};
+    case KalmanVariant::theta_kalman: return {"theta"};
+    default: return {"alpha", "q", "theta"};
+  }
+}
+
+lti::StateSpace section55_model(const airframe::Aircraft& ac, KalmanVariant v) {
+  lti::StateSpace m = ac.pilot_model();
+  if (v != KalmanVariant::alpha_q) return m;
+  // (alpha, q): the short period of eq. 4.4-4.9 per stick, y = q.
+  const lti::StateSpace sp = ac.short_period();
+  lti::StateSpace out(sp.A(), -ac.stick_gain * sp.B(), sp.C(), sp.D(), ac.delay_s);
+  out.states = {{"alpha", "rad"}, {"q", "rad/s"}};
+  out.inputs = {{"stick", ac.stick_unit}};
+  out.outputs = {{"q", "rad/s"}};
+  out.name = ac.name + " (alpha, q) per stick";
+  return out;
+}
+
+KalmanDesign design_kalman(const airframe::Aircraft& ac, const lti::StateSpace& model, const KalmanPredictorOptions& o) {
+  if (!uses_kalman_filter(o.variant)) throw InputError("measure", to_string(o.variant), "this variant has no Kalman filter");
+  TurbulenceOptions t = o.turbulence;
+  if (o.airspeed_from_aircraft) t.airspeed_ft_s = ac.derivatives.u0_m_s / 0.3048;
+  const lti::StateSpace filter = turbulence_filter(t);
+  const AugmentedModel aug = augment_with_turbulence(model, gust_input(ac, model), filter);
+  KalmanDesign d;
+  d.augmented = aug.sys;
+  d.G = aug.G;
+  if (o.Q.rows() != 2 || o.Q.cols() != 2) throw InputError("Q", std::to_string(o.Q.rows()) + "x" + std::to_string(o.Q.cols()), "must be 2x2 (eq. 5.10)");
+  d.Q = o.Q;
+  const std::vector<std::string> names = measured_states(o.variant);
+  const std::vector<std::string> all = {"alpha", "q", "theta"};
+  const double deg2 = std::pow(std::numbers::pi / 180.0, 2);
+  d.R = lti::Matrix::Zero(static_cast<Eigen::Index>(names.size()), static_cast<Eigen::Index>(names.size()));
+  d.C = lti::Matrix(static_cast<Eigen::Index>(names.size()), aug.sys.n_states());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(std::find(all.begin(), all.end(), names[i]) - all.begin());
+    const auto ii = static_cast<Eigen::Index>(i);
+    if (!(o.R_alpha_q_theta(k) > 0)) throw InputError("R", format_number(o.R_alpha_q_theta(k)), "measurement noise densities must be > 0");
+    d.R(ii, ii) = o.R_alpha_q_theta(k) * deg2;
+    d.C.row(ii) = state_row(aug.sys, names[i], "measure");
+  }
+  const lti::KalmanResult k = lti::kalman_continuous(d.augmented.A(), d.G, d.C, d.Q, d.R);
+  d.L = k.L;
+  d.P = k.P;
+  return d;
+}
+
+Section55Predictor make_section55_predictor(const airframe::Aircraft& ac, const KalmanPredictorOptions& o) {
+  return make_section55_predictor(ac, section55_model(ac, o.variant), o);
+}
+
+Section55Predictor make_section55_predictor(const airframe::Aircraft& ac, const lti::StateSpace& model, const KalmanPredictorOptions& o) {
+  const std::string predict = o.variant == KalmanVariant::alpha_q ? "q" : "theta";
+  if (!uses_kalman_filter(o.variant)) {
+    StatePredictorOptions p;
+    p.delay_s = o.delay_s;
+    p.predict = predict;
+    p.input = o.input;
+    return StatePredictor(model, p);
+  }
+  const KalmanDesign d = design_kalman(ac, model, o);
+  ObserverPredictorOptions p;
+  p.delay_s = o.delay_s;
+  p.predict = predict;
+  p.measured = measured_states(o.variant);
+  p.input = o.input;
+  return ObserverPredictor(d.augmented, d.L, p);
+}
+
+}  // namespace reckon::compensate
