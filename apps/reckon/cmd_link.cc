@@ -11,6 +11,8 @@
 #include "common/error.h"
 #include "link/clock.h"
 #include "link/frame.h"
+#include "link/latency.h"
+#include "link/link_monitor.h"
 #include "link/relay.h"
 #include "link/udp.h"
 
@@ -78,16 +80,24 @@ json emulation_json(const EmulationStats& s) {
 // ---- listen ---------------------------------------------------------------
 
 struct ListenArgs {
-  std::string host = "127.0.0.1", port, count = "0", timeout = "10";
-  bool json_out = false;
+  std::string host = "127.0.0.1", port, count = "0", timeout = "10", link_timeout = "0.3";
+  bool json_out = false, same_clock = false;
 };
+
+json latency_json(const LatencyEstimator& e) {
+  return {{"samples", e.count()},       {"mean_s", e.mean_s()}, {"smoothed_s", e.smoothed_s()},
+          {"jitter_s", e.jitter_s()},   {"min_s", e.min_s()},   {"max_s", e.max_s()}};
+}
 
 void run_listen(const ListenArgs& a) {
   const auto port = parse_port("--port", parse_number("--port", a.port));
   const long count = parse_integer("--count", a.count, 0, 1e9);
   const double timeout = parse_positive("--timeout", a.timeout);
+  const double link_timeout = parse_positive("--link-timeout", a.link_timeout);
   UdpSocket sock("--port", a.host, port);
   stop_on_signals();
+  LinkMonitor<bool> monitor(link_timeout);
+  LatencyEstimator latency;
   FrameParser parser;
   Message m(*find_message(0u));
   json messages = json::array();
@@ -95,10 +105,17 @@ void run_listen(const ListenArgs& a) {
   while (!g_stop && (count == 0 || static_cast<long>(messages.size()) < count)) {
     const double left = start + timeout - monotonic_s();
     if (left <= 0) break;
-    sock.wait_readable(std::min(left, 0.1));
+    sock.wait_readable(std::min(left, 0.01));
+    monitor.update(monotonic_s());
     while (auto d = sock.receive()) {
       parser.feed_datagram(d->bytes);
       while (parser.next(m) && (count == 0 || static_cast<long>(messages.size()) < count)) {
+        monitor.on_sample(true, d->rx_time_s);
+        const FieldDef* stamp = m.def->field("time_boot_ms");
+        if (a.same_clock && stamp) {
+          const auto rx_ms = static_cast<std::uint32_t>(static_cast<std::uint64_t>(d->rx_time_s * 1e3));
+          latency.add_transit(ms32_difference_s(rx_ms, static_cast<std::uint32_t>(m.read(*stamp))));
+        }
         json j = {{"msgid", m.def->id},   {"name", m.def->name},   {"sysid", m.sysid},
                   {"compid", m.compid},   {"seq", m.seq},          {"fields", fields_json(m)},
                   {"rx_time_s", d->rx_time_s - start}, {"from", d->from.str()}};
@@ -110,7 +127,12 @@ void run_listen(const ListenArgs& a) {
   }
   const json drops = drops_json(parser.dropped());
   if (a.json_out) {
-    print_json({{"port", port}, {"duration_s", monotonic_s() - start}, {"messages", messages}, {"dropped", drops}});
+    json doc = {{"port", port}, {"duration_s", monotonic_s() - start}, {"messages", messages}, {"dropped", drops}};
+    monitor.update(monotonic_s());
+    doc["link"] = {{"state", to_string(monitor.state())}, {"losses", monitor.losses()},
+                   {"timeout_s", link_timeout}};
+    if (a.same_clock) doc["latency"] = latency_json(latency);
+    print_json(doc);
   } else {
     std::cout << messages.size() << " messages; dropped " << drops.dump() << "\n";
   }
@@ -125,6 +147,8 @@ struct SendArgs {
 
 void run_send(const SendArgs& a) {
   const Endpoint to = parse_endpoint("--to", a.to);
+  if (!find_message(a.message))
+    throw InputError("--message", a.message, "unknown message (reckon link messages lists them)");
   Message m(a.message);
   if (!a.set.empty()) apply_assignments(m, a.set);
   const long count = parse_integer("--count", a.count, 1, 1e9);
@@ -235,6 +259,10 @@ void register_link_commands(CLI::App& app) {
   listen->add_option("--host", la->host, "address to bind (default 127.0.0.1)");
   listen->add_option("--count", la->count, "stop after N messages (0: no limit)");
   listen->add_option("--timeout", la->timeout, "stop after S seconds (default 10)");
+  listen->add_option("--link-timeout", la->link_timeout, "silence after which the link counts as lost, s (0.3)");
+  listen->add_flag("--same-clock", la->same_clock,
+                   "senders stamp time_boot_ms from this host's monotonic clock (reckon-uav, send --stamp): "
+                   "report one-way latency and jitter");
   listen->add_flag("--json", la->json_out, "print one JSON document");
   listen->callback([la] { run_listen(*la); });
 
