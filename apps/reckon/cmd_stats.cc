@@ -1,5 +1,6 @@
 // reckon stats describe|ttest|chi2|rsm: the Appendix F analysis on any rating
 // table (CSV, or a table of a station session database).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -24,7 +25,7 @@ namespace st = reckon::stats;
 namespace {
 
 struct Input {
-  std::string data, table = "ratings", value;
+  std::string data, table = "ratings", value, exclude, fill;
   bool json = false;
 };
 
@@ -32,7 +33,34 @@ void add_input(CLI::App* c, Input& in, bool value = true) {
   c->add_option("--data", in.data, "CSV file, or a station session database (SQLite)")->required();
   c->add_option("--table", in.table, "table of the session database to read")->capture_default_str();
   if (value) c->add_option("--value", in.value, "column to analyse (e.g. chr, pior, rmste_deg)")->required();
+  c->add_option("--exclude", in.exclude, "leave out rows where COLUMN=VALUE[,VALUE...] (e.g. status=session_not_flown)");
+  if (value)
+    c->add_option("--fill", in.fill,
+                  "count an empty --value cell as this number (Table F.8: an X after PIOR 5 counts as 5)");
   c->add_flag("--json", in.json, "print one JSON document");
+}
+
+// Reads --data (or another file) and applies --exclude and --fill.
+st::Table load(const Input& in, const std::string& path) {
+  st::Table t = st::read_table(path, in.table);
+  if (!in.exclude.empty()) {
+    const auto eq = in.exclude.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("exclude", "'" + in.exclude + "'", "expected COLUMN=VALUE[,VALUE...]");
+    const std::size_t c = t.column(in.exclude.substr(0, eq));
+    const auto values = st::split_list(in.exclude.substr(eq + 1));
+    std::vector<std::vector<std::string>> kept;
+    for (auto& r : t.rows)
+      if (std::find(values.begin(), values.end(), r[c]) == values.end()) kept.push_back(std::move(r));
+    t.rows = std::move(kept);
+  }
+  if (!in.fill.empty()) {
+    const double v = parse_number("fill", in.fill);
+    const std::size_t c = t.column(in.value);
+    for (auto& r : t.rows)
+      if (r[c].find_first_not_of(" \t") == std::string::npos) r[c] = format_number(v);
+  }
+  return t;
 }
 
 st::TConvention parse_t_values(const std::string& s) {
@@ -63,7 +91,7 @@ struct DescribeArgs {
 };
 
 void run_describe(const DescribeArgs& a) {
-  const st::Table t = st::read_table(a.in.data, a.in.table);
+  const st::Table t = load(a.in, a.in.data);
   const st::CiOptions ci{a.confidence, parse_t_values(a.t_values)};
   const auto samples = st::split_samples(t, a.in.value, st::split_list(a.by), st::parse_grouping(a.groups));
   json rows = json::array();
@@ -128,13 +156,13 @@ st::Table filter(const st::Table& t, const std::string& col, const std::string& 
 }
 
 Comparison select_samples(const CompareArgs& a) {
-  const st::Table t = st::read_table(a.in.data, a.in.table);
+  const st::Table t = load(a.in, a.in.data);
   const auto by = st::split_list(a.by);
   std::vector<st::Sample> sa, sb;
   Comparison c;
   if (!a.data2.empty()) {
     if (!a.compare.empty()) throw InputError("compare", a.compare, "use either --data2 or --compare, not both");
-    const st::Table t2 = st::read_table(a.data2, a.in.table);
+    const st::Table t2 = load(a.in, a.data2);
     sa = st::split_samples(t, a.in.value, by, st::Grouping::none);
     sb = st::split_samples(t2, a.in.value, by, st::Grouping::none);
     c.label_a = a.in.data, c.label_b = a.data2;
@@ -242,7 +270,7 @@ struct RsmArgs {
 };
 
 void run_rsm(const RsmArgs& a) {
-  const st::Table t = st::read_table(a.in.data, a.in.table);
+  const st::Table t = load(a.in, a.in.data);
   st::RsmOptions o;
   for (const auto& f : st::split_list(a.factors)) o.factors.push_back(st::parse_factor(f));
   for (const auto& f : st::split_list(a.blocks)) o.blocks.push_back(st::parse_factor(f));

@@ -64,6 +64,8 @@ FactorCoding make_coding(const Table& t, const FactorSpec& spec, const std::vect
   std::vector<std::string> seen;
   for (std::size_t r : rows) {
     const std::string& cell = t.text(r, c);
+    if (cell.find_first_not_of(" \t") == std::string::npos)
+      throw InputError(t.source + " row " + std::to_string(r + 2) + " column " + spec.column, "''", "empty factor cell");
     if (std::find(seen.begin(), seen.end(), cell) == seen.end()) seen.push_back(cell);
     if (!all_numeric) continue;
     char* end = nullptr;

@@ -46,6 +46,20 @@ for r in d.get("rows", []):
         decimals = len(p[k].split(".")[1]) if "." in p[k] else 0
         check(abs(r[k] - float(p[k])) <= 0.5 * 10 ** -decimals + 1e-12, f"F.5 {r['group']} {r['key']} {k}: {r[k]} vs {p[k]}")
 
+# describe: Table F.8 from Table 5.1/F.7, with the thesis's rule for the X
+# entries (after PIOR 5 they count as 5; sessions not flown are left out).
+d = doc("stats", "describe", "--data", f"{data}/t5_1_f7_simulator_pior.csv", "--value", "pior", "--by",
+        "session,tau_d_ms", "--exclude", "status=session_not_flown", "--fill", "5", "--json")
+with open(f"{data}/descriptive_F8_simulator_pior.csv") as f:
+    header = f.readline().strip().split(",")
+    f8 = {(r["group"], float(r["tau_ms"])): r for r in (dict(zip(header, l.strip().split(","))) for l in f)}
+check(len(d.get("rows", [])) == len(f8) == 18, "describe F.8: 18 rows")
+for r in d.get("rows", []):
+    p = f8[(f"Session {r['key']['session']}", r["key"]["tau_d_ms"])]
+    for k in ["n", "mean", "min", "max", "std", "lower_ci", "upper_ci"]:
+        decimals = len(p[k].split(".")[1]) if "." in p[k] else 0
+        check(abs(r[k] - float(p[k])) <= 0.5 * 10 ** -decimals + 1e-12, f"F.8 {r['key']} {k}: {r[k]} vs {p[k]}")
+
 # describe: N = 1 gives nulls and a reason, not NaN.
 with tempfile.TemporaryDirectory() as tmp:
     one = os.path.join(tmp, "one.csv")

@@ -130,6 +130,9 @@ TEST(Rsm, BadFactorsAreClearErrors) {
   o.interactions = parse_interactions("x*z");
   EXPECT_THROW(fit_response_surface(t, "y", o), InputError);
   EXPECT_THROW(parse_interactions("x"), InputError);
+  const Table gap = parse_csv("y,x\n1,1\n2,\n3,3\n", "inline");
+  o.interactions.clear();
+  EXPECT_THROW(fit_response_surface(gap, "y", o), InputError);  // empty factor cell
 }
 
 }  // namespace
