@@ -4,7 +4,7 @@
 # Compensators come from compensate (the same objects the station runs);
 # without that module the engine still builds and flies uncompensated.
 set(sim_sources random.cc delay_line.cc turbulence.cc plant.cc pilot.cc task.cc metrics.cc engine.cc
-    monte_carlo.cc experiment.cc)
+    monte_carlo.cc experiment.cc reproduce.cc)
 set(sim_deps reckon_lti reckon_airframe reckon_common Boost::headers Threads::Threads tomlplusplus::tomlplusplus)
 if(TARGET reckon_compensate)
   list(APPEND sim_sources compensator.cc)

@@ -35,7 +35,13 @@ CompensatorHook make_compensator_hook(const std::string& spec, const airframe::A
   ctx.plant = aircraft.pilot_model();
   ctx.aircraft = aircraft;
   ctx.base_dir = base_dir;
-  std::shared_ptr<const compensate::Compensator> comp = compensate::parse_compensator_spec(spec, ctx);
+  std::shared_ptr<const compensate::Compensator> comp;
+  try {
+    comp = compensate::parse_compensator_spec(spec, ctx);
+  } catch (const InputError& e) {
+    // The experiment file's field is compensator.spec; keep compensate's words.
+    throw InputError("compensator.spec", spec, e.what());
+  }
   CompensatorHook hook;
   hook.spec = comp->spec();
   hook.make = [comp](double frame_s, double additional_s) -> std::unique_ptr<DisplayStage> {

@@ -1,0 +1,63 @@
+// No allocation in the step loop: operator new is counted around
+// Simulation::run() (its own executable, so the counting new stays here).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "airframe/catalogue.h"
+#include "sim/experiment.h"
+
+namespace {
+std::atomic<long long> g_allocs{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocs;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace reckon::sim {
+namespace {
+
+LoopConfig loop() {
+  LoopConfig c;
+  c.aircraft = airframe::load_catalogue_aircraft("utility-uav");
+  c.task = load_named_task("mil1797a-1a");
+  c.pilot.kind = PilotKind::neal_smith;
+  c.pilot.gain = 1.0;
+  c.pilot.lead_s = 0.3;
+  c.delays.additional_s = 0.1;
+  c.turbulence.kind = TurbulenceKind::von_karman_5_1;
+  c.turbulence.sigma_w_m_s = 0.3;
+  c.gust.peak_m_s = 1.2;
+  c.plant.noise_theta_rad = 0.001;
+  return c;
+}
+
+TEST(Allocation, UncompensatedRunDoesNotAllocate) {
+  Simulation sim(loop());
+  sim.run(1);  // warm-up
+  const long long before = g_allocs.load();
+  sim.run(2);
+  EXPECT_EQ(g_allocs.load() - before, 0);
+}
+
+TEST(Allocation, CompensatedRunDoesNotAllocatePerStep) {
+  if (!compensators_available()) GTEST_SKIP();
+  LoopConfig c = loop();
+  c.compensator = make_compensator_hook("kalman:measure=alpha-q-theta-kalman", c.aircraft, {});
+  Simulation sim(c);
+  sim.run(1);
+  const long long before = g_allocs.load();
+  sim.run(2);
+  // 45 s task: 1350 display frames; anything per frame would show here.
+  EXPECT_EQ(g_allocs.load() - before, 0) << "allocations in one compensated run (compensate's step)";
+}
+
+}  // namespace
+}  // namespace reckon::sim
