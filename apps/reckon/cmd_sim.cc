@@ -1,0 +1,405 @@
+// reckon simulate | sweep | sweep merge | reproduce sim (issue 5).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <thread>
+#include <unistd.h>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "common/data_dir.h"
+#include "common/error.h"
+#include "sim/experiment.h"
+#include "sim/monte_carlo.h"
+#include "sim/reproduce.h"
+
+namespace reckon::cli {
+
+using nlohmann::json;
+namespace sm = reckon::sim;
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+CLI::App* reproduce_parent(CLI::App& app) {
+  try {
+    return app.get_subcommand("reproduce");
+  } catch (const CLI::OptionNotFound&) {
+    auto* r = app.add_subcommand("reproduce", "regenerate the thesis's published numbers and compare");
+    r->require_subcommand(1);
+    return r;
+  }
+}
+
+json summary_json(const sm::Summary& s) { return json{{"mean", s.mean}, {"std", s.std}, {"ci90", s.ci90}, {"n", s.n}}; }
+
+json pilot_json(const sm::LoopConfig& c) {
+  if (c.open_loop) return json{{"model", "open_loop"}, {"gain", c.pilot.gain}};
+  const sm::PilotSpec& p = c.pilot;
+  json j{{"model", sm::to_string(p.kind)}, {"gain", p.gain}, {"lead_s", p.lead_s}, {"lag_s", p.lag_s},
+         {"delay_s", p.delay_s}, {"stick_limit", p.stick_limit}};
+  if (p.kind == sm::PilotKind::neal_smith) {
+    j["fast_pole_rad_s"] = p.fast_pole_rad_s;
+    j["integrator"] = p.integrator;
+  } else {
+    j["omega_c_rad_s"] = p.omega_c_rad_s;
+    j["neuromuscular_s"] = p.neuromuscular_s;
+  }
+  return j;
+}
+
+json task_json(const sm::Task& t) {
+  return json{{"name", t.name}, {"label", t.label}, {"synthetic", t.synthetic}, {"source", t.source}};
+}
+
+json point_json(const sm::PointResult& r, const sm::LoopConfig& c) {
+  const sm::PointSummary s = sm::summarise(r);
+  return json{{"additional_delay_s", c.delays.additional_s},
+              {"additional_delay_ms", c.delays.additional_s * 1000},
+              {"effective_additional_delay_s", c.delays.additional_effective_s(c.rates.display_hz)},
+              {"total_delay_s", r.total_delay_s},
+              {"rmste_shift_s", r.rmste_shift_s},
+              {"runs", static_cast<int>(r.runs.size())},
+              {"rmste_deg", summary_json(s.rmste_deg)},
+              {"rmsde_deg", summary_json(s.rmsde_deg)},
+              {"pct_desired", s.pct_desired.mean},
+              {"pct_adequate", s.pct_adequate.mean},
+              {"overshoot_pct", s.overshoot_pct.mean},
+              {"pio_runs", s.pio_runs},
+              {"diverged_runs", s.diverged_runs},
+              {"stick_saturated_runs", s.saturated_runs}};
+}
+
+struct Progress {
+  bool on = false;
+  explicit Progress(bool) { on = isatty(STDERR_FILENO) != 0; }
+  void operator()(long long done, long long total) const {
+    if (!on || total <= 0) return;
+    const int w = 40, f = static_cast<int>(w * done / total);
+    std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld runs", f, "########################################", w - f, "", done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+};
+
+int default_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+void write_csv(const std::string& path, const sm::TimeHistory& h, const sm::Task& task) {
+  std::ofstream out(path);
+  if (!out) throw InputError("--csv", path, "cannot be written");
+  out << "# task: " << task.label << (task.synthetic ? " (synthetic)" : "") << "\n";
+  out << "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg\n";
+  out.precision(10);
+  for (std::size_t k = 0; k < h.t.size(); ++k)
+    out << h.t[k] << "," << h.theta_T[k] * kDeg << "," << h.theta_D[k] * kDeg << "," << h.theta_shown[k] * kDeg << ","
+        << h.stick[k] << "," << h.elevator[k] * kDeg << "," << h.gust[k] / 0.3048 << "," << h.theta[k] * kDeg << "\n";
+}
+
+json experiment_header(const sm::Experiment& e) {
+  return json{{"experiment", e.name},
+              {"file", e.file.string()},
+              {"aircraft", e.aircraft_name},
+              {"seed", e.seed},
+              {"compensator", e.config.compensator.active() ? e.config.compensator.spec : "none"},
+              {"task", task_json(e.config.task)},
+              {"pilot", pilot_json(e.config)},
+              {"turbulence", sm::to_string(e.config.turbulence.kind)}};
+}
+
+struct SimArgs {
+  std::string file, csv;
+  int threads = 0, runs = 0;
+  long long seed = -1;
+  bool json = false;
+};
+
+void simulate(const SimArgs& a) {
+  sm::Experiment e = sm::load_experiment(a.file);
+  if (a.runs > 0) e.runs = a.runs;
+  if (a.seed >= 0) e.seed = static_cast<std::uint64_t>(a.seed);
+  const int threads = a.threads > 0 ? a.threads : default_threads();
+  if (!a.csv.empty()) {
+    sm::Simulation sim(e.config);
+    sm::TimeHistory h;
+    sim.run(sm::derive_seed(e.seed, 0, 0), &h);
+    write_csv(a.csv, h, e.config.task);
+  }
+  std::vector<sm::PointSpec> pts{{0, e.config}};
+  const Progress progress(a.json);
+  const auto res = sm::run_points(pts, e.runs, e.seed, threads, [&](long long d, long long t) { progress(d, t); });
+  json doc = experiment_header(e);
+  json p = point_json(res[0], e.config);
+  for (auto it = p.begin(); it != p.end(); ++it) doc[it.key()] = it.value();
+  if (a.json) {
+    print_json(doc);
+    return;
+  }
+  std::printf("%s: %d runs, task %s%s, additional delay %.0f ms (total %.0f ms), compensator %s\n", e.name.c_str(),
+              e.runs, e.config.task.label.c_str(), e.config.task.synthetic ? " [synthetic]" : "",
+              e.config.delays.additional_s * 1000, res[0].total_delay_s * 1000, doc["compensator"].get<std::string>().c_str());
+  std::printf("RMSTE %.4f deg (std %.4f, 90%% CI +/- %.4f)  RMSDE %.4f deg  desired %.1f%%  adequate %.1f%%  PIO runs %d\n",
+              doc["rmste_deg"]["mean"].get<double>(), doc["rmste_deg"]["std"].get<double>(),
+              doc["rmste_deg"]["ci90"].get<double>(), doc["rmsde_deg"]["mean"].get<double>(),
+              doc["pct_desired"].get<double>(), doc["pct_adequate"].get<double>(), doc["pio_runs"].get<int>());
+}
+
+struct SweepArgs {
+  std::string file, delays, shard = "0/1";
+  int threads = 0, runs = 0;
+  bool json = false;
+};
+
+std::pair<int, int> parse_shard(const std::string& s) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) throw InputError("--shard", s, "expected I/N");
+  const double i = parse_number("--shard", s.substr(0, slash)), n = parse_number("--shard", s.substr(slash + 1));
+  if (n < 1 || i < 0 || i >= n || i != std::floor(i) || n != std::floor(n))
+    throw InputError("--shard", s, "expected I/N with 0 <= I < N integers");
+  return {static_cast<int>(i), static_cast<int>(n)};
+}
+
+void sweep(const SweepArgs& a) {
+  if (a.file.empty()) throw InputError("EXPERIMENT", "(missing)", "reckon sweep EXPERIMENT.toml --delays START:STOP:STEP");
+  if (a.delays.empty()) throw InputError("--delays", "(missing)", "give START:STOP:STEP in seconds");
+  sm::Experiment e = sm::load_experiment(a.file);
+  if (a.runs > 0) e.runs = a.runs;
+  const std::vector<double> grid = parse_range("--delays", a.delays);
+  for (double d : grid)
+    if (d < 0) throw InputError("--delays", format_number(d), "delays must be >= 0");
+  const auto [index, count] = parse_shard(a.shard);
+  std::vector<sm::PointSpec> pts;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(count)) == index)
+      pts.push_back({i, sm::config_at_delay(e, grid[i])});
+  const Progress progress(a.json);
+  const int threads = a.threads > 0 ? a.threads : default_threads();
+  const auto res = sm::run_points(pts, e.runs, e.seed, threads, [&](long long d, long long t) { progress(d, t); });
+  json doc = experiment_header(e);
+  doc["runs"] = e.runs;
+  doc["grid"] = json{{"delays_s", grid}, {"text", a.delays}};
+  doc["shard"] = json{{"index", index}, {"count", count}};
+  json points = json::array();
+  for (std::size_t k = 0; k < res.size(); ++k) {
+    json p = point_json(res[k], pts[k].config);
+    p["index"] = pts[k].point_id;
+    points.push_back(p);
+  }
+  doc["points"] = points;
+  if (a.json) {
+    print_json(doc);
+    return;
+  }
+  std::printf("%s: shard %d/%d, %zu of %zu points, %d runs each; task %s\n", e.name.c_str(), index, count, pts.size(),
+              grid.size(), e.runs, e.config.task.label.c_str());
+  std::printf("%8s %10s %10s %8s %8s %8s\n", "add_ms", "RMSTE_deg", "RMSDE_deg", "des_%", "adq_%", "PIO");
+  for (const auto& p : points)
+    std::printf("%8.1f %10.4f %10.4f %8.1f %8.1f %8d\n", p["additional_delay_ms"].get<double>(),
+                p["rmste_deg"]["mean"].get<double>(), p["rmsde_deg"]["mean"].get<double>(), p["pct_desired"].get<double>(),
+                p["pct_adequate"].get<double>(), p["pio_runs"].get<int>());
+}
+
+void merge(const std::vector<std::string>& files, bool as_json) {
+  if (files.empty()) throw InputError("FILES", "(none)", "give the shard outputs (sweep --json) to merge");
+  json out;
+  std::map<std::uint64_t, json> points;
+  std::size_t grid_size = 0;
+  for (const std::string& f : files) {
+    std::ifstream in(f);
+    if (!in) throw InputError("FILES", f, "cannot be read");
+    json j;
+    try {
+      j = json::parse(in);
+    } catch (const std::exception& ex) {
+      throw InputError(f, "JSON", ex.what());
+    }
+    if (!j.contains("points") || !j.contains("grid") || !j.contains("shard"))
+      throw InputError(f, "keys", "is not a `reckon sweep --json` output");
+    json head = j;
+    head.erase("points");
+    head.erase("shard");
+    if (out.is_null()) {
+      out = head;
+      grid_size = j["grid"]["delays_s"].size();
+    } else if (head != out) {
+      throw InputError(f, "header", "comes from a different experiment, grid, seed or run count");
+    }
+    for (const auto& p : j["points"]) {
+      const auto idx = p["index"].get<std::uint64_t>();
+      if (points.count(idx)) throw InputError(f, "point " + std::to_string(idx), "appears in two shards");
+      points[idx] = p;
+    }
+  }
+  json arr = json::array();
+  std::vector<std::uint64_t> missing;
+  for (std::uint64_t i = 0; i < grid_size; ++i) {
+    if (points.count(i)) arr.push_back(points[i]);
+    else missing.push_back(i);
+  }
+  out["points"] = arr;
+  out["merged_files"] = files;
+  out["complete"] = missing.empty();
+  out["missing_points"] = missing;
+  if (as_json) {
+    print_json(out);
+    return;
+  }
+  std::printf("merged %zu files: %zu of %zu points%s\n", files.size(), arr.size(), grid_size,
+              missing.empty() ? "" : " (incomplete)");
+  for (const auto& p : arr)
+    std::printf("%8.1f ms  RMSTE %.4f deg  RMSDE %.4f deg  PIO runs %d\n", p["additional_delay_ms"].get<double>(),
+                p["rmste_deg"]["mean"].get<double>(), p["rmsde_deg"]["mean"].get<double>(), p["pio_runs"].get<int>());
+}
+
+
+struct ReproArgs {
+  sm::ReproduceOptions o;
+  std::string data_dir;
+  int threads = 0;
+  bool json = false, no_extras = false;
+};
+
+json repro_point_json(const sm::ReproPoint& p) {
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  return json{{"additional_delay_ms", p.additional_delay_ms},
+              {"effective_additional_delay_ms", p.effective_delay_ms},
+              {"rms_uncompensated", p.uncompensated.mean},
+              {"rms_compensated", p.compensated.mean},
+              {"published_uncompensated", num(p.published_uncompensated)},
+              {"published_compensated", num(p.published_compensated)},
+              {"rms_uncompensated_ci90", p.uncompensated.ci90},
+              {"rms_compensated_ci90", p.compensated.ci90},
+              {"rmsde_compensated", p.rmsde_compensated.mean},
+              {"pio_runs_uncompensated", p.pio_uncompensated},
+              {"pio_runs_compensated", p.pio_compensated}};
+}
+
+json repro_variant_json(const sm::ReproVariant& v) {
+  json pts = json::array();
+  for (const auto& p : v.points) pts.push_back(repro_point_json(p));
+  json j{{"name", v.name}, {"feedback", v.feedback}, {"table", v.table}, {"compensator", v.spec}, {"points", pts}};
+  if (!v.note.empty()) j["note"] = v.note;
+  return j;
+}
+
+void print_variant(const sm::ReproVariant& v) {
+  std::printf("\nTable %s  %s\n  compensator %s\n", v.table.c_str(), v.name.c_str(), v.spec.c_str());
+  if (!v.note.empty()) std::printf("  (%s)\n", v.note.c_str());
+  std::printf("  %6s | %9s %9s | %9s %9s | %9s | %s\n", "add_ms", "pub_unc", "ours_unc", "pub_comp", "ours_comp", "RMSDE",
+              "PIO runs unc/comp");
+  for (const auto& p : v.points) {
+    auto f = [](double x) {
+      char b[32];
+      if (std::isfinite(x)) std::snprintf(b, sizeof b, "%9.4f", x);
+      else std::snprintf(b, sizeof b, "%9s", "-");
+      return std::string(b);
+    };
+    std::printf("  %6.0f | %s %9.4f | %s %9.4f | %9.4f | %d/%d\n", p.additional_delay_ms, f(p.published_uncompensated).c_str(),
+                p.uncompensated.mean, f(p.published_compensated).c_str(), p.compensated.mean, p.rmsde_compensated.mean,
+                p.pio_uncompensated, p.pio_compensated);
+  }
+}
+
+void reproduce(ReproArgs a) {
+  a.o.threads = a.threads > 0 ? a.threads : default_threads();
+  a.o.extras = !a.no_extras;
+  const std::filesystem::path dir = a.data_dir.empty() ? reckon::data_dir() / "thesis" : std::filesystem::path(a.data_dir);
+  const sm::Reproduction r = sm::reproduce_section55(a.o, dir);
+  if (a.json) {
+    json variants = json::array(), extras = json::array(), margins = json::array();
+    for (const auto& v : r.variants) variants.push_back(repro_variant_json(v));
+    for (const auto& v : r.extras) extras.push_back(repro_variant_json(v));
+    auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+    for (const auto& m : r.margins)
+      margins.push_back(json{{"additional_delay_ms", m.additional_delay_ms},
+                             {"gain_margin_db", num(m.gain_margin_db)},
+                             {"phase_margin_deg", num(m.phase_margin_deg)},
+                             {"crossover_rad_s", num(m.crossover_rad_s)},
+                             {"phase_crossover_rad_s", num(m.phase_crossover_rad_s)}});
+    sm::LoopConfig c;
+    c.pilot = r.pilot;
+    json pilot = pilot_json(c);
+    pilot["margins"] = margins;
+    print_json(json{{"study", "thesis Section 5.5, Tables 5.2-5.5"},
+                    {"runs", r.runs},
+                    {"seed", r.seed},
+                    {"task", json{{"label", r.task_label}, {"synthetic", r.task_synthetic}}},
+                    {"variants", variants},
+                    {"extras", extras},
+                    {"pilot", pilot},
+                    {"units", "RMS tracking error, deg"},
+                    {"assumptions", r.assumptions}});
+    return;
+  }
+  std::printf("reckon reproduce sim: thesis Section 5.5 (Tables 5.2-5.5), %d runs per point, seed %llu\n", r.runs,
+              static_cast<unsigned long long>(r.seed));
+  std::printf("task: %s%s\n", r.task_label.c_str(), r.task_synthetic ? " [SYNTHETIC]" : "");
+  std::printf("pilot: %s gain %.4g stick/rad, lead %.3g s, lag %.3g s, delay %.3g s; uncompensated loop margins:\n",
+              sm::to_string(r.pilot.kind).c_str(), r.pilot.gain, r.pilot.lead_s, r.pilot.lag_s, r.pilot.delay_s);
+  for (const auto& m : r.margins)
+    std::printf("  +%3.0f ms: GM %6.2f dB at %.2f rad/s, PM %6.1f deg at %.2f rad/s\n", m.additional_delay_ms, m.gain_margin_db,
+                m.phase_crossover_rad_s, m.phase_margin_deg, m.crossover_rad_s);
+  std::printf("RMS tracking error (deg): published vs ours\n");
+  for (const auto& v : r.variants) print_variant(v);
+  for (const auto& v : r.extras) print_variant(v);
+  std::printf("\nassumptions:\n");
+  for (const auto& s : r.assumptions) std::printf("  - %s\n", s.c_str());
+}
+
+void register_reproduce_sim(CLI::App& parent) {
+  auto args = std::make_shared<ReproArgs>();
+  auto* c = parent.add_subcommand("sim", "Section 5.5 predictor study, Tables 5.2-5.5, published vs ours");
+  c->add_option("--runs", args->o.runs, "Monte Carlo runs per point (20)");
+  c->add_option("--seed", args->o.seed, "seed (1)");
+  c->add_option("--threads", args->threads, "worker threads (default: all cores)");
+  c->add_option("--task", args->o.task, "task file in data/tasks (mil1797a-1a)");
+  c->add_option("--pilot-omega-c", args->o.pilot_omega_c_rad_s, "crossover pilot's crossover, rad/s (1.5)");
+  c->add_option("--pilot-delay", args->o.pilot_delay_s, "pilot delay, s (0.25)");
+  c->add_option("--sigma-w", args->o.turbulence_sigma_ft_s, "turbulence sigma_w, ft/s (1)");
+  c->add_option("--cm-alpha", args->o.cm_alpha_sensitivity_per_deg, "Cm_alpha of the sensitivity row, 1/deg (0.0025)");
+  c->add_option("--data-dir", args->data_dir, "folder with t5_2_5_simulation_rms_error.csv");
+  c->add_flag("--no-extras", args->no_extras, "only the four tables");
+  c->add_flag("--json", args->json, "print one JSON document");
+  c->callback([args] { reproduce(*args); });
+}
+
+}  // namespace
+
+void register_sim_commands(CLI::App& app) {
+  {
+    auto args = std::make_shared<SimArgs>();
+    auto* c = app.add_subcommand("simulate", "fly a pilot model through an experiment file (Monte Carlo)");
+    c->add_option("experiment", args->file, "experiment TOML")->required();
+    c->add_option("--csv", args->csv, "write the first run's time history");
+    c->add_option("--threads", args->threads, "worker threads (default: all cores)");
+    c->add_option("--runs", args->runs, "override the file's number of runs");
+    c->add_option("--seed", args->seed, "override the file's seed");
+    c->add_flag("--json", args->json, "print one JSON document");
+    c->callback([args] { simulate(*args); });
+  }
+  {
+    auto args = std::make_shared<SweepArgs>();
+    auto* c = app.add_subcommand("sweep", "run an experiment over a grid of additional delays (shardable)");
+    c->add_option("experiment", args->file, "experiment TOML");
+    c->add_option("--delays", args->delays, "additional delays START:STOP:STEP in seconds");
+    c->add_option("--threads", args->threads, "worker threads (default: all cores)");
+    c->add_option("--runs", args->runs, "override the file's number of runs");
+    c->add_option("--shard", args->shard, "I/N: run grid points with index % N == I");
+    c->add_flag("--json", args->json, "print one JSON document");
+    auto files = std::make_shared<std::vector<std::string>>();
+    auto merge_json = std::make_shared<bool>(false);
+    auto* m = c->add_subcommand("merge", "join sweep shard outputs (JSON files)");
+    m->add_option("files", *files, "shard outputs of sweep --json")->required();
+    m->add_flag("--json", *merge_json, "print one JSON document");
+    m->callback([files, merge_json] { merge(*files, *merge_json); });
+    c->callback([args, c] {
+      if (c->get_subcommands().empty()) sweep(*args);
+    });
+  }
+  register_reproduce_sim(*reproduce_parent(app));
+}
+
+}  // namespace reckon::cli
