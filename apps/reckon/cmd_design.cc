@@ -1,0 +1,328 @@
+// reckon design lead-lag|velocity|predictor|kalman-predictor|washout|sensitivity:
+// the delay compensators of the compensate module (thesis Sections 2.5,
+// 3.2-3.3, 4.2, 5.5). Every command takes --json.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "common/error.h"
+#include "compensate/kalman_predictor.h"
+#include "compensate/lead_lag.h"
+#include "compensate/sensitivity.h"
+#include "compensate/spec.h"
+#include "compensate/state_predictor.h"
+#include "compensate/velocity_predictor.h"
+#include "compensate/washout.h"
+#include "lti/discretise.h"
+#include "lti/model_json.h"
+#include "model_input.h"
+
+namespace reckon::cli {
+
+using nlohmann::json;
+namespace cp = compensate;
+
+namespace {
+
+double checked_delay(double d, const char* field = "--delay") {
+  if (!std::isfinite(d) || d < 0) throw InputError(field, format_number(d), "must be finite and >= 0 seconds");
+  return d;
+}
+
+json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json metrics_json(const cp::LoopMetrics& m) {
+  return {{"omega_180_rad_s", opt(m.omega_180_rad_s)}, {"omega_bw_phase_rad_s", opt(m.omega_bw_phase_rad_s)}, {"tau_p_s", opt(m.tau_p_s)}};
+}
+
+void emit(const json& doc, bool as_json) {
+  if (as_json) {
+    print_json(doc);
+    return;
+  }
+  std::printf("%s\n", doc.dump(2).c_str());
+}
+
+// Common flags: model, --delay, --json.
+struct Common {
+  ModelOptions model;
+  double delay = 0.0;
+  bool json_out = false;
+  bool include_baseline = false;
+};
+
+void add_common(CLI::App* cmd, Common& c, bool model_required = true) {
+  c.model.add_to(cmd, model_required);
+  cmd->add_option("--delay", c.delay, "additional delay to compensate, s")->required();
+  cmd->add_flag("--json", c.json_out, "print one JSON document");
+}
+
+json predictor_json(const cp::StatePredictor& p) {
+  return {{"horizon_s", p.options().delay_s},
+          {"predict", p.options().predict},
+          {"integrates", p.integrates()},
+          {"phi", lti::matrix_to_json(p.phi())},
+          {"gamma", lti::matrix_to_json(p.gamma())},
+          {"C_phi", lti::matrix_to_json(p.K_phi())},
+          {"C_Phi_B_KG", p.K_gamma()},
+          {"states", [&] {
+             json a = json::array();
+             for (const auto& s : p.model().states) a.push_back(s.name);
+             return a;
+           }()}};
+}
+
+}  // namespace
+
+void register_design_commands(CLI::App& app) {
+  auto* design = app.add_subcommand("design", "delay compensators: lead/lag, velocity predictor, state and Kalman predictors, washout");
+  design->require_subcommand(1);
+
+  // reckon design lead-lag
+  {
+    auto* cmd = design->add_subcommand("lead-lag", "Crane (eq. 2.21-2.24) or Franklin-Powell (eq. 3.1-3.4) lead/lag");
+    auto c = std::make_shared<Common>();
+    auto method = std::make_shared<std::string>("crane");
+    auto wc = std::make_shared<double>(3.5);
+    auto pole_limit = std::make_shared<double>(70.0);
+    auto kd = std::make_shared<std::optional<double>>();
+    add_common(cmd, *c, false);
+    cmd->add_option("--method", *method, "crane | franklin-powell")->default_val("crane");
+    cmd->add_option("--wc", *wc, "crossover (Crane) or maximum-lead (Franklin-Powell) frequency, rad/s")->default_val(3.5);
+    cmd->add_option("--pole-limit", *pole_limit, "largest allowed |pole|, rad/s")->default_val(70.0);
+    cmd->add_option("--kd", *kd, "gain K_d (default: unit gain at wc)");
+    cmd->callback([=] {
+      cp::LeadLagOptions o;
+      if (*method == "crane") o.method = cp::LeadLagMethod::crane;
+      else if (*method == "franklin-powell" || *method == "fp") o.method = cp::LeadLagMethod::franklin_powell;
+      else throw InputError("--method", *method, "must be crane or franklin-powell");
+      o.omega_c_rad_s = *wc;
+      o.delay_s = checked_delay(c->delay);
+      o.pole_limit_rad_s = *pole_limit;
+      o.K_d = *kd;
+      const cp::LeadLag l(o);
+      json doc = {{"method", cp::to_string(o.method)},
+                  {"wc_rad_s", *wc},
+                  {"delay_s", o.delay_s},
+                  {"K_d", l.K_d()},
+                  {"T_n_s", l.T_n_s()},
+                  {"T_d_s", l.T_d_s()},
+                  {"zero_rad_s", l.zero_rad_s()},
+                  {"pole_rad_s", l.pole_rad_s()},
+                  {"pole_limit_rad_s", *pole_limit},
+                  {"num", {l.K_d() * l.T_n_s(), l.K_d()}},
+                  {"den", {l.T_d_s(), 1.0}},
+                  {"phase_at_wc_deg", l.phase_rad(*wc) * 180 / M_PI},
+                  {"gain_at_wc", l.gain(*wc)}};
+      if (!c->model.aircraft.empty() || !c->model.model_file.empty()) {
+        const LoadedModel m = load_model(c->model);
+        doc["name"] = m.name;
+        doc["total_delay_s"] = m.sys.delay_s() + o.delay_s;
+        doc["compensated"] = metrics_json(cp::loop_metrics(l.pilot_view(m.sys, o.delay_s)));
+        doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, o.delay_s)));
+        doc["delay_free"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, 0.0)));
+      }
+      emit(doc, c->json_out);
+    });
+  }
+
+  // reckon design velocity
+  {
+    auto* cmd = design->add_subcommand("velocity", "McFarland velocity predictor (eq. 2.25)");
+    auto c = std::make_shared<Common>();
+    auto rate = std::make_shared<double>(30.0);
+    auto tuning = std::make_shared<double>(2.5);
+    add_common(cmd, *c, false);
+    cmd->add_option("--rate", *rate, "update rate, Hz")->default_val(30.0);
+    cmd->add_option("--tuning", *tuning, "tuning frequency, Hz")->default_val(2.5);
+    cmd->callback([=] {
+      cp::VelocityPredictorOptions o;
+      o.delay_s = checked_delay(c->delay);
+      o.rate_hz = *rate;
+      o.tuning_hz = *tuning;
+      const cp::VelocityPredictor v(o);
+      const double wt = 2 * M_PI * *tuning;
+      const auto p = v.response(wt);
+      json doc = {{"delay_s", o.delay_s},
+                  {"rate_hz", *rate},
+                  {"tuning_hz", *tuning},
+                  {"b0", v.b()[0]},
+                  {"b1", v.b()[1]},
+                  {"b2", v.b()[2]},
+                  {"gain_at_tuning", std::abs(p)},
+                  {"phase_at_tuning_deg", std::arg(p) * 180 / M_PI},
+                  {"gain_at_nyquist", std::abs(v.response(M_PI * *rate))}};
+      if (!c->model.aircraft.empty() || !c->model.model_file.empty()) {
+        const LoadedModel m = load_model(c->model);
+        doc["name"] = m.name;
+        doc["compensated"] = metrics_json(cp::loop_metrics(v.pilot_view(m.sys, o.delay_s)));
+        doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, o.delay_s)));
+      }
+      emit(doc, c->json_out);
+    });
+  }
+
+  // reckon design predictor
+  {
+    auto* cmd = design->add_subcommand("predictor", "full-state predictor phi, Gamma and the eq. 4.13 gains C phi, C Phi B K_G");
+    auto c = std::make_shared<Common>();
+    auto predict = std::make_shared<std::string>("theta");
+    auto pmodel = std::make_shared<std::string>();
+    auto rate = std::make_shared<double>(0.0);
+    add_common(cmd, *c);
+    cmd->add_option("--predict", *predict, "theta | q (predicted pitch rate, integrated)")->default_val("theta");
+    cmd->add_option("--predictor-model", *pmodel, "build the predictor from this model (aircraft TOML or state-space JSON)");
+    cmd->add_flag("--include-baseline", c->include_baseline, "predict over the model's own delay too");
+    cmd->add_option("--rate", *rate, "also print the ZOH-discretised model at this rate, Hz");
+    cmd->callback([=] {
+      const LoadedModel m = load_model(c->model);
+      const double add = checked_delay(c->delay);
+      lti::StateSpace model = m.sys;
+      if (!pmodel->empty()) model = cp::load_predictor_model(*pmodel, "--predictor-model").sys;
+      cp::StatePredictorOptions o;
+      o.delay_s = add + (c->include_baseline ? m.sys.delay_s() : 0.0);
+      o.predict = *predict;
+      const cp::StatePredictor p(model, o);
+      json doc = predictor_json(p);
+      doc["name"] = m.name;
+      doc["delay_s"] = add;
+      doc["total_delay_s"] = m.sys.delay_s() + add;
+      doc["compensated"] = metrics_json(cp::loop_metrics(p.pilot_view(m.sys, add)));
+      doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, add)));
+      doc["delay_free"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, 0.0)));
+      if (*rate > 0) {
+        const auto d = lti::c2d_zoh(model, 1.0 / *rate);
+        doc["discrete"] = {{"rate_hz", *rate}, {"Ad", lti::matrix_to_json(d.Ad)}, {"Bd", lti::matrix_to_json(d.Bd)}};
+      }
+      emit(doc, c->json_out);
+    });
+  }
+
+  // reckon design kalman-predictor
+  {
+    auto* cmd = design->add_subcommand("kalman-predictor", "Section 5.5 predictors with turbulence states and a Kalman filter (eq. 5.1-5.11)");
+    auto c = std::make_shared<Common>();
+    auto measure = std::make_shared<std::string>("theta");
+    add_common(cmd, *c);
+    cmd->add_option("--measure", *measure, "alpha-q | alpha-q-theta | theta | alpha-q-theta-kalman")->default_val("theta");
+    cmd->callback([=] {
+      const LoadedModel m = load_model(c->model);
+      if (!m.aircraft) throw InputError("--model", c->model.model_file, "the Kalman predictor needs an aircraft (TOML or --aircraft) for the gust input");
+      cp::KalmanPredictorOptions o;
+      o.variant = cp::parse_kalman_variant(*measure);
+      o.delay_s = checked_delay(c->delay);
+      const cp::Section55Predictor p = cp::make_section55_predictor(*m.aircraft, o);
+      json doc = {{"name", m.name}, {"measure", cp::to_string(o.variant)}, {"delay_s", o.delay_s},
+                  {"total_delay_s", m.sys.delay_s() + o.delay_s}, {"measured_states", cp::measured_states(o.variant)}};
+      if (const auto* s = std::get_if<cp::StatePredictor>(&p)) {
+        doc["predictor"] = predictor_json(*s);
+      } else {
+        const auto& op = std::get<cp::ObserverPredictor>(p);
+        const cp::KalmanDesign k = cp::design_kalman(*m.aircraft, cp::section55_model(*m.aircraft, o.variant), o);
+        doc["predictor"] = predictor_json(op.predictor());
+        doc["kalman"] = {{"A", lti::matrix_to_json(k.augmented.A())}, {"B", lti::matrix_to_json(k.augmented.B())},
+                         {"G", lti::matrix_to_json(k.G)},           {"C", lti::matrix_to_json(k.C)},
+                         {"Q", lti::matrix_to_json(k.Q)},           {"R_rad2", lti::matrix_to_json(k.R)},
+                         {"L", lti::matrix_to_json(k.L)},           {"P", lti::matrix_to_json(k.P)}};
+        json st = json::array();
+        for (const auto& sig : k.augmented.states) st.push_back(sig.name);
+        doc["kalman"]["states"] = st;
+      }
+      const lti::DelayedSystem view = std::visit([&](const auto& x) { return x.pilot_view(m.sys, o.delay_s); }, p);
+      doc["compensated"] = metrics_json(cp::loop_metrics(view));
+      doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, o.delay_s)));
+      doc["delay_free"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, 0.0)));
+      emit(doc, c->json_out);
+    });
+  }
+
+  // reckon design washout
+  {
+    auto* cmd = design->add_subcommand("washout", "washout filter K_B s/(s+a) and its difference equation (eq. 4.16-4.17)");
+    auto tau = std::make_shared<double>(1.0);
+    auto rate = std::make_shared<double>(30.0);
+    auto json_out = std::make_shared<bool>(false);
+    cmd->add_option("--tau", *tau, "time constant 1/a, s")->default_val(1.0);
+    cmd->add_option("--rate", *rate, "frame rate, Hz")->default_val(30.0);
+    cmd->add_flag("--json", *json_out, "print one JSON document");
+    cmd->callback([=] {
+      const cp::Washout w(*tau);
+      const double frame = cp::thesis_frame_s(*rate);
+      emit({{"tau_s", *tau},
+            {"a_rad_s", w.a_rad_s()},
+            {"K_B", w.K_B()},
+            {"rate_hz", *rate},
+            {"frame_s", frame},
+            {"A", w.discrete_pole(frame)},
+            {"A_exact_period", w.discrete_pole(1.0 / *rate)},
+            {"note", "A = exp(-frame/tau) with the frame 1/rate truncated to whole ms (thesis: .96754 at 30 Hz); "
+                     "A_exact_period uses 1/rate"}},
+           *json_out);
+    });
+  }
+
+  // reckon design sensitivity
+  {
+    auto* cmd = design->add_subcommand("sensitivity", "predictor robustness: perturbed model (Section 3.3.3.1, Table D.4) and wrong delay (Table D.5)");
+    auto c = std::make_shared<Common>();
+    auto lf_frac = std::make_shared<double>(0.5);
+    auto cm_frac = std::make_shared<double>(0.2);
+    auto delay_frac = std::make_shared<double>(0.33);
+    add_common(cmd, *c);
+    cmd->add_option("--literal-fraction", *lf_frac, "omega_sp, zeta_sp, T_theta2, K_theta perturbation")->default_val(0.5);
+    cmd->add_option("--derivative-fraction", *cm_frac, "Cm_alpha, Cm_q, Cm_delta_e perturbation")->default_val(0.2);
+    cmd->add_option("--delay-fraction", *delay_frac, "compensated-delay error")->default_val(0.33);
+    cmd->callback([=] {
+      const LoadedModel m = load_model(c->model);
+      if (!m.aircraft) throw InputError("--model", c->model.model_file, "sensitivity needs an aircraft (TOML or --aircraft)");
+      const double add = checked_delay(c->delay);
+      const lti::DelayedSystem free(m.sys, 0.0);
+      auto run = [&](const lti::StateSpace& model, double horizon) {
+        cp::StatePredictorOptions o;
+        o.delay_s = horizon;
+        const lti::DelayedSystem view = cp::StatePredictor(model, o).pilot_view(m.sys, add);
+        json r = metrics_json(cp::loop_metrics(view));
+        r["max_phase_error_deg_0p5_to_5"] = cp::max_phase_error_deg(view, free, 0.5, 5.0);
+        return r;
+      };
+      json cases = json::array();
+      auto add_case = [&](const std::string& param, double factor, const json& r) {
+        json e = r;
+        e["parameter"] = param;
+        e["factor"] = factor;
+        cases.push_back(e);
+      };
+      add_case("nominal", 1.0, run(m.sys, add));
+      for (const auto& p : cp::literal_factor_perturbations(*m.aircraft, *lf_frac)) add_case(p.parameter, p.factor, run(p.model, add));
+      for (const auto& p : cp::derivative_perturbations(*m.aircraft, *cm_frac)) add_case(p.parameter, p.factor, run(p.model, add));
+      for (double k : {1 - *delay_frac, 1 + *delay_frac}) add_case("delay", k, run(m.sys, add * k));
+      // Spread per parameter.
+      json spread = json::object();
+      for (const auto& e : cases) {
+        const std::string p = e["parameter"];
+        for (const char* key : {"omega_bw_phase_rad_s", "tau_p_s"}) {
+          if (e[key].is_null()) continue;
+          const double v = e[key];
+          auto& s = spread[p][key];
+          if (s.is_null()) s = {{"min", v}, {"max", v}};
+          s["min"] = std::min(s["min"].get<double>(), v);
+          s["max"] = std::max(s["max"].get<double>(), v);
+        }
+      }
+      emit({{"name", m.name},
+            {"delay_s", add},
+            {"total_delay_s", m.sys.delay_s() + add},
+            {"delay_free", metrics_json(cp::loop_metrics(free))},
+            {"uncompensated", metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, add)))},
+            {"criteria", "Bandwidth quantities (omega_bw_phase, tau_p) by compensate::loop_metrics; Neal-Smith not yet wired (hq)"},
+            {"cases", cases},
+            {"spread", spread}},
+           c->json_out);
+    });
+  }
+}
+
+}  // namespace reckon::cli
