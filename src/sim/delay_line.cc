@@ -11,8 +11,11 @@ DelayLine::DelayLine(double dt_s, double max_delay_s, double initial, double t0_
   if (!(dt_s > 0) || !std::isfinite(dt_s)) throw InputError("delay line dt_s", format_number(dt_s), "must be > 0");
   if (!(max_delay_s >= 0) || !std::isfinite(max_delay_s))
     throw InputError("delay_s", format_number(max_delay_s), "must be finite and >= 0");
-  const auto n = static_cast<std::size_t>(std::ceil(max_delay_s / dt_s)) + 3;
+  const auto need = static_cast<std::size_t>(std::ceil(max_delay_s / dt_s)) + 3;
+  std::size_t n = 4;
+  while (n < need) n *= 2;
   buf_.assign(n, initial);
+  mask_ = static_cast<long long>(n) - 1;
 }
 
 void DelayLine::reset(double initial) {
@@ -22,7 +25,7 @@ void DelayLine::reset(double initial) {
 }
 
 void DelayLine::push(double value) {
-  buf_[static_cast<std::size_t>(count_ % static_cast<long long>(buf_.size()))] = value;
+  buf_[static_cast<std::size_t>(count_ & mask_)] = value;
   ++count_;
 }
 
@@ -31,7 +34,7 @@ double DelayLine::sample(long long k) const {
   const long long oldest = count_ - static_cast<long long>(buf_.size());
   if (k < oldest) k = oldest;
   if (k > count_ - 1) k = count_ - 1;
-  return buf_[static_cast<std::size_t>(k % static_cast<long long>(buf_.size()))];
+  return buf_[static_cast<std::size_t>(k & mask_)];
 }
 
 double DelayLine::value_at(double t_s) const {

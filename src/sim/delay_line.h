@@ -43,6 +43,7 @@ class DelayLine {
   std::vector<double> buf_;
   double dt_ = 1.0, t0_ = 0.0, initial_ = 0.0;
   long long count_ = 0;
+  long long mask_ = 0;  // capacity - 1 (capacity is a power of two)
   DelayInterpolation mode_ = DelayInterpolation::linear;
 };
 

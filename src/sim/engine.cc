@@ -79,6 +79,9 @@ Simulation::Simulation(const LoopConfig& config)
         div_disp_ = tick_hz_ / r.display_hz;
         div_plant_ = tick_hz_ / r.plant_hz;
         gaps_ = schedule_gaps(tick_hz_, {div_stick_, div_tel_, div_disp_, div_plant_}, event_ticks_);
+        for (int p : event_ticks_)
+          event_flags_.push_back(static_cast<unsigned char>((p % div_tel_ == 0 ? 1 : 0) | (p % div_disp_ == 0 ? 2 : 0) |
+                                                            (p % div_stick_ == 0 ? 4 : 0) | (p % div_plant_ == 0 ? 8 : 0)));
         std::vector<int> distinct(gaps_.begin(), gaps_.end());
         return Plant(config.aircraft, config.plant, 1.0 / tick_hz_, distinct);
       }()) {
@@ -141,15 +144,16 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
   double m[3];
   for (;;) {
     const int p = event_ticks_[ei];
+    const unsigned flags = event_flags_[ei];
     const long long tick = second * tick_hz_ + p;
     const double t = static_cast<double>(tick) * inv_tick;
-    if (p % div_tel_ == 0) {
+    if (flags & 1u) {
       plant_.measure(sensor_rng, m);
       down_alpha_.push(m[0]);
       down_q_.push(m[1]);
       down_theta_.push(m[2]);
     }
-    if (p % div_disp_ == 0) {
+    if (flags & 2u) {
       const double td = t - down_read;
       double a = down_alpha_.value_at(td), q = down_q_.value_at(td), th = down_theta_.value_at(td);
       if (frames_ > 0) {
@@ -160,7 +164,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       thD_hold = th;
       shown_hold = stage_ ? stage_->step({stick_hold, a, q, th}) : th;
     }
-    if (p % div_stick_ == 0) {
+    if (flags & 4u) {
       const double thT = config_.task.command_at(t);
       const double stick = config_.open_loop ? config_.pilot.gain * thT : pilot_.step(thT - shown_hold);
       stick_hold = stick;
@@ -185,7 +189,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       }
       if (++i == n_samples_) break;
     }
-    if (p % div_plant_ == 0) {
+    if (flags & 8u) {
       plant_.set_elevator_command(-K_G * uplink_.value_at(t - d.uplink_s));
       gust_now = turbulence_.output() + config_.gust.value(t);
       turbulence_.advance(turb_rng);

@@ -112,6 +112,7 @@ class Simulation {
   int div_stick_ = 0, div_tel_ = 0, div_disp_ = 0, div_plant_ = 0;
   std::vector<int> gaps_;  // gap after each event tick of one second's pattern
   std::vector<int> event_ticks_;
+  std::vector<unsigned char> event_flags_;  // bit 0 telemetry, 1 display, 2 stick, 3 plant input
   double shift_s_ = 0.0, total_delay_s_ = 0.0, additional_eff_s_ = 0.0;
   int frames_ = 0;
   Plant plant_;

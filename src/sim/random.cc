@@ -1,7 +1,6 @@
 #include "sim/random.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace reckon::sim {
 
@@ -29,8 +28,6 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, 
 void Rng::reseed(std::uint64_t seed) {
   std::uint64_t x = seed;
   for (auto& s : s_) s = splitmix(x);
-  has_spare_ = false;
-  spare_ = 0.0;
 }
 
 std::uint64_t Rng::next_u64() {
@@ -47,18 +44,61 @@ std::uint64_t Rng::next_u64() {
 
 double Rng::uniform() { return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53; }
 
-double Rng::normal() {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
+namespace {
+struct Ziggurat {
+  std::uint32_t kn[128];
+  double wn[128], fn[128];
+  Ziggurat() {
+    const double m1 = 2147483648.0;
+    double dn = 3.442619855899, tn = dn;
+    const double vn = 9.91256303526217e-3;
+    const double q = vn / std::exp(-0.5 * dn * dn);
+    kn[0] = static_cast<std::uint32_t>((dn / q) * m1);
+    kn[1] = 0;
+    wn[0] = q / m1;
+    wn[127] = dn / m1;
+    fn[0] = 1.0;
+    fn[127] = std::exp(-0.5 * dn * dn);
+    for (int i = 126; i >= 1; --i) {
+      dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
+      kn[i + 1] = static_cast<std::uint32_t>((dn / tn) * m1);
+      tn = dn;
+      fn[i] = std::exp(-0.5 * dn * dn);
+      wn[i] = dn / m1;
+    }
   }
-  const double u1 = uniform();
-  const double u2 = uniform();
-  const double r = std::sqrt(-2.0 * std::log(u1));
-  const double a = 2.0 * std::numbers::pi * u2;
-  spare_ = r * std::sin(a);
-  has_spare_ = true;
-  return r * std::cos(a);
+};
+const Ziggurat kZig;
+
+inline std::uint32_t abs32(std::int32_t v) {
+  return v < 0 ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(v)) : static_cast<std::uint32_t>(v);
+}
+}  // namespace
+
+double Rng::normal() {
+  const auto hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(next_u64() >> 32));
+  const int iz = static_cast<int>(static_cast<std::uint32_t>(hz) & 127u);
+  if (abs32(hz) < kZig.kn[iz]) return hz * kZig.wn[iz];
+  return normal_tail(hz, iz);
+}
+
+double Rng::normal_tail(std::int32_t hz, int iz) {
+  constexpr double r = 3.442619855899;
+  for (;;) {
+    const double x = hz * kZig.wn[iz];
+    if (iz == 0) {
+      double xx, y;
+      do {
+        xx = -std::log(uniform()) / r;
+        y = -std::log(uniform());
+      } while (y + y < xx * xx);
+      return hz > 0 ? r + xx : -r - xx;
+    }
+    if (kZig.fn[iz] + uniform() * (kZig.fn[iz - 1] - kZig.fn[iz]) < std::exp(-0.5 * x * x)) return x;
+    hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(next_u64() >> 32));
+    iz = static_cast<int>(static_cast<std::uint32_t>(hz) & 127u);
+    if (abs32(hz) < kZig.kn[iz]) return hz * kZig.wn[iz];
+  }
 }
 
 }  // namespace reckon::sim

@@ -2,8 +2,9 @@
 // Seeded, reproducible random streams. Every run of a Monte Carlo study gets
 // its own stream derived from (experiment seed, grid point, run, purpose), so
 // results do not depend on which thread ran what, or in which order.
-// xoshiro256++ with a Box-Muller normal: the same numbers on every platform
-// and standard library (std::normal_distribution is not portable).
+// xoshiro256++ with the Marsaglia-Tsang (2000) ziggurat normal (128 layers,
+// 32-bit draws): the same numbers on every platform and standard library
+// (std::normal_distribution is not portable), a few ns per draw.
 #include <cstdint>
 
 namespace reckon::sim {
@@ -20,9 +21,8 @@ class Rng {
   double normal();   // N(0, 1)
 
  private:
+  double normal_tail(std::int32_t hz, int iz);
   std::uint64_t s_[4]{};
-  double spare_ = 0.0;
-  bool has_spare_ = false;
 };
 
 // Stream purposes (the `c` of derive_seed).

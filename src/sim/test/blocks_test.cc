@@ -76,6 +76,15 @@ TEST(Random, ReproducibleAndNormal) {
   }
   EXPECT_NEAR(s / n, 0.0, 0.01);
   EXPECT_NEAR(s2 / n, 1.0, 0.01);
+  // Tails (the ziggurat's base strip): P(|x| > 3) = 0.0026998, P(|x| > 3.5) = 4.653e-4.
+  int over3 = 0, over35 = 0;
+  for (int i = 0; i < 2000000; ++i) {
+    const double x = std::abs(r.normal());
+    over3 += x > 3.0;
+    over35 += x > 3.5;
+  }
+  EXPECT_NEAR(over3 / 2e6, 0.0026998, 0.0002);
+  EXPECT_NEAR(over35 / 2e6, 4.653e-4, 0.00006);
 }
 
 TEST(Turbulence, Eq51FilterHasThesisPolesAndZeros) {
