@@ -8,3 +8,6 @@ reckon_module(compensate
           observer_predictor.cc turbulence.cc kalman_predictor.cc velocity_predictor.cc spec.cc sensitivity.cc
   DEPS reckon_lti reckon_airframe reckon_common)
 add_subdirectory(test)
+add_executable(compensate_bench bench_step.cc)
+target_link_libraries(compensate_bench PRIVATE reckon_compensate)
+reckon_warnings(compensate_bench)

@@ -188,3 +188,37 @@ TEST(Compensated, F8AndVraReturnToTheDelayFreeLoopWithThePredictor) {
     }
   }
 }
+
+#include "compensate/sensitivity.h"
+
+TEST(LoopMetrics, IntegratorWithDelayClosedForm) {
+  // K/s e^{-s tau}: phase -90 - w tau: omega_BW_phase = pi/(4 tau),
+  // omega_180 = pi/(2 tau), tau_p (eq. 2.14) = tau/2.
+  lti::StateSpace integ(lti::Matrix::Zero(1, 1), lti::Matrix::Ones(1, 1), lti::Matrix::Constant(1, 1, 2.0), lti::Matrix::Zero(1, 1));
+  const double tau = 0.25;
+  const rc::LoopMetrics m = rc::loop_metrics(lti::DelayedSystem(integ, tau));
+  ASSERT_TRUE(m.omega_bw_phase_rad_s && m.omega_180_rad_s && m.tau_p_s);
+  EXPECT_NEAR(*m.omega_bw_phase_rad_s, std::numbers::pi / (4 * tau), 1e-4);
+  EXPECT_NEAR(*m.omega_180_rad_s, std::numbers::pi / (2 * tau), 1e-4);
+  EXPECT_NEAR(*m.tau_p_s, tau / 2, 1e-5);  // omega_180 interpolated on the grid
+}
+
+TEST(Compensated, PredictorRestoresThePhaseBandwidth) {
+  // Figures 3.46-3.53 in Bandwidth terms: omega_BW_phase of the
+  // compensated loop returns to the delay-free one (F-8 SAS to 1%, VRA to
+  // 10% at 0.2 s), while the uncompensated loop loses more than 20%.
+  struct Case {
+    const char* name;
+    double delay, tol;
+  };
+  for (const Case& c : {Case{"f8-dfbw-landing:sas", 0.1, 0.01}, Case{"f8-dfbw-landing:sas", 0.2, 0.01}, Case{"vra-105", 0.1, 0.03},
+                        Case{"vra-105", 0.2, 0.1}, Case{"vra-75", 0.2, 0.1}}) {
+    const rc::SpecContext ctx = context(c.name);
+    const auto comp = rc::parse_compensator_spec("predictor:delay=" + std::to_string(c.delay), ctx);
+    const double free = *rc::loop_metrics(lti::DelayedSystem(ctx.plant, 0.0)).omega_bw_phase_rad_s;
+    const double delayed = *rc::loop_metrics(lti::DelayedSystem(ctx.plant, c.delay)).omega_bw_phase_rad_s;
+    const double fixed = *rc::loop_metrics(comp->pilot_view(ctx.plant, c.delay)).omega_bw_phase_rad_s;
+    EXPECT_LT(delayed, 0.88 * free) << c.name;
+    EXPECT_NEAR(fixed / free, 1.0, c.tol) << c.name << " " << c.delay;
+  }
+}
