@@ -40,16 +40,15 @@ double DelayLine::sample(long long k) const {
 double DelayLine::value_at(double t_s) const {
   if (count_ == 0) return initial_;
   const double x = (t_s - t0_) / dt_;
-  // Guard against x being a hair below an integer through rounding.
-  const double xr = std::round(x);
-  const double xx = std::abs(x - xr) < 1e-9 ? xr : x;
-  const auto k = static_cast<long long>(std::floor(xx));
-  if (k < 0) return initial_;
+  // A hair below an integer through rounding counts as that integer.
+  if (x < -1e-9) return initial_;
+  auto k = static_cast<long long>(x + 1e-9);
+  double f = x - static_cast<double>(k);
+  if (f < 0) f = 0;
   if (k >= count_ - 1) return sample(count_ - 1);
   if (mode_ == DelayInterpolation::hold) return sample(k);
-  const double f = xx - static_cast<double>(k);
   const double a = sample(k);
-  if (f == 0.0) return a;
+  if (f < 1e-9) return a;
   return a + f * (sample(k + 1) - a);
 }
 

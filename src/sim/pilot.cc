@@ -126,10 +126,9 @@ double Pilot::step(double e) {
   ++k_;
   double y = Dd_ * ed;
   if (n_ > 0) {
-    y += Cd_.dot(x_);
-    tmp_.noalias() = Ad_ * x_;
-    tmp_.noalias() += Bd_ * ed;
-    x_ = tmp_;
+    for (int k = 0; k < n_; ++k) y += Cd_(k) * x_(k);
+    small_matvec(Ad_.data(), n_, x_.data(), tmp_.data());
+    for (int k = 0; k < n_; ++k) x_(k) = tmp_(k) + Bd_(k) * ed;
   }
   if (y > spec_.stick_limit || y < -spec_.stick_limit) {
     saturated_ = true;

@@ -71,10 +71,12 @@ void Plant::advance(int ticks) {
   const int i = (ticks >= 0 && ticks < static_cast<int>(index_.size())) ? index_[static_cast<std::size_t>(ticks)] : -1;
   if (i < 0) throw InputError("plant interval ticks", std::to_string(ticks), "was not prepared");
   const Step& s = steps_[static_cast<std::size_t>(i)];
-  tmp_.noalias() = s.Ad * x_;
-  tmp_.noalias() += s.Bd.col(0) * elevator_;
-  tmp_.noalias() += s.Bd.col(1) * gust_alpha_;
-  x_ = tmp_;
+  small_matvec(s.Ad.data(), n_, x_.data(), tmp_.data());
+  const double* b0 = s.Bd.data();
+  const double* b1 = b0 + n_;
+  double* x = x_.data();
+  const double* t = tmp_.data();
+  for (int k = 0; k < n_; ++k) x[k] = t[k] + b0[k] * elevator_ + b1[k] * gust_alpha_;
 }
 
 void Plant::measure(Rng& rng, double out[3]) const {

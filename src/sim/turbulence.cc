@@ -151,16 +151,19 @@ void DiscreteTurbulence::reset(Rng& rng) {
   z_.noalias() = Lp_ * w;
 }
 
-double DiscreteTurbulence::output() const { return n_ == 0 ? 0.0 : c_.dot(z_); }
+double DiscreteTurbulence::output() const {
+  double y = 0.0;
+  for (int i = 0; i < n_; ++i) y += c_(i) * z_(i);
+  return y;
+}
 
 void DiscreteTurbulence::advance(Rng& rng) {
   if (n_ == 0) return;
-  VecX w(n_);
-  for (int i = 0; i < n_; ++i) w(i) = rng.normal();
-  VecX next(n_);
-  next.noalias() = Ad_ * z_;
-  next.noalias() += Lq_ * w;
-  z_ = next;
+  double w[kMaxStates], a[kMaxStates], b[kMaxStates];
+  for (int i = 0; i < n_; ++i) w[i] = rng.normal();
+  small_matvec(Ad_.data(), n_, z_.data(), a);
+  small_matvec(Lq_.data(), n_, w, b);
+  for (int i = 0; i < n_; ++i) z_(i) = a[i] + b[i];
 }
 
 void GustSpec::validate() const {

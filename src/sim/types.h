@@ -14,4 +14,15 @@ using MatXin = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColM
 using MatXout = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxSignals, kMaxStates>;
 using VecS = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxSignals, 1>;
 
+// y = A x for a small column-major n x n A (explicit loops: Eigen's dynamic
+// GEMV path costs more than the arithmetic at n = 3).
+inline void small_matvec(const double* A, int n, const double* x, double* y) {
+  for (int i = 0; i < n; ++i) y[i] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double xj = x[j];
+    const double* col = A + j * n;
+    for (int i = 0; i < n; ++i) y[i] += col[i] * xj;
+  }
+}
+
 }  // namespace reckon::sim
