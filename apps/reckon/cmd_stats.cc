@@ -303,8 +303,8 @@ void run_rsm(const RsmArgs& a) {
   std::printf("best model: %s =", a.response.c_str());
   for (std::size_t j = 0; j < r.best.terms.size(); ++j) {
     const auto& term = r.best.terms[j];
-    std::printf(" %s %.4f%s%s", j == 0 ? "" : (term.coefficient < 0 ? "-" : "+"), j == 0 ? term.coefficient : std::fabs(term.coefficient),
-                j == 0 ? "" : " ", j == 0 ? "" : term.name.c_str());
+    if (j == 0) std::printf(" %.4f", term.coefficient);
+    else std::printf(" %s %.4f %s", term.coefficient < 0 ? "-" : "+", std::fabs(term.coefficient), term.name.c_str());
   }
   std::printf("\n%-30s %10s %10s %8s %8s\n", "TERM", "COEF", "SE", "t", "p");
   for (const auto& term : r.best.terms)
