@@ -190,10 +190,11 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
         const double horizon = ac.delay_s + c.delays.additional_effective_s(c.rates.display_hz);
         const CompensatorHook hook =
             make_compensator_hook(spec_for("alpha-q-theta-kalman", ",delay=" + format_number(horizon)), ac, {});
-        p.v.spec = hook.spec;
         c.compensator = hook;
         p.comp.push_back(batch.add(c));
       }
+      p.v.spec = "kalman:measure=alpha-q-theta-kalman,delay=" + format_number(ac.delay_s) +
+                 "+additional (0.216..0.383 s),deadband=on";
       p.uncomp = uncomp_idx;
       extra_rows.push_back(std::move(p));
     }
