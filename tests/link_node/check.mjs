@@ -223,8 +223,36 @@ async function uavToNode() {
   rx.sock.close()
 }
 
+// ---- node-mavlink -> reckon link relay (100 ms) -> node-mavlink -----------
+async function throughRelay() {
+  console.log('# node-mavlink -> reckon link relay --delay 0.1 -> node-mavlink')
+  const sentAt = new Map(), delays = []
+  const rx = await receiver()
+  rx.sock.on('message', buf => { const t = sentAt.get(buf[4]); if (t !== undefined) delays.push(Number(process.hrtime.bigint() - t) / 1e9) })
+  const relayPort = await freePort()
+  const relay = run(['link', 'relay', '--listen', String(relayPort), '--forward', `127.0.0.1:${rx.port}`,
+    '--delay', '0.1', '--duration', '2', '--json'])
+  await waitBound(relayPort)
+  const tx = dgram.createSocket('udp4')
+  for (let seq = 0; seq < 20; seq++) {
+    sentAt.set(seq, process.hrtime.bigint())
+    tx.send(encode('HEARTBEAT', SAMPLES.HEARTBEAT, seq), relayPort, '127.0.0.1')
+    await sleep(20)
+  }
+  const { code, out, err } = await relay
+  tx.close()
+  rx.sock.close()
+  check(code === 0, `reckon link relay exits 0 ${err.trim()}`)
+  const stats = JSON.parse(out)
+  check(stats.up.delivered === 20 && stats.up.lost === 0, `relay delivered 20 of 20 (${stats.up.delivered})`)
+  check(rx.packets.length === 20, `node-mavlink decodes 20 relayed frames (${rx.packets.length})`)
+  const mean = delays.reduce((a, b) => a + b, 0) / delays.length
+  check(Math.min(...delays) >= 0.099 && mean < 0.13, `relayed delay 100 ms (min ${(1e3 * Math.min(...delays)).toFixed(1)} ms, mean ${(1e3 * mean).toFixed(1)} ms)`)
+}
+
 await nodeToReckon()
 await reckonToNode()
+await throughRelay()
 await uavToNode()
 console.log(failures ? `${failures} checks FAILED` : 'all checks passed')
 process.exit(failures ? 1 : 0)
