@@ -9,6 +9,11 @@ if(OCTAVE_EXECUTABLE)
     COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/oracle.m
             $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/octave_work)
   set_tests_properties(octave_oracle PROPERTIES TIMEOUT 600)
+  # reckon hq bandwidth against Octave's exact-delay frequency response.
+  add_test(NAME hq_octave_oracle
+    COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/hq_oracle.m
+            $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/hq_octave_work)
+  set_tests_properties(hq_octave_oracle PROPERTIES TIMEOUT 900)
 else()
   message(WARNING "octave not found: the Octave oracle test is not registered (scripts/setup.sh installs it)")
 endif()

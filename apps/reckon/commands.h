@@ -7,6 +7,7 @@ void register_model_commands(CLI::App& app);  // model list|show, freq, predicto
 void register_lti_commands(CLI::App& app);    // lti c2d|kalman|step
 void register_link_commands(CLI::App& app);   // link listen|send|relay|messages
 void register_stats_commands(CLI::App& app);  // stats describe|ttest|chi2|rsm, reproduce stats
+void register_hq_commands(CLI::App& app);     // hq bandwidth|neal-smith|ocm, reproduce hq
 void register_design_commands(CLI::App& app);  // design lead-lag|velocity|predictor|kalman-predictor|washout|sensitivity
 void register_sim_commands(CLI::App& app);     // simulate, sweep [merge], reproduce sim
 }  // namespace reckon::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   reckon::cli::register_link_commands(app);
   reckon::cli::register_stats_commands(app);
   reckon::cli::register_design_commands(app);
+  reckon::cli::register_hq_commands(app);
   reckon::cli::register_sim_commands(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,169 @@
+// reckon hq bandwidth|neal-smith|ocm: handling-qualities prediction with
+// time delay (thesis 2.4, 3.1). One JSON point per additional delay.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "common/error.h"
+#include "hq/bandwidth.h"
+#include "hq_input.h"
+#include "hq_json.h"
+
+namespace reckon::cli {
+
+void register_reproduce_hq_command(CLI::App& app);  // cmd_reproduce_hq.cc
+
+using nlohmann::json;
+
+namespace {
+
+// One table cell: the number in `fmt`, or "-" for null.
+std::string cell(const json& v, const char* fmt) {
+  if (v.is_null()) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v.get<double>());
+  return buf;
+}
+
+json header(const HqLoop& loop) {
+  return json{{"model", loop.name},
+              {"model_delay_s", loop.model_delay_s},
+              {"compensator", loop.compensator.empty() ? json(nullptr) : json(loop.compensator)}};
+}
+
+void run_bandwidth(const HqInput& in, const std::string& category_text) {
+  hq::BandwidthOptions opts;
+  opts.category = hq::parse_category(category_text);
+  const HqLoop loop = make_loop(load_model(in.model), in.compensator);
+  json points = json::array();
+  for (double d : in.delays()) {
+    json p = bandwidth_json(hq::bandwidth(loop.at(d), opts));
+    p["delay_s"] = d;
+    p["total_delay_s"] = loop.model_delay_s + d;
+    points.push_back(p);
+  }
+  json doc = header(loop);
+  doc["criterion"] = "bandwidth";
+  doc["category"] = hq::to_string(opts.category);
+  doc["points"] = points;
+  if (in.json) return print_json(doc);
+  std::printf("%s, Bandwidth criterion, Category %s\n", loop.name.c_str(), category_text.c_str());
+  std::printf("%9s %9s %10s %10s %10s %10s %7s %8s %5s %6s %6s\n", "delay_s", "total_s", "w180", "wbw_phase",
+              "wbw_gain", "wbw", "limit", "tau_p_s", "level", "chr_fb", "chr_if");
+  for (const auto& p : points) {
+    std::printf("%9.4f %9.4f %10s %10s %10s %10s %7s %8s %5s %6s %6s\n", p["delay_s"].get<double>(),
+                p["total_delay_s"].get<double>(), cell(p["omega_180_rad_s"], "%.4f").c_str(),
+                cell(p["omega_bw_phase_rad_s"], "%.4f").c_str(), cell(p["omega_bw_gain_rad_s"], "%.4f").c_str(),
+                cell(p["omega_bw_rad_s"], "%.4f").c_str(),
+                p["limited_by"].is_null() ? "-" : p["limited_by"].get<std::string>().c_str(),
+                cell(p["tau_p_s"], "%.4f").c_str(), cell(p["level"], "%.0f").c_str(),
+                cell(p["chr_fixed_base"], "%.2f").c_str(), cell(p["chr_inflight"], "%.2f").c_str());
+  }
+}
+
+void run_neal_smith(const HqInput& in, const std::string& variant, const std::string& category, double bandwidth) {
+  hq::NealSmithOptions opts;
+  opts.variant = hq::parse_neal_smith_variant(variant);
+  opts.category = hq::parse_category(category);
+  if (bandwidth != 0.0) opts.bandwidth_rad_s = bandwidth;
+  const HqLoop loop = make_loop(load_model(in.model), in.compensator);
+  json points = json::array();
+  for (double d : in.delays()) {
+    json p = neal_smith_json(hq::neal_smith(loop.at(d), opts));
+    p["delay_s"] = d;
+    p["total_delay_s"] = loop.model_delay_s + d;
+    points.push_back(p);
+  }
+  json doc = header(loop);
+  doc["criterion"] = "neal-smith";
+  doc["variant"] = hq::to_string(opts.variant);
+  doc["points"] = points;
+  if (in.json) return print_json(doc);
+  std::printf("%s, Neal-Smith (%s)\n", loop.name.c_str(), variant.c_str());
+  std::printf("%9s %7s %9s %8s %8s %9s %9s %8s %8s %6s %5s\n", "delay_s", "wbw", "Kp", "lead_s", "lag_s", "comp_deg",
+              "res_db", "droop_db", "pm_deg", "zeta", "level");
+  for (const auto& p : points)
+    std::printf("%9.4f %7.3f %9s %8s %8s %9s %9s %8s %8s %6s %5s\n", p["delay_s"].get<double>(),
+                p["bandwidth_rad_s"].get<double>(), cell(p["pilot_gain"], "%.4g").c_str(), cell(p["lead_s"], "%.4f").c_str(),
+                cell(p["lag_s"], "%.4f").c_str(), cell(p["compensation_deg"], "%.2f").c_str(),
+                cell(p["resonance_db"], "%.2f").c_str(), cell(p["droop_db"], "%.2f").c_str(),
+                cell(p["phase_margin_deg"], "%.1f").c_str(), cell(p["closed_loop_damping"], "%.3f").c_str(),
+                cell(p["level"], "%.0f").c_str());
+}
+
+void run_ocm(const HqInput& in) {
+  const hq::OcmOptions opts;
+  const HqLoop loop = make_loop(load_model(in.model), in.compensator);
+  json points = json::array();
+  for (double d : in.delays()) {
+    json p = ocm_json(hq::ocm(loop.at(d), opts));
+    p["delay_s"] = d;
+    p["total_delay_s"] = loop.model_delay_s + d;
+    points.push_back(p);
+  }
+  json doc = header(loop);
+  doc["criterion"] = "ocm";
+  doc["parameters"] = {{"observation_delay_s", opts.observation_delay_s},
+                       {"observation_noise_ratio", opts.observation_noise_ratio},
+                       {"motor_noise_ratio", opts.motor_noise_ratio},
+                       {"neuromuscular_lag_s", opts.neuromuscular_lag_s},
+                       {"forcing_bandwidth_rad_s", opts.forcing_bandwidth_rad_s},
+                       {"pade_order", opts.pade_order}};
+  doc["points"] = points;
+  if (in.json) return print_json(doc);
+  std::printf("%s, Optimal Control Model pilot\n", loop.name.c_str());
+  std::printf("%9s %9s %9s %9s %10s %8s %6s %8s %8s %5s\n", "delay_s", "cost_J", "rms_err", "rms_u", "wc_rad_s",
+              "pm_deg", "hqr", "bs_res", "bs_comp", "bs_lv");
+  for (const auto& p : points)
+    std::printf("%9.4f %9.4f %9.4f %9.4f %10s %8s %6.2f %8s %8s %5s\n", p["delay_s"].get<double>(),
+                p["cost_J"].get<double>(), p["rms_error"].get<double>(), p["rms_control"].get<double>(),
+                cell(p["crossover_rad_s"], "%.4f").c_str(), cell(p["phase_margin_deg"], "%.1f").c_str(),
+                p["hqr"].get<double>(), cell(p["bacon_schmidt"]["resonance_db"], "%.2f").c_str(),
+                cell(p["bacon_schmidt"]["compensation_deg"], "%.1f").c_str(),
+                cell(p["bacon_schmidt"]["level"], "%.0f").c_str());
+}
+
+}  // namespace
+
+void register_hq_commands(CLI::App& app) {
+  auto* hq = app.add_subcommand("hq", "handling-qualities prediction with time delay: Bandwidth, Neal-Smith, OCM");
+  hq->require_subcommand(1);
+
+  {
+    auto* cmd = hq->add_subcommand("bandwidth", "MIL-STD-1797A pitch Bandwidth criterion (thesis 2.4.1, eq. 2.14-2.16)");
+    auto in = std::make_shared<HqInput>();
+    auto category = std::make_shared<std::string>("A");
+    in->add_to(cmd);
+    cmd->add_option("--category", *category, "flight-phase category A|B|C (level boundaries)")->default_val("A");
+    cmd->callback([in, category] { run_bandwidth(*in, *category); });
+  }
+  {
+    auto* cmd = hq->add_subcommand("neal-smith", "Neal-Smith criterion, original or MIL-STD-1797A (thesis 2.4.2, eq. 2.17)");
+    auto in = std::make_shared<HqInput>();
+    auto variant = std::make_shared<std::string>("original");
+    auto category = std::make_shared<std::string>("A");
+    auto bandwidth = std::make_shared<double>(0.0);
+    in->add_to(cmd);
+    cmd->add_option("--variant", *variant, "original (0.3 s pilot delay) or milstd (0.25 s, (5s+1)/s)")->default_val("original");
+    auto* b = cmd->add_option("--bandwidth", *bandwidth, "target bandwidth, rad/s (default: Table 2.1 for the category)");
+    auto* c = cmd->add_option("--category", *category, "flight-phase category A|B|C: Table 2.1 bandwidth 3.5/1.5/2.5 rad/s");
+    b->excludes(c);
+    c->excludes(b);
+    cmd->callback([=] {
+      if (b->count() > 0 && !(*bandwidth > 0))
+        throw InputError("--bandwidth", format_number(*bandwidth), "must be a positive frequency in rad/s");
+      run_neal_smith(*in, *variant, *category, *bandwidth);
+    });
+  }
+  {
+    auto* cmd = hq->add_subcommand("ocm", "Optimal Control Model pilot, HQR eq. 2.20, Bacon-Schmidt (thesis 2.4.3, 2.4.5)");
+    auto in = std::make_shared<HqInput>();
+    in->add_to(cmd);
+    cmd->callback([in] { run_ocm(*in); });
+  }
+  register_reproduce_hq_command(app);
+}
+
+}  // namespace reckon::cli

@@ -1,0 +1,76 @@
+#include "hq_input.h"
+
+#include <cmath>
+
+#include "cli_common.h"
+#include "common/error.h"
+#include "lti/model_json.h"
+#include "lti/transfer_function.h"
+
+namespace reckon::cli {
+
+void HqInput::add_to(CLI::App* cmd) {
+  model.add_to(cmd);
+  auto* d = cmd->add_option("--delay", delay_text, "additional delay on top of the model's own, s");
+  auto* ds = cmd->add_option("--delays", delays_text, "additional delays START:STOP:STEP, s");
+  d->excludes(ds);
+  ds->excludes(d);
+  cmd->add_option("--compensator", compensator, "compensator in front of the plant: tf:num=..;den=.. or ss:FILE.json");
+  cmd->add_flag("--json", json, "print one JSON document");
+}
+
+std::vector<double> HqInput::delays() const {
+  std::vector<double> out;
+  if (!delay_text.empty()) out.push_back(parse_number("--delay", delay_text));
+  else if (!delays_text.empty()) out = parse_range("--delays", delays_text);
+  else out.push_back(0.0);
+  for (double d : out)
+    if (d < 0) throw InputError(delay_text.empty() ? "--delays" : "--delay", format_number(d), "delay must be >= 0 s");
+  return out;
+}
+
+namespace {
+
+lti::StateSpace parse_tf_block(const std::string& spec) {
+  // tf:num=...;den=...
+  const std::string body = spec.substr(3);
+  const auto semi = body.find(';');
+  if (semi == std::string::npos) throw InputError("--compensator", "'" + spec + "'", "expected tf:num=B0,B1,..;den=A0,A1,..");
+  const std::string a = body.substr(0, semi), b = body.substr(semi + 1);
+  auto value_of = [&](const std::string& part, const std::string& key) {
+    if (part.rfind(key + "=", 0) != 0) throw InputError("--compensator", "'" + spec + "'", "expected " + key + "=...");
+    return parse_number_list("--compensator." + key, part.substr(key.size() + 1));
+  };
+  const std::vector<double> num = value_of(a, "num"), den = value_of(b, "den");
+  lti::TransferFunction tf;
+  tf.num = Eigen::Map<const Eigen::VectorXd>(num.data(), static_cast<Eigen::Index>(num.size()));
+  tf.den = Eigen::Map<const Eigen::VectorXd>(den.data(), static_cast<Eigen::Index>(den.size()));
+  return lti::to_state_space(tf);
+}
+
+}  // namespace
+
+HqLoop make_loop(const LoadedModel& m, const std::string& spec) {
+  HqLoop loop;
+  loop.name = m.name;
+  loop.model_delay_s = m.sys.delay_s();
+  const lti::StateSpace plant = m.sys.n_inputs() == 1 && m.sys.n_outputs() == 1 ? m.sys : m.sys.siso(0, 0);
+  if (spec.empty() || spec == "none") {
+    loop.at = [plant](double d) { return lti::DelayedSystem(plant, d); };
+    return loop;
+  }
+  lti::StateSpace block;
+  if (spec.rfind("tf:", 0) == 0) {
+    block = parse_tf_block(spec);
+  } else if (spec.rfind("ss:", 0) == 0) {
+    block = lti::load_state_space_json(spec.substr(3));
+    if (block.delay_s() != 0) throw InputError("--compensator", "'" + spec + "'", "the block must be delay-free");
+  } else {
+    throw InputError("--compensator", "'" + spec + "'", "unknown compensator; expected tf:num=..;den=.. or ss:FILE.json");
+  }
+  loop.compensator = spec;
+  loop.at = [plant, block](double d) { return lti::DelayedSystem(plant, d).after(block); };
+  return loop;
+}
+
+}  // namespace reckon::cli

@@ -1,0 +1,42 @@
+#pragma once
+// Options shared by the `reckon hq` commands and `reckon reproduce hq`:
+// the model, the delays, the compensator, and the system each criterion
+// reads (what the pilot sees per unit of his output, a DelayedSystem).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lti/delayed_system.h"
+#include "model_input.h"
+
+namespace reckon::cli {
+
+struct HqInput {
+  ModelOptions model;
+  std::string delay_text;   // --delay S
+  std::string delays_text;  // --delays START:STOP:STEP
+  std::string compensator;  // --compensator SPEC
+  bool json = false;
+
+  void add_to(CLI::App* cmd);
+  // The additional delays asked for (default: 0). InputError for both/none
+  // malformed or negative values.
+  std::vector<double> delays() const;
+};
+
+// The system a criterion analyses at one additional delay, plus its name.
+struct HqLoop {
+  std::string name;
+  double model_delay_s = 0.0;  // the model's own (baseline) delay
+  std::string compensator;     // canonical spec, empty when none
+  std::function<lti::DelayedSystem(double additional_delay_s)> at;
+};
+
+// Compensator specs accepted here until src/compensate's parser is wired in:
+//   tf:num=B0,B1,...;den=A0,A1,...   a delay-free SISO block in series in
+//                                    front of the plant (descending powers)
+//   ss:FILE.json                     a delay-free state-space JSON block, ditto
+HqLoop make_loop(const LoadedModel& m, const std::string& compensator_spec);
+
+}  // namespace reckon::cli

@@ -1,0 +1,301 @@
+#include "hq/neal_smith.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+
+#include "common/error.h"
+#include "hq/neal_smith_levels.h"
+#include "hq/response_walk.h"
+#include "hq/root_finding.h"
+#include "lti/pade.h"
+#include "lti/transfer_function.h"
+
+namespace reckon::hq {
+
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+double db(double x) { return 20.0 * std::log10(x); }
+
+// The pilot-vehicle loop without K_p: L0(jw) = lead/lag * e^{-jw tau} * [(5jw+1)/jw] * P(jw).
+struct Loop {
+  const lti::DelayedSystem& plant;
+  double pilot_delay_s;
+  bool integrator;
+  double tau1 = 0, tau2 = 0, gain = 1;
+
+  cd fixed(double w, cd plant_response) const {
+    cd g = plant_response * std::exp(cd(0, -w * pilot_delay_s));
+    if (integrator) g *= cd(1, 5 * w) / cd(0, w);
+    return g;
+  }
+  cd pilot(double w) const { return gain * cd(1, w * tau1) / cd(1, w * tau2); }
+  cd open(double w, cd plant_response) const { return pilot(w) * fixed(w, plant_response); }
+  cd open(double w) const { return open(w, plant.response(w)); }
+  double closed_db(double w, cd plant_response) const {
+    const cd l = open(w, plant_response);
+    return db(std::abs(l / (1.0 + l)));
+  }
+  double closed_db(double w) const { return closed_db(w, plant.response(w)); }
+};
+
+struct Grid {
+  std::vector<double> w;
+  std::vector<cd> p;
+};
+
+// Closed-loop stability of 1 + L on the exact-delay loop (Nyquist, no open-loop
+// right-half-plane poles; k free integrators in L): the unwrapped change of
+// arg(1 + L(jw)) over 0+ < w < inf must be k pi/2.
+bool closed_loop_stable(const Loop& loop, int k, double w_lo, double w_bw) {
+  auto f = [&loop](double w) { return 1.0 + loop.open(w); };
+  const double max_delay = max_path_delay_s(loop.plant) + loop.pilot_delay_s;
+  ResponseWalk walk(f, w_lo, std::arg(f(w_lo)) * kDeg, max_delay);
+  double w_end = std::max(1e3, 100 * w_bw);
+  while (walk.last().w_rad_s < w_end || std::abs(walk.last().g - 1.0) > 0.5) {
+    walk.step();
+    if (walk.last().w_rad_s > 1e5) break;
+  }
+  const double change = (walk.last().phase_deg - walk.samples().front().phase_deg) / kDeg;
+  const double extra = k * kPi - 2 * change;  // 2 pi per pair of unstable roots
+  return std::abs(extra) < kPi;
+}
+
+}  // namespace
+
+NealSmithVariant parse_neal_smith_variant(const std::string& text, const std::string& field) {
+  if (text == "original") return NealSmithVariant::original;
+  if (text == "milstd" || text == "mil-std" || text == "1797a") return NealSmithVariant::milstd;
+  throw InputError(field, "'" + text + "'", "unknown Neal-Smith variant; expected original or milstd");
+}
+
+std::string to_string(NealSmithVariant v) { return v == NealSmithVariant::original ? "original" : "milstd"; }
+
+double neal_smith_bandwidth_rad_s(Category c) {
+  switch (c) {
+    case Category::A: return 3.5;
+    case Category::B: return 1.5;
+    case Category::C: return 2.5;
+  }
+  return 3.5;
+}
+
+std::pair<double, double> neal_smith_lead_lag(double phi_deg, double w) {
+  const double t = std::tan(phi_deg / kDeg);
+  if (phi_deg >= 0) return {t / w, 0.0};
+  const double x = t + std::sqrt(t * t + 1.0);  // larger root of x^2 - 2 tan(phi) x - 1 = 0
+  const double tau1 = x / w;
+  return {tau1, 1.0 / (tau1 * w * w)};
+}
+
+NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions& opts) {
+  if (!sys.is_stable(true))
+    throw InputError("model", "unstable", "the Neal-Smith criterion is undefined for a plant with right-half-plane poles");
+  NealSmithResult r;
+  r.variant = opts.variant;
+  r.bandwidth_rad_s = opts.bandwidth_rad_s ? *opts.bandwidth_rad_s : neal_smith_bandwidth_rad_s(opts.category);
+  if (!(r.bandwidth_rad_s > 0) || !std::isfinite(r.bandwidth_rad_s))
+    throw InputError("--bandwidth", format_number(r.bandwidth_rad_s), "must be a positive frequency in rad/s");
+  if (!(opts.droop_db < 0)) throw InputError("droop_db", format_number(opts.droop_db), "must be negative");
+  const int plant_integrators = sys.integrators();
+  r.pilot_delay_s = opts.variant == NealSmithVariant::original ? 0.3 : 0.25;
+  r.integrator_added = opts.variant == NealSmithVariant::milstd && plant_integrators == 0;
+  const int k = plant_integrators + (r.integrator_added ? 1 : 0);
+  const double wbw = r.bandwidth_rad_s;
+  auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
+
+  Loop loop{sys, r.pilot_delay_s, r.integrator_added};
+
+  // Plant response cached on a log grid 1e-3 wbw .. 30 wbw (wbw itself on it).
+  Grid grid;
+  const double w_lo = 1e-3 * wbw, w_hi = 30 * wbw;
+  const int per_decade = 800;
+  const int n_below = 3 * per_decade;
+  for (int i = 0; i <= n_below; ++i) grid.w.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
+  grid.w.back() = wbw;
+  const int i_bw = n_below;
+  for (int i = 1; wbw * std::pow(10.0, static_cast<double>(i) / per_decade) <= w_hi; ++i)
+    grid.w.push_back(wbw * std::pow(10.0, static_cast<double>(i) / per_decade));
+  for (double w : grid.w) grid.p.push_back(sys.response(w));
+
+  const cd fixed_bw = loop.fixed(wbw, grid.p[i_bw]);
+
+  // For compensation phi: K_p puts the loop on the closed-loop -90 deg contour
+  // at wbw, |L| = -cos(arg L), on the principal branch arg L in (-180, -90).
+  auto set_pilot = [&](double phi) {
+    const auto [t1, t2] = neal_smith_lead_lag(phi, wbw);
+    loop.tau1 = t1;
+    loop.tau2 = t2;
+    loop.gain = 1.0;
+    const cd l0 = loop.open(wbw, grid.p[i_bw]);
+    loop.gain = -std::cos(std::arg(l0)) / std::abs(l0);
+  };
+  auto droop_at = [&](double phi, double* w_at = nullptr) {
+    set_pilot(phi);
+    double m = std::numeric_limits<double>::infinity();
+    int im = 0;
+    for (int i = 0; i <= i_bw; ++i) {
+      const double c = loop.closed_db(grid.w[i], grid.p[i]);
+      if (c < m) {
+        m = c;
+        im = i;
+      }
+    }
+    if (im > 0 && im < i_bw) {  // refine an interior minimum
+      const double x = golden_maximum([&](double lw) { return -loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),
+                                      std::log(grid.w[im + 1]), 1e-12);
+      m = std::min(m, loop.closed_db(std::exp(x)));
+      if (w_at) *w_at = std::exp(x);
+    } else if (w_at) {
+      *w_at = grid.w[im];
+    }
+    return m;
+  };
+  // Resonance: the largest |theta/theta_c| above the droop frequency (the
+  // frequency of the droop minimum), so it may be negative (criteria.md 2.3).
+  auto resonance_at = [&](double phi, double* w_at) {
+    double w_droop = 0;
+    droop_at(phi, &w_droop);
+    double m = -std::numeric_limits<double>::infinity();
+    std::size_t im = 0;
+    for (std::size_t i = 0; i < grid.w.size(); ++i) {
+      if (grid.w[i] < w_droop) continue;
+      const double c = loop.closed_db(grid.w[i], grid.p[i]);
+      if (c > m) {
+        m = c;
+        im = i;
+      }
+    }
+    *w_at = grid.w[im];
+    if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop) {
+      const double x = golden_maximum([&](double lw) { return loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),
+                                      std::log(grid.w[im + 1]), 1e-12);
+      const double c = loop.closed_db(std::exp(x));
+      if (c > m) {
+        m = c;
+        *w_at = std::exp(x);
+      }
+    }
+    return m;
+  };
+
+  // Admissible phi: |phi| < 90 and arg(L0(wbw)) + phi in (-180, -90) + 360 n.
+  const double theta = std::arg(fixed_bw) * kDeg;  // principal, (-180, 180]
+  std::vector<std::pair<double, double>> ranges;
+  for (int n = -2; n <= 2; ++n) {
+    const double lo = std::max(-89.5, -180.0 - theta + 360.0 * n + 0.05);
+    const double hi = std::min(89.5, -90.0 - theta + 360.0 * n - 0.05);
+    if (hi > lo) ranges.emplace_back(lo, hi);
+  }
+
+  struct Candidate {
+    double phi, resonance, w_res;
+  };
+  std::vector<Candidate> stable;
+  int unstable_roots = 0;
+  for (const auto& [lo, hi] : ranges) {
+    const int n = 120;
+    double prev_phi = lo, prev = droop_at(lo) - opts.droop_db;
+    for (int i = 1; i <= n; ++i) {
+      const double phi = lo + (hi - lo) * i / n;
+      const double g = droop_at(phi) - opts.droop_db;
+      if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) {
+        const double root = brent_root([&](double x) { return droop_at(x) - opts.droop_db; }, prev_phi, phi, 1e-9);
+        set_pilot(root);
+        if (closed_loop_stable(loop, k, w_lo, wbw)) {
+          double w_res = 0;
+          const double res = resonance_at(root, &w_res);
+          stable.push_back({root, res, w_res});
+        } else {
+          ++unstable_roots;
+        }
+      }
+      prev_phi = phi;
+      prev = g;
+    }
+  }
+  if (stable.empty()) {
+    const std::string text = unstable_roots > 0
+                                 ? "every pilot meeting the bandwidth and droop rules destabilises the loop"
+                                 : "no pilot compensation in (-90, 90) deg meets the bandwidth and droop rules";
+    for (const char* key : {"pilot_gain", "lead_s", "lag_s", "compensation_deg", "resonance_db", "droop_db",
+                            "phase_margin_deg", "closed_loop_damping", "level"})
+      why(key, text);
+    return r;
+  }
+  // The pilot takes the least resonant of the stable solutions.
+  const Candidate best = *std::min_element(stable.begin(), stable.end(),
+                                           [](const Candidate& a, const Candidate& b) { return a.resonance < b.resonance; });
+  set_pilot(best.phi);
+  r.pilot_gain = loop.gain;
+  r.lead_s = loop.tau1;
+  r.lag_s = loop.tau2;
+  r.compensation_deg = std::arg(cd(1, wbw * loop.tau1) / cd(1, wbw * loop.tau2)) * kDeg;
+  r.resonance_db = best.resonance;
+  r.resonance_rad_s = best.w_res;
+  r.droop_db = droop_at(best.phi);
+  set_pilot(best.phi);
+
+  // Phase margin at the lowest gain crossover |L| = 1.
+  {
+    // Unwrapped phase of L: plant (lti, continued from 0+) + pilot terms, analytic at w_lo.
+    const double anchor = sys.bode({w_lo}).phase_deg.at(0) + std::arg(loop.pilot(w_lo)) * kDeg -
+                          w_lo * r.pilot_delay_s * kDeg +
+                          (r.integrator_added ? (std::atan(5 * w_lo) * kDeg - 90.0) : 0.0);
+    ResponseWalk walk([&loop](double w) { return loop.open(w); }, w_lo, anchor,
+                      max_path_delay_s(sys) + r.pilot_delay_s);
+    std::optional<double> pm;
+    while (walk.last().w_rad_s < std::max(1e3, 100 * wbw)) {
+      const ResponseSample a = walk.last();
+      walk.step();
+      const ResponseSample& b = walk.last();
+      if (a.mag_db >= 0 && b.mag_db < 0) {
+        const double wc = refine_crossing(walk, a, b, [](const ResponseSample& s) { return s.mag_db; });
+        pm = 180.0 + walk.at(a, wc).phase_deg;
+        break;
+      }
+    }
+    if (pm) r.phase_margin_deg = *pm;
+    else why("phase_margin_deg", "the pilot-vehicle loop gain never crosses 0 dB");
+  }
+
+  // Closed-loop damping from a Pade model: 1 + L = 0 with every delay replaced
+  // by an order-6 approximant; the pole nearest j*omega_resonance.
+  try {
+    const lti::TransferFunction p = lti::to_transfer_function(sys.pade_state_space(6));
+    const lti::TransferFunction d = lti::pade(r.pilot_delay_s, 6);
+    Eigen::VectorXd num = loop.gain * lti::poly_multiply(lti::poly_multiply(p.num, d.num), Eigen::Vector2d(loop.tau1, 1.0));
+    Eigen::VectorXd den = lti::poly_multiply(lti::poly_multiply(p.den, d.den), Eigen::Vector2d(loop.tau2, 1.0));
+    if (r.integrator_added) {
+      num = lti::poly_multiply(num, Eigen::Vector2d(5.0, 1.0));
+      den = lti::poly_multiply(den, Eigen::Vector2d(1.0, 0.0));
+    }
+    const Eigen::VectorXcd roots = lti::poly_roots(lti::poly_add(den, num));
+    const cd target(0, best.w_res);
+    double best_dist = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < roots.size(); ++i) {
+      if (roots(i).imag() <= 1e-9) continue;
+      const double dist = std::abs(roots(i) - target);
+      if (dist < best_dist) {
+        best_dist = dist;
+        r.closed_loop_damping = -roots(i).real() / std::abs(roots(i));
+      }
+    }
+    if (!r.closed_loop_damping) why("closed_loop_damping", "no oscillatory closed-loop pole");
+  } catch (const std::exception& e) {
+    why("closed_loop_damping", std::string("Pade closed loop failed: ") + e.what());
+  }
+
+  const NealSmithBoundaries& b =
+      opts.variant == NealSmithVariant::original ? neal_smith_boundaries_old() : neal_smith_boundaries_new();
+  r.level = neal_smith_level(b, *r.compensation_deg, *r.resonance_db);
+  return r;
+}
+
+}  // namespace reckon::hq

@@ -1,0 +1,61 @@
+#pragma once
+// Neal-Smith criterion (thesis 2.4.2, eq. 2.17; criteria.md 2.1-2.4): the
+// pilot Y_p = K_p e^{-tau s} (tau_p1 s + 1)/(tau_p2 s + 1) closes the pitch
+// loop, choosing gain and lead/lag to reach the bandwidth (closed-loop phase
+// -90 deg at omega_BW) with a droop no worse than -3 dB below it; graded by
+// pilot compensation at omega_BW against closed-loop resonance.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hq/category.h"
+#include "lti/delayed_system.h"
+
+namespace reckon::hq {
+
+enum class NealSmithVariant {
+  original,  // Neal & Smith 1970: pilot delay 0.3 s
+  milstd,    // MIL-STD-1797A: 0.25 s, and (5s+1)/s when the plant has no free s
+};
+NealSmithVariant parse_neal_smith_variant(const std::string& text, const std::string& field = "--variant");
+std::string to_string(NealSmithVariant v);
+
+// Table 2.1 (criteria.md 2.2): A 3.5, B 1.5, C (landing) 2.5 rad/s.
+double neal_smith_bandwidth_rad_s(Category c);
+
+struct NealSmithOptions {
+  NealSmithVariant variant = NealSmithVariant::original;
+  std::optional<double> bandwidth_rad_s;  // overrides the category's Table 2.1 value
+  Category category = Category::A;
+  double droop_db = -3.0;
+};
+
+struct NealSmithResult {
+  NealSmithVariant variant = NealSmithVariant::original;
+  double bandwidth_rad_s = 0.0;
+  double pilot_delay_s = 0.0;
+  bool integrator_added = false;      // the MIL-STD-1797A (5s+1)/s term
+  std::optional<double> pilot_gain;   // K_p
+  std::optional<double> lead_s;       // tau_p1
+  std::optional<double> lag_s;        // tau_p2 (0 for pure lead)
+  std::optional<double> compensation_deg;  // angle of the lead/lag at omega_BW
+  std::optional<double> resonance_db;      // max |theta/theta_c| above the droop frequency
+  std::optional<double> resonance_rad_s;   // where it occurs
+  std::optional<double> droop_db;          // min |theta/theta_c| for w <= omega_BW
+  std::optional<double> phase_margin_deg;  // at the lowest gain crossover of the pilot-vehicle loop
+  std::optional<double> closed_loop_damping;  // of the closed-loop pole nearest the resonance (Pade)
+  std::optional<int> level;
+  std::vector<std::pair<std::string, std::string>> reasons;
+};
+
+// Throws InputError for an unstable plant, a bandwidth <= 0, a droop >= 0.
+// Returns empty fields with a reason when no stable pilot meets the rules.
+NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions& opts = {});
+
+// The pilot's lead/lag for compensation angle phi at omega_BW (criteria.md 2.3):
+// phi >= 0 pure lead tau_p2 = 0, tau_p1 = tan(phi)/omega_BW; phi < 0 the
+// lead/lag with its phase extremum at omega_BW, tau_p1 tau_p2 omega_BW^2 = 1.
+std::pair<double, double> neal_smith_lead_lag(double phi_deg, double omega_bw_rad_s);
+
+}  // namespace reckon::hq

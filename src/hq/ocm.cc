@@ -1,0 +1,220 @@
+#include "hq/ocm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <numbers>
+
+#include "common/error.h"
+#include "hq/neal_smith_levels.h"
+#include "hq/response_walk.h"
+#include "hq/root_finding.h"
+#include "lti/matrix_exponential.h"
+#include "lti/riccati.h"
+
+namespace reckon::hq {
+
+namespace {
+
+using lti::Matrix;
+using lti::Vector;
+using cd = std::complex<double>;
+using CMatrix = Eigen::MatrixXcd;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = 180.0 / kPi;
+
+// A X + X A' + Q = 0 by Kronecker products (the OCM's matrices are small).
+Matrix lyapunov(const Matrix& A, const Matrix& Q) {
+  const Eigen::Index n = A.rows();
+  const Matrix I = Matrix::Identity(n, n);
+  // vec(A X) = (I kron A) vec X, vec(X A') = (A kron I) vec X (column-major).
+  Matrix K2(n * n, n * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) K2.block(i * n, j * n, n, n) = (i == j ? A : Matrix::Zero(n, n)) + A(i, j) * I;
+  const Vector q = Eigen::Map<const Vector>(Q.data(), n * n);
+  const Vector x = K2.partialPivLu().solve(-q);
+  Matrix X = Eigen::Map<const Matrix>(x.data(), n, n);
+  return 0.5 * (X + X.transpose());
+}
+
+// integral_0^tau e^{As} W e^{A's} ds (Van Loan 1978).
+Matrix covariance_integral(const Matrix& A, const Matrix& W, double tau) {
+  const Eigen::Index n = A.rows();
+  Matrix M = Matrix::Zero(2 * n, 2 * n);
+  M.topLeftCorner(n, n) = -A;
+  M.topRightCorner(n, n) = W;
+  M.bottomRightCorner(n, n) = A.transpose();
+  const Matrix F = lti::expm(M * tau);
+  const Matrix out = F.bottomRightCorner(n, n).transpose() * F.topRightCorner(n, n);
+  return 0.5 * (out + out.transpose());
+}
+
+struct Model {
+  Matrix A0, B0, E, Ce, Cy;
+  int n_plant = 0;
+  int iu = 0;  // index of u in chi
+};
+
+}  // namespace
+
+OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
+  if (!sys.is_stable(true))
+    throw InputError("model", "unstable", "the OCM pilot is undefined for a plant with right-half-plane poles");
+  auto positive = [](const char* field, double v) {
+    if (!(v > 0) || !std::isfinite(v)) throw InputError(field, format_number(v), "must be positive");
+  };
+  positive("observation_delay_s", o.observation_delay_s);
+  positive("observation_noise_ratio", o.observation_noise_ratio);
+  positive("motor_noise_ratio", o.motor_noise_ratio);
+  positive("neuromuscular_lag_s", o.neuromuscular_lag_s);
+  positive("forcing_bandwidth_rad_s", o.forcing_bandwidth_rad_s);
+
+  OcmResult r;
+  auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
+
+  // chi = [plant (Pade delay), c, c_dot, u]; input udot; noise into the filter.
+  const lti::StateSpace p = sys.pade_state_space(o.pade_order);
+  Model m;
+  m.n_plant = p.n_states();
+  const int n = m.n_plant + 3;
+  m.iu = n - 1;
+  const double ww = o.forcing_bandwidth_rad_s;
+  m.A0 = Matrix::Zero(n, n);
+  m.A0.topLeftCorner(m.n_plant, m.n_plant) = p.A();
+  m.A0.block(0, m.iu, m.n_plant, 1) = p.B();
+  m.A0(m.n_plant, m.n_plant + 1) = 1.0;
+  m.A0(m.n_plant + 1, m.n_plant) = -ww * ww;
+  m.A0(m.n_plant + 1, m.n_plant + 1) = -std::sqrt(2.0) * ww;
+  m.B0 = Matrix::Zero(n, 1);
+  m.B0(m.iu, 0) = 1.0;
+  // Unit-intensity white noise through ww^2/(s^2 + sqrt2 ww s + ww^2) has
+  // variance ww/(2 sqrt2): scale for sigma_c = 1.
+  m.E = Matrix::Zero(n, 1);
+  m.E(m.n_plant + 1, 0) = ww * ww * std::sqrt(2.0 * std::sqrt(2.0) / ww);
+  m.Ce = Matrix::Zero(1, n);
+  m.Ce.block(0, 0, 1, m.n_plant) = -p.C();
+  m.Ce(0, m.n_plant) = 1.0;
+  m.Ce(0, m.iu) = -p.D()(0, 0);
+  m.Cy = Matrix::Zero(2, n);
+  m.Cy.row(0) = m.Ce;
+  m.Cy.row(1) = m.Ce * m.A0;
+
+  // Control-rate weight g: the LQ gain on u gives the neuromuscular lag 1/L_u.
+  const Matrix Q = m.Ce.transpose() * m.Ce;
+  auto gain_for = [&](double log10_g) {
+    return lti::lqr(m.A0, m.B0, Q, Matrix::Constant(1, 1, std::pow(10.0, log10_g))).K;
+  };
+  const double target_lu = 1.0 / o.neuromuscular_lag_s;
+  const double log_g = brent_root([&](double lg) { return std::log(gain_for(lg)(0, m.iu) / target_lu); }, -14.0, 8.0, 1e-10);
+  r.control_rate_weight = std::pow(10.0, log_g);
+  const Matrix K = gain_for(log_g);
+  const double Lu = K(0, m.iu);
+  r.neuromuscular_lag_s = 1.0 / Lu;
+  // The neuromuscular lag acts on the true u: tau_N udot + u = u_c + v_m,
+  // u_c = -K_x x_hat / L_u (Kleinman, Baron & Levison). The pilot's internal
+  // model and predictor therefore run on A_e = A0 - B0 L_u e_u', with the
+  // known input L_u u_c = -K_x chi_hat.
+  Matrix Kx = K;
+  Kx(0, m.iu) = 0.0;
+  Matrix Ae = m.A0;
+  Ae(m.iu, m.iu) -= Lu;
+  const Matrix Acl = Ae - m.B0 * Kx;  // = A0 - B0 K
+
+  const double tau = o.observation_delay_s;
+  const Matrix Phi = lti::expm(Ae * tau);
+  const Matrix hu = -Kx / Lu;  // u_c
+
+  // Noise intensities scaled by the signal variances, iterated to convergence.
+  Vector Vy(2);
+  Vy << kPi * o.observation_noise_ratio, kPi * o.observation_noise_ratio * ww * ww;
+  double Vu = kPi * o.motor_noise_ratio * 0.01;
+  Matrix X, Xhat, Lk, Etau_last;
+  const Matrix reg = 1e-12 * Matrix::Identity(n, n);
+  bool converged = false;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    const Matrix W = m.E * m.E.transpose() + m.B0 * m.B0.transpose() * (Lu * Lu * Vu) + reg;
+    const lti::KalmanResult kf = lti::kalman_continuous(Ae, Matrix::Identity(n, n), m.Cy, W, Matrix(Vy.asDiagonal()));
+    Lk = kf.L;
+    const Matrix Etau = Phi * kf.P * Phi.transpose() + covariance_integral(Ae, W, tau);
+    Xhat = lyapunov(Acl, Phi * Lk * Matrix(Vy.asDiagonal()) * Lk.transpose() * Phi.transpose());
+    X = Xhat + Etau;
+    Etau_last = Etau;
+    const Matrix Ey = m.Cy * X * m.Cy.transpose();
+    Vector Vy_new(2);
+    Vy_new << kPi * o.observation_noise_ratio * Ey(0, 0), kPi * o.observation_noise_ratio * Ey(1, 1);
+    const double Vu_new = kPi * o.motor_noise_ratio * (hu * Xhat * hu.transpose())(0, 0);
+    const double change = std::max({std::abs(Vy_new(0) / Vy(0) - 1), std::abs(Vy_new(1) / Vy(1) - 1), std::abs(Vu_new / Vu - 1)});
+    Vy = Vy_new;
+    Vu = Vu_new;
+    r.iterations = it;
+    if (change < o.tolerance) {
+      converged = true;
+      break;
+    }
+  }
+  if (!converged)
+    throw NumericalError("OCM noise iteration did not converge in " + std::to_string(o.max_iterations) + " iterations");
+
+  const double e2 = (m.Ce * X * m.Ce.transpose())(0, 0);
+  // udot = -K_x chi_hat - L_u u without the motor noise; u = u_hat + error.
+  const double udot2 = (K * Xhat * K.transpose())(0, 0) + Lu * Lu * Etau_last(m.iu, m.iu);
+  r.cost_J = e2 + r.control_rate_weight * udot2;
+  r.rms_error = std::sqrt(e2);
+  r.rms_control = std::sqrt(X(m.iu, m.iu));
+  r.hqr = 5.5 + 3.7 * (std::log10(r.cost_J / 1.0) - std::log10(ww * ww));  // eq. 2.20, sigma_c = 1
+
+  // The pilot's describing function e -> u (Kleinman's filter + predictor),
+  // nu = L_u u_c: nu/y = -K_x M L_k e^{-s tau} / (1 + K_x M B0 e^{-s tau} + K_x F),
+  // u = nu/(s + L_u), M = Phi (sI - A_e + L_k C_y)^{-1},
+  // F = (sI - A_e)^{-1} (I - e^{-s tau} Phi) B0.
+  const CMatrix A0c = Ae.cast<cd>(), Phic = Phi.cast<cd>(), Lkc = Lk.cast<cd>(), Cyc = m.Cy.cast<cd>();
+  const CMatrix Kc = Kx.cast<cd>(), B0c = m.B0.cast<cd>();
+  const CMatrix I = CMatrix::Identity(n, n);
+  auto pilot = [&](double w) -> cd {
+    const cd s(0, w);
+    const cd d = std::exp(-s * tau);
+    const CMatrix M = Phic * (s * I - A0c + Lkc * Cyc).inverse();
+    const CMatrix F = (s * I - A0c).partialPivLu().solve((I - d * Phic) * B0c);
+    const cd den = 1.0 + (Kc * M * B0c)(0, 0) * d + (Kc * F)(0, 0);
+    const CMatrix num = -(Kc * M * Lkc) * d;  // 1 x 2, per [e, e_dot]
+    return (num(0, 0) + num(0, 1) * s) / den / (s + Lu);
+  };
+  auto loop = [&](double w) { return pilot(w) * sys.response(w); };
+
+  const double w_lo = 1e-3;
+  double anchor = std::arg(loop(w_lo)) * kDeg;
+  if (anchor > 0) anchor -= 360.0;
+  ResponseWalk walk(loop, w_lo, anchor, max_path_delay_s(sys) + tau);
+  while (walk.last().w_rad_s < 1e3) {
+    const ResponseSample a = walk.last();
+    walk.step();
+    const ResponseSample& b = walk.last();
+    if (a.mag_db >= 0 && b.mag_db < 0) {
+      const double wc = refine_crossing(walk, a, b, [](const ResponseSample& x) { return x.mag_db; });
+      r.crossover_rad_s = wc;
+      r.phase_margin_deg = 180.0 + walk.at(a, wc).phase_deg;
+      break;
+    }
+  }
+  if (!r.crossover_rad_s) {
+    for (const char* key : {"crossover_rad_s", "phase_margin_deg", "bacon_schmidt_resonance_db",
+                            "bacon_schmidt_compensation_deg", "bacon_schmidt_level"})
+      why(key, "the pilot-vehicle loop gain never crosses 0 dB");
+    return r;
+  }
+  // Bacon-Schmidt measures.
+  const double wc = *r.crossover_rad_s;
+  double peak = -std::numeric_limits<double>::infinity();
+  for (double w = 1e-2 * wc; w <= 30 * wc; w *= 1.002) {
+    const cd l = loop(w);
+    peak = std::max(peak, 20 * std::log10(std::abs(l / (1.0 + l))));
+  }
+  r.bacon_schmidt_resonance_db = peak;
+  double comp = std::arg(pilot(wc) * std::exp(cd(0, wc * tau))) * kDeg;
+  r.bacon_schmidt_compensation_deg = comp;
+  r.bacon_schmidt_level = neal_smith_level(neal_smith_boundaries_old(), comp, peak);
+  return r;
+}
+
+}  // namespace reckon::hq

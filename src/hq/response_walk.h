@@ -1,0 +1,70 @@
+#pragma once
+// Walking a delayed system's frequency response upward with the phase
+// continued (unwrapped) from low frequency, and refining crossings by root
+// finding instead of reading them off the grid. Everything here needs only
+// DelayedSystem::response(w) plus one bode() anchor at the lowest frequency,
+// so compensated loops (sums of delayed paths) are handled like plain plants.
+#include <complex>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "lti/delayed_system.h"
+
+namespace reckon::hq {
+// The largest total delay of any path.
+double max_path_delay_s(const lti::DelayedSystem& sys);
+}
+
+namespace reckon::hq {
+
+struct ResponseSample {
+  double w_rad_s = 0.0;
+  std::complex<double> g;  // G(jw)
+  double mag_db = 0.0;
+  double phase_deg = 0.0;  // unwrapped, continued from the lowest frequency
+};
+
+class ResponseWalk {
+ public:
+  using Response = std::function<std::complex<double>(double w_rad_s)>;
+  // Starts at w_start_rad_s with the phase of sys.bode() there (continued
+  // from w -> 0+ by lti). Throws InputError for w_start <= 0.
+  ResponseWalk(const lti::DelayedSystem& sys, double w_start_rad_s);
+  // Any response: `anchor_phase_deg` is the unwrapped phase at w_start and
+  // max_delay_s the largest pure delay in it (bounds the step).
+  ResponseWalk(Response g, double w_start_rad_s, double anchor_phase_deg, double max_delay_s);
+
+  // The samples so far, increasing in frequency.
+  const std::vector<ResponseSample>& samples() const { return samples_; }
+  const ResponseSample& last() const { return samples_.back(); }
+  // Appends samples until last().w_rad_s >= w_rad_s. Steps are adaptive:
+  // no more than 2 deg of phase or 0.5 dB of gain between neighbours, so the
+  // continued phase cannot skip a turn.
+  void extend_to(double w_rad_s);
+  // Appends one adaptive step.
+  void step();
+
+  // The response at w continued from the neighbouring sample `from` (which
+  // must be within one grid step of w): phase_deg = from.phase_deg +
+  // arg(G(w)/G(from.w)).
+  ResponseSample at(const ResponseSample& from, double w_rad_s) const;
+  // Sample at any w inside the walked range (continued from the nearest
+  // sample below it).
+  ResponseSample at(double w_rad_s) const;
+
+ private:
+  ResponseSample make(double w, const ResponseSample& from) const;
+  Response g_;
+  double max_delay_s_ = 0.0;
+  double ratio_ = 1.005;
+  std::vector<ResponseSample> samples_;
+};
+
+// A downward or upward crossing f(sample) = 0 between two neighbouring samples.
+// f is evaluated on the continued response; the root is refined in log
+// frequency with Brent's method to a relative tolerance of 1e-13.
+double refine_crossing(const ResponseWalk& walk, const ResponseSample& a, const ResponseSample& b,
+                       const std::function<double(const ResponseSample&)>& f);
+
+}  // namespace reckon::hq
