@@ -222,3 +222,38 @@ TEST(Compensated, PredictorRestoresThePhaseBandwidth) {
     EXPECT_NEAR(fixed / free, 1.0, c.tol) << c.name << " " << c.delay;
   }
 }
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "airframe/aircraft_toml.h"
+#include "common/data_dir.h"
+
+TEST(Spec, PredictorFromAnotherModelFile) {
+  // predictor:delay=0.2,model=FILE: phi, Gamma from a perturbed aircraft
+  // (Cm_q * 1.2), compensating the nominal one; relative paths resolve
+  // against SpecContext::base_dir.
+  std::ifstream in(reckon::data_dir() / "aircraft" / "utility-uav.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string toml = text.str();
+  const std::string from = "Cm_q_per_rad = -24.0", to = "Cm_q_per_rad = -28.8";
+  ASSERT_NE(toml.find(from), std::string::npos);
+  toml.replace(toml.find(from), from.size(), to);
+  const auto dir = std::filesystem::temp_directory_path() / "reckon_compensate_test";
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "perturbed.toml") << toml; }
+  rc::SpecContext ctx = context("utility-uav");
+  ctx.base_dir = dir;
+  const auto c = rc::parse_compensator_spec("predictor:delay=0.2,model=perturbed.toml", ctx);
+  EXPECT_EQ(c->spec(), "predictor:delay=0.2,model=perturbed.toml,deadband=off,limits=off,predict=theta");
+  const auto perturbed = reckon::airframe::load_aircraft_toml(dir / "perturbed.toml");
+  rc::StatePredictorOptions o;
+  o.delay_s = 0.2;
+  const rc::StatePredictor p(perturbed.pilot_model(), o), nominal(ctx.plant, o);
+  const cd a = c->pilot_view(ctx.plant, 0.2).response(2.0);
+  EXPECT_NEAR(std::abs(a - p.pilot_view(ctx.plant, 0.2).response(2.0)), 0.0, 1e-12);
+  EXPECT_GT(std::abs(a - nominal.pilot_view(ctx.plant, 0.2).response(2.0)), 1e-3);
+  std::filesystem::remove_all(dir);
+}
