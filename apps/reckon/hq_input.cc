@@ -1,9 +1,11 @@
 #include "hq_input.h"
 
 #include <cmath>
+#include <memory>
 
 #include "cli_common.h"
 #include "common/error.h"
+#include "compensate/spec.h"
 #include "lti/model_json.h"
 #include "lti/transfer_function.h"
 
@@ -15,7 +17,7 @@ void HqInput::add_to(CLI::App* cmd) {
   auto* ds = cmd->add_option("--delays", delays_text, "additional delays START:STOP:STEP, s");
   d->excludes(ds);
   ds->excludes(d);
-  cmd->add_option("--compensator", compensator, "compensator in front of the plant: tf:num=..;den=.. or ss:FILE.json");
+  cmd->add_option("--compensator", compensator, "compensator SPEC (e.g. predictor:delay=0.2, leadlag:method=crane,wc=3.5), or tf:num=..;den=.. / ss:FILE.json in series");
   cmd->add_flag("--json", json, "print one JSON document");
 }
 
@@ -66,7 +68,15 @@ HqLoop make_loop(const LoadedModel& m, const std::string& spec) {
     block = lti::load_state_space_json(spec.substr(3));
     if (block.delay_s() != 0) throw InputError("--compensator", "'" + spec + "'", "the block must be delay-free");
   } else {
-    throw InputError("--compensator", "'" + spec + "'", "unknown compensator; expected tf:num=..;den=.. or ss:FILE.json");
+    // Everything else is src/compensate's grammar (spec.h): the criteria read
+    // the compensator's pilot_view(), what the pilot sees per unit of his output.
+    compensate::SpecContext context;
+    context.plant = plant;
+    context.aircraft = m.aircraft;
+    std::shared_ptr<const compensate::Compensator> comp = compensate::parse_compensator_spec(spec, context);
+    loop.compensator = comp->spec();
+    loop.at = [plant, comp](double d) { return comp->pilot_view(plant, d); };
+    return loop;
   }
   loop.compensator = spec;
   loop.at = [plant, block](double d) { return lti::DelayedSystem(plant, d).after(block); };

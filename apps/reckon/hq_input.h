@@ -33,10 +33,13 @@ struct HqLoop {
   std::function<lti::DelayedSystem(double additional_delay_s)> at;
 };
 
-// Compensator specs accepted here until src/compensate's parser is wired in:
-//   tf:num=B0,B1,...;den=A0,A1,...   a delay-free SISO block in series in
-//                                    front of the plant (descending powers)
-//   ss:FILE.json                     a delay-free state-space JSON block, ditto
+// Compensator specs: src/compensate's grammar (compensate/spec.h, e.g.
+// predictor:delay=0.2, leadlag:method=crane,wc=3.5,delay=0.2), analysed
+// through Compensator::pilot_view(); and two plain blocks in series in front
+// of the plant:
+//   tf:num=B0,B1,...;den=A0,A1,...   a delay-free SISO transfer function
+//                                    (descending powers)
+//   ss:FILE.json                     a delay-free state-space JSON block
 HqLoop make_loop(const LoadedModel& m, const std::string& compensator_spec);
 
 }  // namespace reckon::cli

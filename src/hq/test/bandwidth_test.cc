@@ -134,3 +134,25 @@ TEST(BandwidthLevels, UnknownCategoryIsAnInputError) {
 
 }  // namespace
 }  // namespace reckon::hq
+
+namespace reckon::hq {
+namespace {
+
+// A compensated loop is a sum of delayed paths (thesis eq. 3.9). A perfect
+// predictor shows the pilot G + G e^{-s d} - G e^{-s d} = G: every criterion
+// must then read the undelayed plant, through response() alone.
+TEST(Bandwidth, SumOfDelayedPathsIsAnalysedLikeItsSum) {
+  const lti::StateSpace g = test::tf({4.0}, {1, 2.8, 4.0, 0});
+  lti::StateSpace minus_g = g;
+  minus_g = lti::StateSpace(g.A(), g.B(), -g.C(), -g.D());
+  const lti::DelayedSystem perfect(std::vector<lti::DelayedTerm>{{g, 0.1}, {g, 0.3}, {minus_g, 0.3}});
+  const lti::DelayedSystem plain(g, 0.1);
+  const BandwidthResult a = bandwidth(perfect), b = bandwidth(plain);
+  ASSERT_TRUE(a.omega_bw_rad_s && b.omega_bw_rad_s && a.tau_p_s && b.tau_p_s);
+  EXPECT_NEAR(*a.omega_180_rad_s, *b.omega_180_rad_s, 1e-9 * *b.omega_180_rad_s);
+  EXPECT_NEAR(*a.omega_bw_rad_s, *b.omega_bw_rad_s, 1e-9 * *b.omega_bw_rad_s);
+  EXPECT_NEAR(*a.tau_p_s, *b.tau_p_s, 1e-9);
+}
+
+}  // namespace
+}  // namespace reckon::hq
