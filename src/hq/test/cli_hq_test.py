@@ -1,0 +1,97 @@
+"""Contract tests of `reckon hq ...` and `reckon reproduce hq`: the JSON keys
+issue 3 names, nulls with reasons (never NaN), and one-line errors naming the
+field and value. Usage: python3 cli_hq_test.py /path/to/reckon"""
+import json
+import math
+import subprocess
+import sys
+
+RECKON = sys.argv[1]
+failures = []
+
+
+def run(*args):
+    p = subprocess.run([RECKON, *args], capture_output=True, text=True, timeout=600)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL", what)
+
+
+def no_nan(doc):
+    if isinstance(doc, float):
+        return math.isfinite(doc)
+    if isinstance(doc, dict):
+        return all(no_nan(v) for v in doc.values())
+    if isinstance(doc, list):
+        return all(no_nan(v) for v in doc)
+    return True
+
+
+# Bandwidth keys and the delay bookkeeping.
+rc, out, err = run("hq", "bandwidth", "--aircraft", "utility-uav", "--delays", "0:0.2:0.1", "--json")
+check(rc == 0, "bandwidth exit 0: " + err)
+doc = json.loads(out)
+keys = {"delay_s", "omega_180_rad_s", "omega_bw_phase_rad_s", "omega_bw_gain_rad_s", "omega_bw_rad_s",
+        "limited_by", "tau_p_s", "level", "chr_fixed_base", "chr_inflight", "total_delay_s"}
+check(len(doc["points"]) == 3, "three delays")
+for p in doc["points"]:
+    check(keys <= set(p), "bandwidth keys: missing %s" % (keys - set(p)))
+    check(abs(p["total_delay_s"] - p["delay_s"] - 0.183) < 1e-12, "total delay = baseline 0.183 + delay")
+# omega_BW falls and tau_p grows with delay.
+bw = [p["omega_bw_rad_s"] for p in doc["points"]]
+tp = [p["tau_p_s"] for p in doc["points"]]
+check(bw[0] > bw[1] > bw[2] and tp[0] < tp[1] < tp[2], "bandwidth trend with delay")
+
+# A plant that never reaches -180 deg: nulls with reasons.
+with open("hq_cli_never180.json", "w") as f:
+    json.dump({"name": "lag", "A": [[0, 1], [0, -1]], "B": [[0], [1]], "C": [[1, 0]], "D": [[0]], "delay_s": 0.0}, f)
+rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_never180.json", "--delay", "0", "--json")
+p = json.loads(out)["points"][0]
+check(p["tau_p_s"] is None and p["level"] is None and "tau_p_s" in p["reasons"], "undefined tau_p is null with a reason")
+check(abs(p["omega_bw_phase_rad_s"] - 1.0) < 1e-9, "1/(s(s+1)) phase bandwidth 1 rad/s")
+
+# Neal-Smith and OCM keys.
+rc, out, err = run("hq", "neal-smith", "--aircraft", "f8-dfbw-landing", "--category", "C", "--delay", "0.06", "--json")
+check(rc == 0, "neal-smith exit 0: " + err)
+p = json.loads(out)["points"][0]
+for k in ["delay_s", "pilot_gain", "lead_s", "lag_s", "compensation_deg", "resonance_db", "droop_db",
+          "phase_margin_deg", "level"]:
+    check(k in p, "neal-smith key " + k)
+check(abs(p["droop_db"] + 3) < 1e-6, "droop -3 dB")
+rc, out, err = run("hq", "ocm", "--aircraft", "vra-105", "--delays", "0:0.4:0.2", "--json")
+check(rc == 0, "ocm exit 0: " + err)
+pts = json.loads(out)["points"]
+for p in pts:
+    for k in ["delay_s", "cost_J", "rms_error", "crossover_rad_s", "hqr"]:
+        check(k in p, "ocm key " + k)
+check(pts[0]["crossover_rad_s"] > pts[1]["crossover_rad_s"] > pts[2]["crossover_rad_s"], "OCM crossover regression")
+
+# Bad input: non-zero exit, one line naming field and value.
+for args, field in [(["hq", "bandwidth", "--aircraft", "utility-uav", "--delays", "0.3:0.1:0.1"], "--delays"),
+                    (["hq", "bandwidth", "--aircraft", "utility-uav", "--category", "D"], "--category"),
+                    (["hq", "neal-smith", "--aircraft", "utility-uav", "--variant", "new"], "--variant"),
+                    (["hq", "bandwidth", "--aircraft", "utility-uav", "--delay", "-0.1"], "--delay"),
+                    (["hq", "bandwidth", "--aircraft", "utility-uav", "--compensator", "bogus"], "compensator")]:
+    rc, out, err = run(*args)
+    check(rc != 0 and out == "" and field in err and len(err.strip().splitlines()) == 1,
+          "bad input %s -> %r" % (args, err))
+with open("hq_cli_unstable.json", "w") as f:
+    json.dump({"name": "unstable", "A": [[1.0]], "B": [[1]], "C": [[1]], "D": [[0]], "delay_s": 0.1}, f)
+rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_unstable.json", "--json")
+check(rc != 0 and "unstable" in err, "unstable plant is an error: " + err)
+
+# Reproduction summary.
+rc, out, err = run("reproduce", "hq", "--json")
+check(rc == 0, "reproduce hq exit 0: " + err)
+doc = json.loads(out)
+for m in ["bandwidth", "neal_smith", "ocm"]:
+    check({"mae_chr", "level_agreement"} <= set(doc["summary"][m]), "summary keys " + m)
+check(len(doc["points"]) > 40, "reproduction points")
+check(no_nan(doc), "no NaN in reproduce hq")
+
+print("cli_hq: %d failures" % len(failures))
+sys.exit(1 if failures else 0)
