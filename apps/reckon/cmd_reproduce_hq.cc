@@ -2,6 +2,7 @@
 // Neal-Smith, OCM) regenerated for the F-8 DFBW, the Princeton VRA and the
 // Utility UAV, against the flight-test average ratings. `reproduce` is shared
 // with other families: whoever registers first creates it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -72,7 +73,7 @@ std::vector<std::string> write_charts(const hq::HqReproduction& r, const std::st
     std::vector<std::string> order;
     for (const auto& p : r.points) {
       if (p.config.category != cat) continue;
-      if (!bw.count(p.config.id)) order.push_back(p.config.id);
+      if (std::find(order.begin(), order.end(), p.config.id) == order.end()) order.push_back(p.config.id);
       if (p.bandwidth.omega_bw_rad_s && p.bandwidth.tau_p_s) {
         auto& t = bw[p.config.id];
         t.label = p.config.id;
