@@ -1,6 +1,8 @@
 // reckon simulate | sweep | sweep merge | reproduce sim (issue 5).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -10,6 +12,7 @@
 
 #include "cli_common.h"
 #include "commands.h"
+#include "airframe/catalogue.h"
 #include "common/data_dir.h"
 #include "common/error.h"
 #include "sim/experiment.h"
@@ -257,7 +260,7 @@ void merge(const std::vector<std::string>& files, bool as_json) {
 
 struct ReproArgs {
   sm::ReproduceOptions o;
-  std::string data_dir;
+  std::string data_dir, plots;
   int threads = 0;
   bool json = false, no_extras = false;
 };
@@ -303,11 +306,70 @@ void print_variant(const sm::ReproVariant& v) {
   }
 }
 
+// Figures 3.39-3.43 / 3.73-3.83 style time histories: the VRA 105 KIAS
+// landing configuration, a 10 deg smoothed step and a 17.5 ft/s 1 - cos gust,
+// at 100-400 ms, uncompensated and with the full-state predictor; CSV per
+// case plus a gnuplot script (run when gnuplot is on the PATH).
+std::vector<std::string> write_plots(const std::string& dir, int stick_hz) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> files;
+  const double delays[] = {0.1, 0.2, 0.3, 0.4};
+  std::ofstream gp(std::filesystem::path(dir) / "plots.gp");
+  gp << "set terminal pngcairo size 900,600\nset datafile separator ','\nset key left top\nset grid\n";
+  for (const std::string kind : {"tracking", "gust"}) {
+    for (const std::string comp : {"none", "predictor"}) {
+      const std::string png = kind + "_" + comp + ".png";
+      gp << "set output '" << png << "'\nset title 'vra-105, " << kind << ", compensator " << comp
+         << "'\nset xlabel 't (s)'\nset ylabel 'theta (deg)'\nplot ";
+      bool first = true;
+      for (double d : delays) {
+        sm::LoopConfig c;
+        c.aircraft = airframe::load_catalogue_aircraft("vra-105");
+        c.rates.stick_hz = stick_hz;
+        c.delays.uplink_s = 0;
+        c.delays.downlink_s = 0;
+        c.delays.additional_s = d;
+        c.delays.mode = sm::AdditionalDelayMode::interpolated;
+        c.pilot.kind = sm::PilotKind::crossover;
+        c.pilot.omega_c_rad_s = 2.5;
+        c.pilot.delay_s = 0.25;
+        c.pilot = sm::resolve_pilot(c.pilot, c.aircraft.pilot_model());
+        if (kind == "tracking") {
+          c.task = sm::smoothed_step_task(10 * std::numbers::pi / 180, 3.5, 1.0, 10.0);
+        } else {
+          c.task = sm::gust_rejection_task(10.0);
+          c.gust.peak_m_s = 17.5 * 0.3048;
+          c.gust.start_s = 1.0;
+          c.gust.omega_rad_s = 3.5;
+        }
+        if (comp != "none") c.compensator = sm::make_compensator_hook(comp, c.aircraft, {});
+        sm::Simulation sim(c);
+        sm::TimeHistory h;
+        sim.run(1, &h);
+        const std::string name = kind + "_" + comp + "_" + std::to_string(static_cast<int>(std::lround(d * 1000))) + "ms.csv";
+        write_csv((std::filesystem::path(dir) / name).string(), h, c.task);
+        files.push_back(name);
+        if (first && kind == "tracking") gp << "'" << name << "' using 1:2 with lines title 'theta_T', ";
+        gp << (first ? "" : ", ") << "'" << name << "' using 1:8 with lines title '" << d * 1000 << " ms'";
+        first = false;
+      }
+      gp << "\n";
+      files.push_back(png);
+    }
+  }
+  gp.close();
+  const std::string cmd = "cd '" + dir + "' && command -v gnuplot >/dev/null 2>&1 && gnuplot plots.gp >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) files.push_back("(gnuplot not run: plots.gp written)");
+  return files;
+}
+
 void reproduce(ReproArgs a) {
   a.o.threads = a.threads > 0 ? a.threads : default_threads();
   a.o.extras = !a.no_extras;
   const std::filesystem::path dir = a.data_dir.empty() ? reckon::data_dir() / "thesis" : std::filesystem::path(a.data_dir);
   const sm::Reproduction r = sm::reproduce_section55(a.o, dir);
+  std::vector<std::string> plot_files;
+  if (!a.plots.empty()) plot_files = write_plots(a.plots, 120);
   if (a.json) {
     json variants = json::array(), extras = json::array(), margins = json::array();
     for (const auto& v : r.variants) variants.push_back(repro_variant_json(v));
@@ -331,7 +393,8 @@ void reproduce(ReproArgs a) {
                     {"extras", extras},
                     {"pilot", pilot},
                     {"units", "RMS tracking error, deg"},
-                    {"assumptions", r.assumptions}});
+                    {"assumptions", r.assumptions},
+                    {"plots", json{{"dir", a.plots}, {"files", plot_files}}}});
     return;
   }
   std::printf("reckon reproduce sim: thesis Section 5.5 (Tables 5.2-5.5), %d runs per point, seed %llu\n", r.runs,
@@ -345,6 +408,7 @@ void reproduce(ReproArgs a) {
   std::printf("RMS tracking error (deg): published vs ours\n");
   for (const auto& v : r.variants) print_variant(v);
   for (const auto& v : r.extras) print_variant(v);
+  if (!plot_files.empty()) std::printf("\nplots in %s: %zu files (vra-105 tracking and gust rejection, 100-400 ms)\n", a.plots.c_str(), plot_files.size());
   std::printf("\nassumptions:\n");
   for (const auto& s : r.assumptions) std::printf("  - %s\n", s.c_str());
 }
@@ -362,6 +426,7 @@ void register_reproduce_sim(CLI::App& parent) {
   c->add_option("--cm-alpha", args->o.cm_alpha_sensitivity_per_deg, "Cm_alpha of the sensitivity row, 1/deg (0.0025)");
   c->add_option("--data-dir", args->data_dir, "folder with t5_2_5_simulation_rms_error.csv");
   c->add_flag("--no-extras", args->no_extras, "only the four tables");
+  c->add_option("--plots", args->plots, "also write vra-105 tracking/gust time histories (Figs. 3.39-3.43, 3.73-3.83) here");
   c->add_flag("--json", args->json, "print one JSON document");
   c->callback([args] { reproduce(*args); });
 }
