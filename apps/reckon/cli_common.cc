@@ -1,6 +1,7 @@
 #include "cli_common.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -9,6 +10,15 @@
 namespace reckon::cli {
 
 void print_json(const nlohmann::json& doc) { std::cout << doc.dump(1) << std::endl; }
+
+void print_matrix(const char* name, const Eigen::MatrixXd& m) {
+  std::printf("  %s =\n", name);
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    std::printf("   ");
+    for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %14.6g", m(i, j));
+    std::printf("\n");
+  }
+}
 
 double parse_number(const std::string& field, const std::string& text) {
   const char* begin = text.c_str();

@@ -1,5 +1,6 @@
 #pragma once
 // Shared pieces of the command line: JSON printing, list/range parsing.
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -13,6 +14,9 @@ void print_json(const nlohmann::json& doc);
 std::vector<double> parse_number_list(const std::string& field, const std::string& text);
 // "START:STOP:STEP" inclusive of STOP (within STEP/1e6); throws InputError.
 std::vector<double> parse_range(const std::string& field, const std::string& text);
+// Prints "  NAME =" and the rows of m, for the human-readable output.
+void print_matrix(const char* name, const Eigen::MatrixXd& m);
+
 // A finite double; throws InputError naming `field`.
 double parse_number(const std::string& field, const std::string& text);
 

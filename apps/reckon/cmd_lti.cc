@@ -16,17 +16,6 @@ namespace reckon::cli {
 
 using nlohmann::json;
 
-namespace {
-void print_matrix(const char* name, const lti::Matrix& m) {
-  std::printf("  %s =\n", name);
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    std::printf("   ");
-    for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %14.6g", m(i, j));
-    std::printf("\n");
-  }
-}
-}  // namespace
-
 void register_lti_commands(CLI::App& app) {
   auto* lti_cmd = app.add_subcommand("lti", "linear-systems tools on a model");
   lti_cmd->require_subcommand(1);

@@ -49,14 +49,6 @@ std::optional<json> pitch_literal_factors(const lti::StateSpace& sys) {
   return json{{"omega_sp_rad_s", w}, {"zeta_sp", two_zw / (2 * w)}, {"T_theta2_s", tf.num(0) / tf.num(1)}, {"K_theta", tf.num(0)}};
 }
 
-void print_matrix(const char* name, const lti::Matrix& m) {
-  std::printf("  %s =\n", name);
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    std::printf("   ");
-    for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %14.6g", m(i, j));
-    std::printf("\n");
-  }
-}
 
 double require_delay(double d, const char* field = "--delay") {
   if (!std::isfinite(d) || d < 0) throw InputError(field, format_number(d), "delay must be finite and >= 0 s");
