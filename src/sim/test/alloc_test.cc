@@ -48,7 +48,7 @@ TEST(Allocation, UncompensatedRunDoesNotAllocate) {
 }
 
 TEST(Allocation, CompensatedRunDoesNotAllocatePerStep) {
-  if (!compensators_available()) GTEST_SKIP();
+  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   LoopConfig c = loop();
   c.compensator = make_compensator_hook("kalman:measure=alpha-q-theta-kalman", c.aircraft, {});
   Simulation sim(c);

@@ -11,7 +11,7 @@ namespace reckon::sim {
 namespace {
 
 TEST(Reproduce, Section55PatternAndPublishedColumns) {
-  if (!compensators_available()) GTEST_SKIP() << "built without compensate";
+  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   ReproduceOptions o;
   o.runs = 3;
   o.threads = 2;
