@@ -17,6 +17,9 @@ void require(bool ok) {
 }
 
 void roundtrip(const Message& m) {
+  // Read every field of every decoded message: the check here is ASan/UBSan
+  // (an out-of-bounds or misaligned read traps); the byte comparison below
+  // checks the values.
   for (const auto& f : m.def->fields) (void)m.read(f);
   FrameParser p;
   p.feed_datagram(encode_frame(m));
