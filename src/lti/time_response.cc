@@ -27,7 +27,12 @@ void require_input(const StateSpace& sys, int input) {
 }
 }  // namespace
 
-Matrix step_response(const StateSpace& sys, const std::vector<double>& t, double extra_delay_s, int input) {
+namespace {
+// y(t_k) for each grid time, zero before the total delay; response(te)
+// gives the output column te seconds after the (delayed) input.
+template <class Response>
+Matrix sample_after_delay(const StateSpace& sys, const std::vector<double>& t, double extra_delay_s, int input,
+                          Response response) {
   require_time_grid(t);
   require_delay(extra_delay_s);
   require_input(sys, input);
@@ -35,27 +40,23 @@ Matrix step_response(const StateSpace& sys, const std::vector<double>& t, double
   Matrix y = Matrix::Zero(sys.n_outputs(), static_cast<Eigen::Index>(t.size()));
   for (std::size_t k = 0; k < t.size(); ++k) {
     const double te = t[k] - tau;
-    if (te < 0) continue;
-    // Exact: x(te) = integral_0^te e^{As} ds B, through Van Loan, each time
-    // independently so no error accumulates along the grid.
-    const Matrix x = van_loan(sys.A(), sys.B().col(input), te).gamma;
-    y.col(static_cast<Eigen::Index>(k)) = sys.C() * x + sys.D().col(input);
+    if (te >= 0) y.col(static_cast<Eigen::Index>(k)) = response(te);
   }
   return y;
 }
+}  // namespace
+
+Matrix step_response(const StateSpace& sys, const std::vector<double>& t, double extra_delay_s, int input) {
+  // Exact: x(te) = integral_0^te e^{As} ds B, through Van Loan, each time
+  // independently so no error accumulates along the grid.
+  return sample_after_delay(sys, t, extra_delay_s, input, [&](double te) -> Vector {
+    return sys.C() * van_loan(sys.A(), sys.B().col(input), te).gamma + sys.D().col(input);
+  });
+}
 
 Matrix impulse_response(const StateSpace& sys, const std::vector<double>& t, double extra_delay_s, int input) {
-  require_time_grid(t);
-  require_delay(extra_delay_s);
-  require_input(sys, input);
-  const double tau = sys.delay_s() + extra_delay_s;
-  Matrix y = Matrix::Zero(sys.n_outputs(), static_cast<Eigen::Index>(t.size()));
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const double te = t[k] - tau;
-    if (te < 0) continue;
-    y.col(static_cast<Eigen::Index>(k)) = sys.C() * expm(sys.A() * te) * sys.B().col(input);
-  }
-  return y;
+  return sample_after_delay(sys, t, extra_delay_s, input,
+                            [&](double te) -> Vector { return sys.C() * expm(sys.A() * te) * sys.B().col(input); });
 }
 
 Matrix lsim(const StateSpace& sys, const Matrix& u, const std::vector<double>& t, const Vector& x0) {
