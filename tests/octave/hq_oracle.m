@@ -4,6 +4,7 @@
 % response of generated models (seeded), crossings refined with fzero, to
 % 1e-6 relative. Usage: octave --no-gui -q hq_oracle.m /path/to/reckon WORKDIR
 pkg load control;
+addpath(fileparts(mfilename("fullpath")));  % mat2json.m, write_model.m
 args = argv();
 reckon = args{1};
 work = args{2};
@@ -11,20 +12,6 @@ if !exist(work, "dir") mkdir(work); end
 rand("seed", 31415); randn("seed", 31415);
 failures = 0; checks = 0;
 
-function s = mat2json(M)
-  rows = cell(1, rows(M));
-  for i = 1:numel(rows)
-    rows{i} = ["[" strjoin(arrayfun(@(x) sprintf("%.17g", x), M(i, :), "UniformOutput", false), ",") "]"];
-  end
-  s = ["[" strjoin(rows, ",") "]"];
-end
-
-function write_model(path, A, B, C, D, delay)
-  fid = fopen(path, "w");
-  fprintf(fid, "{\"name\": \"hq_oracle\", \"A\": %s, \"B\": %s, \"C\": %s, \"D\": %s, \"delay_s\": %.17g}", ...
-          mat2json(A), mat2json(B), mat2json(C), mat2json(D), delay);
-  fclose(fid);
-end
 
 % G(jw) with the exact delay, Octave's own frequency response of ss().
 function g = resp(sys, tau, w)
@@ -104,7 +91,7 @@ for n = 2:5
     model_delay = 0.05 * (variant > 2);
     sys = ss(A, B, C, D);
     file = fullfile(work, sprintf("hq_model_%d_%d.json", n, variant));
-    write_model(file, A, B, C, D, model_delay);
+    write_model(file, "hq_oracle", A, B, C, D, model_delay);
     [status, out] = system(sprintf("%s hq bandwidth --model %s --delays 0:0.35:0.05 --json", reckon, file));
     if status != 0
       printf("FAIL reckon exit %d for %s: %s\n", status, file, out); failures += 1; continue;

@@ -3,6 +3,7 @@
 % generated here (seeded), compared to 1e-6 relative (1e-4 s for the
 % effective delay). Usage: octave --no-gui -q oracle.m /path/to/reckon WORKDIR
 pkg load control;
+addpath(fileparts(mfilename("fullpath")));  % mat2json.m, write_model.m
 args = argv();
 reckon = args{1};
 work = args{2};
@@ -10,21 +11,6 @@ if !exist(work, "dir") mkdir(work); end
 rand("seed", 20001); randn("seed", 20001);
 failures = 0; checks = 0;
 
-function s = mat2json(M)
-  % Octave's jsonencode flattens a column vector; write rows explicitly.
-  rows = cell(1, rows(M));
-  for i = 1:numel(rows)
-    rows{i} = ["[" strjoin(arrayfun(@(x) sprintf("%.17g", x), M(i, :), "UniformOutput", false), ",") "]"];
-  end
-  s = ["[" strjoin(rows, ",") "]"];
-end
-
-function write_model(path, A, B, C, D, delay)
-  fid = fopen(path, "w");
-  fprintf(fid, "{\"name\": \"oracle\", \"A\": %s, \"B\": %s, \"C\": %s, \"D\": %s, \"delay_s\": %.17g}", ...
-          mat2json(A), mat2json(B), mat2json(C), mat2json(D), delay);
-  fclose(fid);
-end
 
 function doc = run_reckon(cmd)
   [status, out] = system(cmd);
@@ -74,7 +60,7 @@ models{end+1} = struct("A", Asp, "B", [-0.3; -20.5; 0], "C", [0 0 1], "D", 0, "d
 for k = 1:numel(models)
   M = models{k};
   path = fullfile(work, sprintf("model_%02d.json", k));
-  write_model(path, M.A, M.B, M.C, M.D, M.delay);
+  write_model(path, "oracle", M.A, M.B, M.C, M.D, M.delay);
   sys = ss(M.A, M.B, M.C, M.D);
   extra = 0.1 * mod(k, 3);
   tau = M.delay + extra;
@@ -142,7 +128,7 @@ steps = {struct("A", [-1 1; 0 -1.5], "B", [0; 1], "C", [1 0], "delay", 0), ...
 for k = 1:numel(steps)
   S = steps{k};
   path = fullfile(work, sprintf("step_%02d.json", k));
-  write_model(path, S.A, S.B, S.C, 0, S.delay);
+  write_model(path, "oracle", S.A, S.B, S.C, 0, S.delay);
   sys = ss(S.A, S.B, S.C, 0);
   extra = 0.05;
   tau = S.delay + extra;
