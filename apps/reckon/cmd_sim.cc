@@ -18,6 +18,7 @@
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
 #include "sim/reproduce.h"
+#include "sim_pilots.h"
 
 namespace reckon::cli {
 
@@ -48,10 +49,17 @@ json pilot_json(const sm::LoopConfig& c) {
   if (p.kind == sm::PilotKind::neal_smith) {
     j["fast_pole_rad_s"] = p.fast_pole_rad_s;
     j["integrator"] = p.integrator;
-  } else {
+  } else if (p.kind == sm::PilotKind::crossover) {
     j["omega_c_rad_s"] = p.omega_c_rad_s;
     j["neuromuscular_s"] = p.neuromuscular_s;
+  } else {
+    for (const char* k : {"gain", "lead_s", "lag_s"}) j.erase(k);
+    j["remnant"] = p.remnant;
+    j["command_rms_deg"] = p.command_rms_rad * kDeg;
+    j["rate_window_s"] = p.rate_window_s;
   }
+  if (!p.source.empty()) j["source"] = p.source;
+  for (const auto& [k, v] : p.report) j[k] = v;
   return j;
 }
 
@@ -121,7 +129,7 @@ struct SimArgs {
 };
 
 void simulate(const SimArgs& a) {
-  sm::Experiment e = sm::load_experiment(a.file);
+  sm::Experiment e = sm::load_experiment(a.file, sim_pilot_resolver());
   if (a.runs > 0) e.runs = a.runs;
   if (a.seed >= 0) e.seed = static_cast<std::uint64_t>(a.seed);
   const int threads = a.threads > 0 ? a.threads : default_threads();
@@ -168,7 +176,7 @@ std::pair<int, int> parse_shard(const std::string& s) {
 void sweep(const SweepArgs& a) {
   if (a.file.empty()) throw InputError("EXPERIMENT", "(missing)", "reckon sweep EXPERIMENT.toml --delays START:STOP:STEP");
   if (a.delays.empty()) throw InputError("--delays", "(missing)", "give START:STOP:STEP in seconds");
-  sm::Experiment e = sm::load_experiment(a.file);
+  sm::Experiment e = sm::load_experiment(a.file, sim_pilot_resolver());
   if (a.runs > 0) e.runs = a.runs;
   const std::vector<double> grid = parse_range("--delays", a.delays);
   for (double d : grid)

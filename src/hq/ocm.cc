@@ -56,9 +56,16 @@ struct Model {
   int iu = 0;  // index of u in chi
 };
 
-}  // namespace
+// The converged OCM: model, gains, Kalman filter, covariances, noise.
+struct Solution {
+  Model m;
+  Matrix K, Kx, Ae, Acl, Phi, Lk, X, Xhat, Etau;
+  Vector Vy;
+  double Vu = 0, Lu = 0, g = 0, achieved_lag_s = 0;
+  int iterations = 0;
+};
 
-OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
+Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
   if (!sys.is_stable(true))
     throw InputError("model", "unstable", "the OCM pilot is undefined for a plant with right-half-plane poles");
   auto positive = [](const char* field, double v) {
@@ -69,9 +76,6 @@ OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
   positive("motor_noise_ratio", o.motor_noise_ratio);
   positive("neuromuscular_lag_s", o.neuromuscular_lag_s);
   positive("forcing_bandwidth_rad_s", o.forcing_bandwidth_rad_s);
-
-  OcmResult r;
-  auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
 
   // chi = [plant (Pade delay), c, c_dot, u]; input udot; noise into the filter.
   const lti::StateSpace p = sys.pade_state_space(o.pade_order);
@@ -107,10 +111,10 @@ OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
   };
   const double target_lu = 1.0 / o.neuromuscular_lag_s;
   const double log_g = brent_root([&](double lg) { return std::log(gain_for(lg)(0, m.iu) / target_lu); }, -14.0, 8.0, 1e-10);
-  r.control_rate_weight = std::pow(10.0, log_g);
+  const double g = std::pow(10.0, log_g);
   const Matrix K = gain_for(log_g);
   const double Lu = K(0, m.iu);
-  r.neuromuscular_lag_s = 1.0 / Lu;
+  const double achieved_lag_s = 1.0 / Lu;
   // The neuromuscular lag acts on the true u: tau_N udot + u = u_c + v_m,
   // u_c = -K_x x_hat / L_u (Kleinman, Baron & Levison). The pilot's internal
   // model and predictor therefore run on A_e = A0 - B0 L_u e_u', with the
@@ -132,6 +136,7 @@ OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
   Matrix X, Xhat, Lk, Etau_last;
   const Matrix reg = 1e-12 * Matrix::Identity(n, n);
   bool converged = false;
+  int iterations = 0;
   for (int it = 1; it <= o.max_iterations; ++it) {
     const Matrix W = m.E * m.E.transpose() + m.B0 * m.B0.transpose() * (Lu * Lu * Vu) + reg;
     const lti::KalmanResult kf = lti::kalman_continuous(Ae, Matrix::Identity(n, n), m.Cy, W, Matrix(Vy.asDiagonal()));
@@ -147,7 +152,7 @@ OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
     const double change = std::max({std::abs(Vy_new(0) / Vy(0) - 1), std::abs(Vy_new(1) / Vy(1) - 1), std::abs(Vu_new / Vu - 1)});
     Vy = Vy_new;
     Vu = Vu_new;
-    r.iterations = it;
+    iterations = it;
     if (change < o.tolerance) {
       converged = true;
       break;
@@ -156,6 +161,40 @@ OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
   if (!converged)
     throw NumericalError("OCM noise iteration did not converge in " + std::to_string(o.max_iterations) + " iterations");
 
+  Solution sol;
+  sol.m = m;
+  sol.K = K;
+  sol.Kx = Kx;
+  sol.Ae = Ae;
+  sol.Acl = Acl;
+  sol.Phi = Phi;
+  sol.Lk = Lk;
+  sol.X = X;
+  sol.Xhat = Xhat;
+  sol.Etau = Etau_last;
+  sol.Vy = Vy;
+  sol.Vu = Vu;
+  sol.Lu = Lu;
+  sol.g = g;
+  sol.achieved_lag_s = achieved_lag_s;
+  sol.iterations = iterations;
+  return sol;
+}
+
+}  // namespace
+
+OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
+  OcmResult r;
+  auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
+  const Solution sol = solve(sys, o);
+  const Model& m = sol.m;
+  const Matrix &K = sol.K, &Kx = sol.Kx, &Ae = sol.Ae, &Phi = sol.Phi, &Lk = sol.Lk, &X = sol.X, &Xhat = sol.Xhat,
+               &Etau_last = sol.Etau;
+  const double Lu = sol.Lu, tau = o.observation_delay_s, ww = o.forcing_bandwidth_rad_s;
+  const int n = static_cast<int>(Ae.rows());
+  r.control_rate_weight = sol.g;
+  r.neuromuscular_lag_s = sol.achieved_lag_s;
+  r.iterations = sol.iterations;
   const double e2 = (m.Ce * X * m.Ce.transpose())(0, 0);
   // udot = -K_x chi_hat - L_u u without the motor noise; u = u_hat + error.
   const double udot2 = (K * Xhat * K.transpose())(0, 0) + Lu * Lu * Etau_last(m.iu, m.iu);
@@ -215,6 +254,24 @@ OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
   r.bacon_schmidt_compensation_deg = comp;
   r.bacon_schmidt_level = neal_smith_level(neal_smith_boundaries_old(), comp, peak);
   return r;
+}
+
+OcmPilot ocm_pilot(const lti::DelayedSystem& sys, const OcmOptions& o) {
+  const Solution sol = solve(sys, o);
+  OcmPilot p;
+  p.A = sol.Ae;
+  p.B = sol.m.B0;
+  p.C_y = sol.m.Cy;
+  p.L = sol.Lk;
+  p.K = sol.Kx;
+  p.u_index = sol.m.iu;
+  p.neuromuscular_rate_rad_s = sol.Lu;
+  p.delay_s = o.observation_delay_s;
+  p.observation_noise[0] = sol.Vy(0);
+  p.observation_noise[1] = sol.Vy(1);
+  p.motor_noise = sol.Vu;
+  p.result = ocm(sys, o);
+  return p;
 }
 
 }  // namespace reckon::hq

@@ -48,6 +48,7 @@ CompensatorHook make_compensator_hook(const std::string& spec, const airframe::A
     return std::make_unique<CompensateStage>(comp->discretise(frame_s, additional_s));
   };
   hook.compensated_delay_s = [comp](double additional_s) { return comp->compensated_delay_s(additional_s); };
+  hook.pilot_view = [comp](const lti::StateSpace& plant, double additional_s) { return comp->pilot_view(plant, additional_s); };
   return hook;
 }
 

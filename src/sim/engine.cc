@@ -89,6 +89,7 @@ Simulation::Simulation(const LoopConfig& config)
   const double dt_stick = 1.0 / r.stick_hz, dt_tel = 1.0 / r.telemetry_hz, frame = 1.0 / r.display_hz;
   if (!config_.open_loop) pilot_ = Pilot(config_.pilot, dt_stick);
   turbulence_ = DiscreteTurbulence(config_.turbulence, config_.aircraft.flight_condition.airspeed_m_s, 1.0 / r.plant_hz);
+  forcing_ = DiscreteForcing(config_.task.forcing_bandwidth_rad_s, config_.task.forcing_sigma_rad, dt_stick);
   const Delays& d = config_.delays;
   additional_eff_s_ = d.additional_effective_s(r.display_hz);
   total_delay_s_ = d.uplink_s + d.downlink_s + additional_eff_s_;
@@ -118,7 +119,9 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
   Rng sensor_rng(derive_seed(seed, static_cast<std::uint64_t>(Stream::sensor)));
   if (h) h->resize(static_cast<std::size_t>(n_samples_));
   plant_.reset();
-  if (!config_.open_loop) pilot_.reset();
+  Rng task_rng(derive_seed(seed, static_cast<std::uint64_t>(Stream::task)));
+  forcing_.reset(task_rng);
+  if (!config_.open_loop) pilot_.reset(derive_seed(seed, static_cast<std::uint64_t>(Stream::pilot_remnant)));
   turbulence_.reset(turb_rng);
   if (stage_) stage_->reset();
   uplink_.reset(0.0);
@@ -165,7 +168,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       shown_hold = stage_ ? stage_->step({stick_hold, a, q, th}) : th;
     }
     if (flags & 4u) {
-      const double thT = config_.task.command_at(t);
+      const double thT = config_.task.command_at(t) + forcing_.next(task_rng);
       const double stick = config_.open_loop ? config_.pilot.gain * thT : pilot_.step(thT - shown_hold);
       stick_hold = stick;
       uplink_.push(stick);

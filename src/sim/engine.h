@@ -27,8 +27,10 @@
 #include <vector>
 
 #include "airframe/aircraft.h"
+#include "lti/delayed_system.h"
 #include "sim/delay_line.h"
 #include "sim/display_stage.h"
+#include "sim/forcing.h"
 #include "sim/metrics.h"
 #include "sim/pilot.h"
 #include "sim/plant.h"
@@ -64,6 +66,9 @@ struct CompensatorHook {
   // The delay the stage compensates (the RMSTE shift, Appendix F.3.1).
   std::function<double(double additional_delay_s)> compensated_delay_s;
   bool active() const { return static_cast<bool>(make); }
+  // Its linear face (what the pilot sees per unit stick), for the analyses
+  // that choose a pilot; null when unknown.
+  std::function<lti::DelayedSystem(const lti::StateSpace& plant, double additional_delay_s)> pilot_view;
 };
 
 struct LoopConfig {
@@ -118,6 +123,7 @@ class Simulation {
   Plant plant_;
   Pilot pilot_;
   DiscreteTurbulence turbulence_;
+  DiscreteForcing forcing_;  // the task's random command, if any
   std::unique_ptr<DisplayStage> stage_;
   DelayLine uplink_, down_alpha_, down_q_, down_theta_, theta_hist_;
   FrameDelay frame_alpha_, frame_q_, frame_theta_;

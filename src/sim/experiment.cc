@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -118,10 +119,29 @@ class Table {
   std::set<std::string> seen_;
 };
 
+// Fills the task- and rate-dependent defaults of an analysed pilot, then asks
+// the resolver.
+PilotSpec resolve_requested_pilot(PilotRequest rq, const PilotResolver& resolver, LoopConfig c) {
+  PilotSpec& p = c.pilot;
+  if (rq.kind == PilotRequestKind::ocm) {
+    if (rq.forcing_bandwidth_rad_s == 0)
+      rq.forcing_bandwidth_rad_s = c.task.forcing_bandwidth_rad_s > 0 ? c.task.forcing_bandwidth_rad_s : 1.0;
+    if (p.rate_window_s == 0) p.rate_window_s = 1.0 / c.rates.display_hz;
+    if (p.command_rms_rad == 0) {
+      p.command_rms_rad = task_command_rms_rad(c.task, c.duration_s, c.rates.stick_hz);
+      if (!(p.command_rms_rad > 0))
+        throw InputError("pilot.command_rms_deg", "(missing)", "the task's command is zero: give the command RMS that scales the remnant");
+    }
+  }
+  PilotSpec out = resolver(rq, c);
+  out.validate();
+  return out;
+}
+
 }  // namespace
 
 Experiment parse_experiment(const std::string& text, const std::filesystem::path& base_dir,
-                            const std::string& source_name) {
+                            const std::string& source_name, const PilotResolver& resolver) {
   toml::table root;
   try {
     root = toml::parse(text, source_name);
@@ -187,28 +207,79 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     Table t(pt, "pilot");
     const std::string model = t.string("model", "neal_smith");
     PilotSpec& p = c.pilot;
-    p.delay_s = t.number("delay_s", 0.3);
+    PilotRequest& rq = ex.pilot_request;
     p.stick_limit = t.number("stick_limit", 1.0);
-    p.lead_s = t.number("lead_s", 0.0);
-    p.lag_s = t.number("lag_s", 0.0);
-    if (model == "neal_smith") {
+    // Keys an analysis sets: an error if the file gives them too.
+    auto chosen_by_analysis = [&](std::initializer_list<const char*> keys, const std::string& what) {
+      for (const char* k : keys)
+        if (t.has(k)) throw InputError(t.field(k), node_text(*pt->get(k)), "is chosen by " + what + "; do not give it");
+    };
+    const std::string from = t.string("from", "");
+    if (!from.empty() && !(model == "neal_smith" && from == "analysis"))
+      throw InputError("pilot.from", from, model == "neal_smith" ? "must be \"analysis\" (or absent)"
+                                                                  : "only a neal_smith pilot can come from the analysis");
+    if (model == "neal_smith" && from == "analysis") {
+      chosen_by_analysis({"gain", "lead_s", "lag_s", "delay_s", "integrator"}, "the Neal-Smith analysis");
       p.kind = PilotKind::neal_smith;
-      if (!t.has("gain")) throw InputError("pilot.gain", "(missing)", "a neal_smith pilot needs its gain");
+      rq.kind = PilotRequestKind::neal_smith_analysis;
+      rq.variant = t.string("variant", "original");
+      if (rq.variant != "original" && rq.variant != "milstd")
+        throw InputError("pilot.variant", rq.variant, "must be original or milstd");
+      rq.category = t.string("category", "A");
+      if (rq.category != "A" && rq.category != "B" && rq.category != "C")
+        throw InputError("pilot.category", rq.category, "must be A, B or C");
+      rq.bandwidth_rad_s = t.number("bandwidth_rad_s", 0.0);
+      if (t.has("bandwidth_rad_s") && !(rq.bandwidth_rad_s > 0))
+        throw InputError("pilot.bandwidth_rad_s", format_number(rq.bandwidth_rad_s), "must be > 0");
+      rq.droop_db = t.number("droop_db", -3.0);
+      if (!(rq.droop_db < 0)) throw InputError("pilot.droop_db", format_number(rq.droop_db), "must be < 0");
+      p.fast_pole_rad_s = t.number("fast_pole_rad_s", 20.0);
+      if (!(p.fast_pole_rad_s > 0))
+        throw InputError("pilot.fast_pole_rad_s", format_number(p.fast_pole_rad_s), "must be > 0 (the lead pilot needs it)");
+    } else if (model == "neal_smith") {
+      p.kind = PilotKind::neal_smith;
+      p.delay_s = t.number("delay_s", 0.3);
+      p.lead_s = t.number("lead_s", 0.0);
+      p.lag_s = t.number("lag_s", 0.0);
+      if (!t.has("gain")) throw InputError("pilot.gain", "(missing)", "a neal_smith pilot needs its gain (or from = \"analysis\")");
       p.gain = t.number("gain", 1.0);
       p.fast_pole_rad_s = t.number("fast_pole_rad_s", 20.0);
       p.integrator = t.boolean("integrator", false);
     } else if (model == "crossover") {
       p.kind = PilotKind::crossover;
+      p.delay_s = t.number("delay_s", 0.3);
+      p.lead_s = t.number("lead_s", 0.0);
+      p.lag_s = t.number("lag_s", 0.0);
       p.omega_c_rad_s = t.number("omega_c_rad_s", 0.0);
       p.neuromuscular_s = t.number("neuromuscular_s", 0.1);
+    } else if (model == "ocm") {
+      p.kind = PilotKind::ocm;
+      rq.kind = PilotRequestKind::ocm;
+      auto positive = [&](const char* k, double def) {
+        const double v = t.number(k, def);
+        if (!(v > 0)) throw InputError(t.field(k), format_number(v), "must be > 0");
+        return v;
+      };
+      rq.observation_delay_s = positive("delay_s", 0.2);
+      rq.observation_noise_ratio = positive("observation_noise_ratio", 0.01);
+      rq.motor_noise_ratio = positive("motor_noise_ratio", 0.003);
+      rq.neuromuscular_lag_s = positive("neuromuscular_s", 0.1);
+      rq.forcing_bandwidth_rad_s = t.has("forcing_bandwidth_rad_s") ? positive("forcing_bandwidth_rad_s", 1.0) : 0.0;
+      rq.pade_order = t.integer("pade_order", 2);
+      if (rq.pade_order < 1 || rq.pade_order > 8)
+        throw InputError("pilot.pade_order", std::to_string(rq.pade_order), "must be in 1..8");
+      p.remnant = t.boolean("remnant", true);
+      p.command_rms_rad = t.has("command_rms_deg") ? positive("command_rms_deg", 1.0) * kDeg : 0.0;
+      p.rate_window_s = t.has("rate_window_s") ? positive("rate_window_s", 0.0) : 0.0;
+      p.delay_s = rq.observation_delay_s;
     } else if (model == "open_loop") {
       c.open_loop = true;
       p.gain = t.number("gain", 1.0);
     } else {
-      throw InputError("pilot.model", model, "must be neal_smith, crossover or open_loop");
+      throw InputError("pilot.model", model, "must be neal_smith, crossover, ocm or open_loop");
     }
     t.reject_unknown();
-    if (!c.open_loop) {
+    if (!c.open_loop && rq.kind == PilotRequestKind::none) {
       p.validate();
       if (p.kind == PilotKind::crossover) {
         lti::StateSpace yc = c.aircraft.pilot_model();
@@ -228,6 +299,9 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
                                   t.number("start_s", 1.0), t.number("duration_s", 10.0));
     } else if (name == "gust_rejection") {
       c.task = gust_rejection_task(t.number("duration_s", 20.0));
+    } else if (name == "ocm_forcing") {
+      c.task = ocm_forcing_task(t.number("sigma_deg", 1.0) * kDeg, t.number("bandwidth_rad_s", 1.0),
+                                t.number("duration_s", 60.0));
     } else if (name == "sum_of_sines") {
       std::vector<double> a = t.numbers("amplitudes_deg");
       for (double& x : a) x *= kDeg;
@@ -289,16 +363,23 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
   ex.file = base_dir;
   if (!ex.compensator_spec.empty() && ex.compensator_spec != "none")
     c.compensator = make_compensator_hook(ex.compensator_spec, c.aircraft, base_dir);
+  if (ex.pilot_request.kind != PilotRequestKind::none) {
+    if (!resolver)
+      throw InputError("pilot.model", ex.pilot_request.kind == PilotRequestKind::ocm ? "ocm" : "neal_smith (from analysis)",
+                       "needs hq's analysis, which this program does not provide");
+    ex.pilot_resolver = resolver;
+    c.pilot = resolve_requested_pilot(ex.pilot_request, resolver, c);
+  }
   c.validate();
   return ex;
 }
 
-Experiment load_experiment(const std::filesystem::path& path) {
+Experiment load_experiment(const std::filesystem::path& path, const PilotResolver& resolver) {
   std::ifstream in(path);
   if (!in) throw InputError("experiment file", path.string(), "cannot be read");
   std::stringstream ss;
   ss << in.rdbuf();
-  Experiment e = parse_experiment(ss.str(), path.parent_path(), path.filename().string());
+  Experiment e = parse_experiment(ss.str(), path.parent_path(), path.filename().string(), resolver);
   e.file = path;
   return e;
 }
@@ -307,7 +388,20 @@ LoopConfig config_at_delay(const Experiment& e, double additional_s) {
   LoopConfig c = e.config;
   c.delays.additional_s = additional_s;
   c.delays.validate();
+  if (e.pilot_request.kind != PilotRequestKind::none && e.pilot_resolver)
+    c.pilot = resolve_requested_pilot(e.pilot_request, e.pilot_resolver, c);
   return c;
+}
+
+double task_command_rms_rad(const Task& task, double duration_s, int stick_hz) {
+  const double T = duration_s > 0 ? duration_s : task.duration_s();
+  const long long n = static_cast<long long>(std::floor(T * stick_hz + 1e-9)) + 1;
+  double ss = 0;
+  for (long long k = 0; k < n; ++k) {
+    const double v = task.command_at(static_cast<double>(k) / stick_hz);
+    ss += v * v;
+  }
+  return std::sqrt(ss / static_cast<double>(n) + task.forcing_sigma_rad * task.forcing_sigma_rad);
 }
 
 }  // namespace reckon::sim

@@ -16,11 +16,24 @@
 //   [rates]    stick_hz = 120, telemetry_hz = 130, display_hz = 30, plant_hz = 120
 //   [pilot]    model = "neal_smith": gain, lead_s, lag_s, delay_s (0.3),
 //                fast_pole_rad_s (20), integrator (false), stick_limit (1)
+//              model = "neal_smith", from = "analysis": the pilot hq's Neal-Smith
+//                analysis finds for this loop (aircraft + total delay, or the
+//                compensator's pilot_view): variant ("original" | "milstd"),
+//                category ("A" | "B" | "C") or bandwidth_rad_s, droop_db (-3),
+//                fast_pole_rad_s (20), stick_limit; gain/lead/lag/delay are its
 //              model = "crossover": omega_c_rad_s, lead_s, lag_s, neuromuscular_s, delay_s
+//              model = "ocm": the OCM pilot with remnant (hq's solution for this
+//                loop): delay_s (tau, 0.2), observation_noise_ratio (0.01),
+//                motor_noise_ratio (0.003), neuromuscular_s (0.1),
+//                forcing_bandwidth_rad_s (the task's, else 1), pade_order (2),
+//                remnant (true), command_rms_deg (default: the task's RMS
+//                command; the remnant scales with it), rate_window_s (one
+//                display frame), stick_limit
 //   [task]     name = "mil1797a-1a" (a file in data/tasks) | "smoothed_step"
 //                (amplitude_deg 10, omega_rad_s 3.5, start_s 1, duration_s 10)
 //                | "gust_rejection" (duration_s) | "sum_of_sines" (amplitudes_deg,
-//                omegas_rad_s, duration_s); or file = "path.csv"
+//                omegas_rad_s, duration_s) | "ocm_forcing" (sigma_deg 1,
+//                bandwidth_rad_s 1, duration_s 60); or file = "path.csv"
 //   [turbulence] model = "none" | "von_karman_5_1" | "dryden" | "thesis_monic_5_1",
 //                sigma_w_ft_s (or sigma_w_m_s), scale_length_ft (500) (or _m), intensity
 //   [gust]     peak_ft_s (or peak_m_s), start_s, omega_rad_s (3.5), shape = "bump" | "ramp"
@@ -34,6 +47,7 @@
 #include <string>
 
 #include "sim/engine.h"
+#include "sim/pilot_request.h"
 
 namespace reckon::sim {
 
@@ -45,16 +59,20 @@ struct Experiment {
   int runs = 1;
   std::string compensator_spec;  // empty: none
   LoopConfig config;             // with config.delays.additional_s from the file
+  PilotRequest pilot_request;    // kind none: the file gave the pilot itself
+  PilotResolver pilot_resolver;  // set when pilot_request asks for an analysis
 };
 
 // InputError naming the field ("pilot.gain", "delays.additional_ms", ...)
 // and the value for anything malformed.
-Experiment load_experiment(const std::filesystem::path& path);
+// `resolver` fills pilots chosen by an analysis (pilot_request.h); without
+// one such a pilot is an InputError naming pilot.model.
+Experiment load_experiment(const std::filesystem::path& path, const PilotResolver& resolver = {});
 Experiment parse_experiment(const std::string& toml_text, const std::filesystem::path& base_dir,
-                            const std::string& source_name = "experiment");
+                            const std::string& source_name = "experiment", const PilotResolver& resolver = {});
 
 // The experiment's loop at another additional delay (the compensator is
-// rebuilt for it).
+// rebuilt for it; a pilot chosen by an analysis is chosen again).
 LoopConfig config_at_delay(const Experiment& e, double additional_s);
 
 // Compensator hook from a spec (compensate/spec.h), for `aircraft`.
@@ -62,5 +80,8 @@ LoopConfig config_at_delay(const Experiment& e, double additional_s);
 CompensatorHook make_compensator_hook(const std::string& spec, const airframe::Aircraft& aircraft,
                                       const std::filesystem::path& base_dir);
 bool compensators_available();
+
+// The RMS of the task's command over its duration (table and forcing), rad.
+double task_command_rms_rad(const Task& task, double duration_s, int stick_hz);
 
 }  // namespace reckon::sim

@@ -10,7 +10,14 @@
 
 namespace reckon::sim {
 
-std::string to_string(PilotKind k) { return k == PilotKind::neal_smith ? "neal_smith" : "crossover"; }
+std::string to_string(PilotKind k) {
+  switch (k) {
+    case PilotKind::neal_smith: return "neal_smith";
+    case PilotKind::crossover: return "crossover";
+    case PilotKind::ocm: return "ocm";
+  }
+  return "?";
+}
 
 void PilotSpec::validate() const {
   auto nonneg = [](double v, const char* f) {
@@ -26,9 +33,16 @@ void PilotSpec::validate() const {
     if (!std::isfinite(gain) || gain <= 0) throw InputError("pilot.gain", format_number(gain), "must be finite and > 0");
     if (lead_s > 0 && lag_s == 0 && fast_pole_rad_s == 0)
       throw InputError("pilot.fast_pole_rad_s", "0", "a pure-lead pilot needs the fast pole to be proper");
-  } else {
+  } else if (kind == PilotKind::crossover) {
     if (!(omega_c_rad_s > 0) || !std::isfinite(omega_c_rad_s))
       throw InputError("pilot.omega_c_rad_s", format_number(omega_c_rad_s), "must be > 0");
+  } else {
+    if (!ocm) throw InputError("pilot.model", "ocm", "no OCM solution was provided (the application resolves it from hq)");
+    ocm->validate();
+    if (!(command_rms_rad > 0) || !std::isfinite(command_rms_rad))
+      throw InputError("pilot.command_rms_deg", format_number(command_rms_rad * 180 / 3.141592653589793), "must be finite and > 0");
+    if (!(rate_window_s > 0) || !std::isfinite(rate_window_s))
+      throw InputError("pilot.rate_window_s", format_number(rate_window_s), "must be finite and > 0");
   }
 }
 
@@ -47,6 +61,8 @@ lti::Vector constant(double c) {
 
 lti::TransferFunction pilot_transfer_function(const PilotSpec& spec, const lti::StateSpace* Yc) {
   spec.validate();
+  if (spec.kind == PilotKind::ocm)
+    throw InputError("pilot.model", "ocm", "the OCM pilot has no rational transfer function (see hq's analysis)");
   lti::TransferFunction tf;
   tf.num = constant(1.0);
   tf.den = constant(1.0);
@@ -93,6 +109,12 @@ PilotSpec resolve_pilot(const PilotSpec& spec, const lti::StateSpace& Yc) {
 
 Pilot::Pilot(const PilotSpec& spec, double dt_s) : spec_(spec), dt_(dt_s) {
   if (!(dt_s > 0)) throw InputError("stick rate", format_number(1.0 / dt_s), "must be > 0");
+  if (spec.kind == PilotKind::ocm) {
+    spec.validate();
+    ocm_ = OcmPilotDynamics(spec.ocm, dt_s, std::max(spec.rate_window_s, dt_s), spec.command_rms_rad, spec.remnant);
+    linear_.name = "pilot ocm (no rational linear face)";
+    return;
+  }
   lti::TransferFunction tf = pilot_transfer_function(spec, nullptr);
   lti::StateSpace ss = lti::to_state_space(tf);
   ss.set_delay_s(0.0);
@@ -113,7 +135,8 @@ Pilot::Pilot(const PilotSpec& spec, double dt_s) : spec_(spec), dt_(dt_s) {
   delay_ = DelayLine(dt_s, spec.delay_s + dt_s, 0.0, 0.0, DelayInterpolation::linear);
 }
 
-void Pilot::reset() {
+void Pilot::reset(std::uint64_t remnant_seed) {
+  if (spec_.kind == PilotKind::ocm) ocm_.reset(remnant_seed);
   x_.setZero();
   k_ = 0;
   delay_.reset(0.0);
@@ -121,14 +144,19 @@ void Pilot::reset() {
 }
 
 double Pilot::step(double e) {
-  delay_.push(e);
-  const double ed = delay_.value_at(static_cast<double>(k_) * dt_ - spec_.delay_s);
-  ++k_;
-  double y = Dd_ * ed;
-  if (n_ > 0) {
-    for (int k = 0; k < n_; ++k) y += Cd_(k) * x_(k);
-    small_matvec(Ad_.data(), n_, x_.data(), tmp_.data());
-    for (int k = 0; k < n_; ++k) x_(k) = tmp_(k) + Bd_(k) * ed;
+  double y = 0;
+  if (spec_.kind == PilotKind::ocm) {
+    y = ocm_.step(e);
+  } else {
+    delay_.push(e);
+    const double ed = delay_.value_at(static_cast<double>(k_) * dt_ - spec_.delay_s);
+    ++k_;
+    y = Dd_ * ed;
+    if (n_ > 0) {
+      for (int k = 0; k < n_; ++k) y += Cd_(k) * x_(k);
+      small_matvec(Ad_.data(), n_, x_.data(), tmp_.data());
+      for (int k = 0; k < n_; ++k) x_(k) = tmp_(k) + Bd_(k) * ed;
+    }
   }
   if (y > spec_.stick_limit || y < -spec_.stick_limit) {
     saturated_ = true;

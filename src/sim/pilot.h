@@ -12,20 +12,33 @@
 //      Y_p = K_p e^{-tau s} (T_L s + 1)/((T_I s + 1)(T_N s + 1))
 //    with K_p set so that |Y_p Y_c(j omega_c)| = 1 for the controlled
 //    element Y_c (the aircraft's theta per stick).
+//  - OCM pilot with remnant (thesis 2.4.3): ocm_pilot.h. Its matrices come
+//    from hq through the application (sim does not include hq); it has no
+//    rational linear face (its predictor is a distributed delay), so
+//    linear() is empty and its margins are reported from hq's analysis.
+//
+// A pilot resolved by an analysis (the Neal-Smith pilot hq finds, the OCM)
+// carries `source` and `report` (margins and the analysis' numbers) for the
+// outputs.
 //
 // The delay is a DelayLine on the error (linear interpolation between stick
 // samples); the rational part is discretised by zero-order hold at the stick
 // period. The stick is limited to +/- stick_limit (its travel).
+#include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lti/state_space.h"
 #include "lti/transfer_function.h"
 #include "sim/delay_line.h"
+#include "sim/ocm_pilot.h"
 #include "sim/types.h"
 
 namespace reckon::sim {
 
-enum class PilotKind { neal_smith, crossover };
+enum class PilotKind { neal_smith, crossover, ocm };
 std::string to_string(PilotKind k);
 
 struct PilotSpec {
@@ -41,6 +54,15 @@ struct PilotSpec {
   // Crossover
   double omega_c_rad_s = 0.0;
   double neuromuscular_s = 0.1;  // T_N
+  // OCM: the converged solution (delay_s is its tau), the command RMS that
+  // scales its remnant, the window of the perceived rate, remnant on/off.
+  std::shared_ptr<const OcmPilotModel> ocm;
+  double command_rms_rad = 0.0;
+  double rate_window_s = 0.0;
+  bool remnant = true;
+  // Filled by an analysis that chose this pilot (outputs only).
+  std::string source;
+  std::vector<std::pair<std::string, double>> report;
   void validate() const;
 };
 
@@ -55,7 +77,7 @@ class Pilot {
   Pilot() = default;
   // spec must be resolved (gain set). dt_s: stick period.
   Pilot(const PilotSpec& spec, double dt_s);
-  void reset();
+  void reset(std::uint64_t remnant_seed = 0);
   // One stick sample from the error seen now.
   double step(double error_rad);
   // Linear face: Y_p with its delay.
@@ -71,6 +93,7 @@ class Pilot {
   long long k_ = 0;
   int n_ = 0;
   DelayLine delay_;
+  OcmPilotDynamics ocm_;
   bool saturated_ = false;
 };
 

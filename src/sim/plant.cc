@@ -3,9 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
+#include "airframe/blocks.h"
 #include "common/error.h"
+#include "lti/connect.h"
 
 namespace reckon::sim {
+
+namespace {
+// prefilters -> pitch_model(), states alpha, q, theta first (the prefilter's
+// states do not depend on alpha, so A(:, alpha) stays the gust input).
+lti::StateSpace with_prefilters(const airframe::Aircraft& ac) {
+  const lti::StateSpace pm = ac.pitch_model();
+  const airframe::ControlMode* mode = ac.active_mode();
+  if (!mode || mode->prefilters.empty()) return pm;
+  const lti::Signal command{"delta_e_cmd", "rad"};
+  lti::StateSpace chain = lti::gain(lti::Matrix::Identity(1, 1));
+  for (const airframe::Block& b : mode->prefilters) chain = lti::series(chain, airframe::realise(b, command));
+  const lti::StateSpace sys = lti::series(chain, pm);
+  std::vector<int> order;
+  for (const char* name : {"alpha", "q", "theta"})
+    for (int i = 0; i < sys.n_states(); ++i)
+      if (sys.states[static_cast<std::size_t>(i)].name == name) order.push_back(i);
+  for (int i = 0; i < sys.n_states(); ++i)
+    if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+  return airframe::permute_states(sys, order);
+}
+}  // namespace
 
 void PlantOptions::validate() const {
   auto check = [](double v, const char* f) {
@@ -20,10 +43,7 @@ Plant::Plant(const airframe::Aircraft& ac, const PlantOptions& options, double t
              const std::vector<int>& dt_ticks)
     : options_(options) {
   options.validate();
-  const airframe::ControlMode* mode = ac.active_mode();
-  if (mode && !mode->prefilters.empty())
-    throw InputError("aircraft", ac.name + ":" + mode->name, "the simulation does not model stick prefilters yet");
-  const lti::StateSpace pm = ac.pitch_model();
+  const lti::StateSpace pm = with_prefilters(ac);
   if (pm.n_states() < 3 || pm.states[0].name != "alpha" || pm.states[1].name != "q" || pm.states[2].name != "theta")
     throw InputError("aircraft", ac.name, "pitch model does not start with states alpha, q, theta");
   if (pm.n_states() > kMaxStates) throw InputError("aircraft", ac.name, "pitch model has too many states");

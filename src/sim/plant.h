@@ -9,6 +9,12 @@
 // the engine uses, (e^{A h}, integral e^{As} ds [B, B_g]) is precomputed at
 // construction, so stepping is a fixed-size matrix-vector product.
 //
+// Stick prefilters (the control mode's, e.g. ISAS 50/(s+50)) are part of the
+// exactly integrated state: command -> limit -> dead zone -> prefilters ->
+// pitch_model(). The limit and dead zone thus act on the command that enters
+// the flight-control system, as they do on the SAS loop's input without a
+// prefilter (a prefilter after them keeps the whole linear path exact).
+//
 // Sensors: alpha, q, theta (states 0, 1, 2 of pitch_model) plus optional
 // white Gaussian noise with a standard deviation per sample and channel.
 #include <string>
@@ -36,7 +42,7 @@ class Plant {
  public:
   // `dt_ticks`: every interval length (in ticks of tick_s) the engine will
   // ask for. InputError when the aircraft's pitch model does not start with
-  // alpha, q, theta, has prefilters, or is too large.
+  // alpha, q, theta, or is too large.
   Plant(const airframe::Aircraft& aircraft, const PlantOptions& options, double tick_s,
         const std::vector<int>& dt_ticks);
 

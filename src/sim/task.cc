@@ -179,6 +179,19 @@ Task gust_rejection_task(double duration_s) {
   return t;
 }
 
+Task ocm_forcing_task(double sigma_rad, double bandwidth_rad_s, double duration_s) {
+  if (!(sigma_rad > 0) || !std::isfinite(sigma_rad))
+    throw InputError("task.sigma_deg", format_number(sigma_rad * 180 / 3.141592653589793), "must be finite and > 0");
+  if (!(bandwidth_rad_s > 0) || !std::isfinite(bandwidth_rad_s))
+    throw InputError("task.bandwidth_rad_s", format_number(bandwidth_rad_s), "must be finite and > 0");
+  Task t = gust_rejection_task(duration_s);
+  t.name = "ocm_forcing";
+  t.label = "ocm_forcing (Butterworth-filtered white noise, omega_w " + format_number(bandwidth_rad_s) + " rad/s)";
+  t.forcing_bandwidth_rad_s = bandwidth_rad_s;
+  t.forcing_sigma_rad = sigma_rad;
+  return t;
+}
+
 Task sum_of_sines_task(const std::vector<double>& a, const std::vector<double>& w, double duration_s) {
   if (a.size() != w.size() || a.empty())
     throw InputError("task.amplitudes_deg", std::to_string(a.size()) + " values",

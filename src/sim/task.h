@@ -17,7 +17,9 @@
 // synthetic: false and its label).
 //
 // Built-in generated tasks: smoothed_step (first half of 1 - cos, thesis
-// 3.2.2), gust_rejection (zero command), sum_of_sines.
+// 3.2.2), gust_rejection (zero command), sum_of_sines, and the OCM's task
+// ocm_forcing: a zero table plus random forcing (forcing.h), a new draw per
+// run from the run's `task` stream.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -32,6 +34,9 @@ struct Task {
   std::vector<double> t_s;
   std::vector<double> command_rad;
   std::vector<std::string> segment;  // per row: hold | step | ramp | ...
+  // Random forcing added to the table (forcing.h); 0: none.
+  double forcing_bandwidth_rad_s = 0.0;  // omega_w
+  double forcing_sigma_rad = 0.0;        // its standard deviation
 
   double duration_s() const { return t_s.empty() ? 0.0 : t_s.back(); }
   // theta_T(t): linear between rows; the last value after the end. At a step
@@ -55,6 +60,9 @@ std::vector<std::string> task_names();
 
 Task smoothed_step_task(double amplitude_rad, double omega_rad_s, double start_s, double duration_s);
 Task gust_rejection_task(double duration_s);
+// The OCM's command: Butterworth-filtered white noise of bandwidth omega_w
+// and standard deviation sigma (thesis 2.4.3).
+Task ocm_forcing_task(double sigma_rad, double bandwidth_rad_s, double duration_s);
 Task sum_of_sines_task(const std::vector<double>& amplitudes_rad, const std::vector<double>& omegas_rad_s,
                        double duration_s);
 
