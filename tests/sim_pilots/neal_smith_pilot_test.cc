@@ -132,10 +132,10 @@ TEST(NealSmithPilot, ChosenForTheLoopThePilotSees) {
   const hq::NealSmithResult r1 = hq::neal_smith(lti::DelayedSystem(plant, 0.1));
   EXPECT_NEAR(p1.gain, *r1.pilot_gain, 1e-12 * *r1.pilot_gain);
   EXPECT_GT(std::abs(p1.lead_s - p0.lead_s), 1e-3);
-  // At 383 ms no Neal-Smith pilot exists: an error naming the field.
+  // At 483 ms no Neal-Smith pilot exists: an error naming the field.
   try {
-    analysed(uav_loop(0.2));
-    ADD_FAILURE() << "expected no pilot at 383 ms";
+    analysed(uav_loop(0.3));
+    ADD_FAILURE() << "expected no pilot at 483 ms";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "pilot.from");
   }

@@ -8,6 +8,7 @@
 
 #include "airframe/catalogue.h"
 #include "sim/experiment.h"
+#include "test_ocm_model.h"
 
 namespace {
 std::atomic<long long> g_allocs{0};
@@ -57,6 +58,23 @@ TEST(Allocation, CompensatedRunDoesNotAllocatePerStep) {
   sim.run(2);
   // 45 s task: 1350 display frames; anything per frame would show here.
   EXPECT_EQ(g_allocs.load() - before, 0) << "allocations in one compensated run (compensate's step)";
+}
+
+TEST(Allocation, OcmPilotWithRemnantOnForcingTaskDoesNotAllocate) {
+  // The OCM pilot (its filter, predictor, delay lines and remnant streams)
+  // on the random forcing task, through the ISAS prefilter.
+  LoopConfig c = loop();
+  c.aircraft = airframe::load_catalogue_aircraft("f8-dfbw-landing:isas");
+  c.task = ocm_forcing_task(0.02, 1.0, 20.0);
+  c.pilot.kind = PilotKind::ocm;
+  c.pilot.ocm = testing::small_ocm_model();
+  c.pilot.command_rms_rad = 0.02;
+  c.pilot.rate_window_s = 1.0 / 30;
+  Simulation sim(c);
+  sim.run(1);
+  const long long before = g_allocs.load();
+  sim.run(2);
+  EXPECT_EQ(g_allocs.load() - before, 0) << "allocations in one OCM run";
 }
 
 }  // namespace

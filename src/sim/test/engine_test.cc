@@ -6,6 +6,7 @@
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "lti/connect.h"
 #include "lti/time_response.h"
 #include "sim/engine.h"
 #include "sim/monte_carlo.h"
@@ -55,6 +56,33 @@ TEST(Engine, ZohPlantMatchesLtiStepResponse) {
   for (std::size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::abs(h.theta[k] - 0.05 * y(0, static_cast<Eigen::Index>(k))));
   EXPECT_LT(worst, 1e-12 * std::max(1.0, std::abs(h.theta.back())));
   EXPECT_GT(std::abs(h.theta.back()), 0.01);  // it moved
+}
+
+TEST(Engine, StickPrefilterIsPartOfTheExactZohPlant) {
+  // F-8 DFBW landing, ISAS mode: prefilter 50/(s+50) in front of the SAS
+  // loop. theta on the stick grid equals lti::step_response of pilot_model()
+  // (which chains -K_G, the prefilter and the pitch model) exactly.
+  LoopConfig c = open_loop_step(0.05);
+  c.aircraft = airframe::load_catalogue_aircraft("f8-dfbw-landing:isas");
+  ASSERT_FALSE(c.aircraft.active_mode()->prefilters.empty());
+  Simulation sim(c);
+  TimeHistory h;
+  sim.run(1, &h);
+  lti::StateSpace pm = c.aircraft.pilot_model();
+  pm.set_delay_s(0.0);
+  const std::vector<double> t(h.t.begin(), h.t.end());
+  const lti::Matrix y = lti::step_response(pm, t);
+  // Without the prefilter (the same SAS loop fed directly) the response differs.
+  const lti::Matrix y_bare = lti::step_response(lti::series(lti::gain(lti::Matrix::Constant(1, 1, -c.aircraft.stick_gain)),
+                                                            c.aircraft.pitch_model()), t);
+  double worst = 0, prefilter_effect = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    worst = std::max(worst, std::abs(h.theta[k] - 0.05 * y(0, i)));
+    prefilter_effect = std::max(prefilter_effect, std::abs(0.05 * (y(0, i) - y_bare(0, i))));
+  }
+  EXPECT_LT(worst, 1e-12 * std::max(1.0, std::abs(h.theta.back())));
+  EXPECT_GT(prefilter_effect, 1e3 * worst + 1e-6);  // the check can see the prefilter
 }
 
 TEST(Engine, UplinkDelayShiftsResponseExactly) {

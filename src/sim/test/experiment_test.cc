@@ -9,6 +9,7 @@
 #include "lti/time_response.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
+#include "test_ocm_model.h"
 
 namespace reckon::sim {
 namespace {
@@ -96,6 +97,112 @@ TEST(Experiment, BadFilesNameTheField) {
                                                "omega_c_rad_s = 1.5\n", ""),
                                        "delay_s = 0.25\n", "");
   EXPECT_EQ(field_of(no_pilot), "pilot");
+}
+
+// A resolver standing in for the application's (apps/reckon/sim_pilots.cc):
+// it records what the experiment asked and returns a small OCM pilot.
+struct StubResolver {
+  std::shared_ptr<PilotRequest> seen = std::make_shared<PilotRequest>();
+  std::shared_ptr<LoopConfig> loop = std::make_shared<LoopConfig>();
+  PilotResolver fn() const {
+    auto s = seen;
+    auto l = loop;
+    return [s, l](const PilotRequest& rq, const LoopConfig& c) {
+      *s = rq;
+      *l = c;
+      PilotSpec p = c.pilot;
+      if (rq.kind == PilotRequestKind::ocm) {
+        p.ocm = testing::small_ocm_model();
+      } else {
+        p.gain = 0.5;
+        p.lead_s = 0.4;
+      }
+      return p;
+    };
+  }
+};
+
+std::string field_with_resolver(const std::string& text, const PilotResolver& r) {
+  try {
+    parse_experiment(text, {}, "experiment", r);
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "(no error)";
+}
+
+const char* kOcm = R"(
+aircraft = "utility-uav"
+[pilot]
+model = "ocm"
+[task]
+name = "ocm_forcing"
+sigma_deg = 2
+bandwidth_rad_s = 1.5
+duration_s = 20
+)";
+
+TEST(Experiment, AnalysedPilotsAreResolvedWithTheirDefaults) {
+  const StubResolver stub;
+  const Experiment e = parse_experiment(kOcm, {}, "experiment", stub.fn());
+  EXPECT_EQ(e.config.pilot.kind, PilotKind::ocm);
+  EXPECT_EQ(stub.seen->kind, PilotRequestKind::ocm);
+  EXPECT_DOUBLE_EQ(stub.seen->forcing_bandwidth_rad_s, 1.5);  // the task's omega_w
+  EXPECT_DOUBLE_EQ(stub.seen->observation_delay_s, 0.2);
+  EXPECT_DOUBLE_EQ(e.config.pilot.rate_window_s, 1.0 / 30);  // one display frame
+  // The remnant scale: the task's RMS command, sigma = 2 deg (zero table).
+  EXPECT_NEAR(e.config.pilot.command_rms_rad, 2 * std::numbers::pi / 180, 1e-15);
+  // A sweep point asks again, at its delay.
+  config_at_delay(e, 0.1);
+  EXPECT_DOUBLE_EQ(stub.loop->delays.additional_s, 0.1);
+  // Neal-Smith from the analysis.
+  const std::string ns = replace(replace(kOcm, "model = \"ocm\"", "model = \"neal_smith\"\nfrom = \"analysis\"\ncategory = \"C\""),
+                                 "name = \"ocm_forcing\"", "name = \"smoothed_step\"");
+  const std::string ns_ok = replace(replace(ns, "sigma_deg = 2\n", ""), "bandwidth_rad_s = 1.5\n", "");
+  const Experiment n = parse_experiment(ns_ok, {}, "experiment", stub.fn());
+  EXPECT_EQ(stub.seen->kind, PilotRequestKind::neal_smith_analysis);
+  EXPECT_EQ(stub.seen->category, "C");
+  EXPECT_DOUBLE_EQ(n.config.pilot.gain, 0.5);
+  EXPECT_DOUBLE_EQ(n.config.pilot.fast_pole_rad_s, 20.0);
+}
+
+TEST(Experiment, BadAnalysedPilotFieldsNameTheField) {
+  const StubResolver stub;
+  const PilotResolver r = stub.fn();
+  // Without the application's resolver.
+  EXPECT_EQ(field_of(kOcm), "pilot.model");
+  auto ocm_with = [&](const std::string& line) { return replace(kOcm, "model = \"ocm\"", "model = \"ocm\"\n" + line); };
+  EXPECT_EQ(field_with_resolver(ocm_with("delay_s = -0.1"), r), "pilot.delay_s");
+  EXPECT_EQ(field_with_resolver(ocm_with("pade_order = 0"), r), "pilot.pade_order");
+  EXPECT_EQ(field_with_resolver(ocm_with("motor_noise_ratio = 0"), r), "pilot.motor_noise_ratio");
+  EXPECT_EQ(field_with_resolver(ocm_with("remnant_db = -20"), r), "pilot.remnant_db");
+  EXPECT_EQ(field_with_resolver(ocm_with("remnant = \"yes\""), r), "pilot.remnant");
+  EXPECT_EQ(field_with_resolver(ocm_with("command_rms_deg = -1"), r), "pilot.command_rms_deg");
+  EXPECT_EQ(field_with_resolver(ocm_with("from = \"analysis\""), r), "pilot.from");
+  EXPECT_EQ(field_with_resolver(ocm_with("lead_s = 0.5"), r), "pilot.lead_s");
+  EXPECT_EQ(field_with_resolver(replace(kOcm, "bandwidth_rad_s = 1.5", "bandwidth_rad_s = 0"), r), "task.bandwidth_rad_s");
+  EXPECT_EQ(field_with_resolver(replace(kOcm, "sigma_deg = 2", "sigma_deg = -2"), r), "task.sigma_deg");
+  // The remnant scales with the command: a zero command needs it given.
+  const std::string gust = replace(replace(replace(kOcm, "name = \"ocm_forcing\"", "name = \"gust_rejection\""), "sigma_deg = 2\n", ""),
+                                   "bandwidth_rad_s = 1.5\n", "");
+  EXPECT_EQ(field_with_resolver(gust, r), "pilot.command_rms_deg");
+  EXPECT_EQ(field_with_resolver(replace(gust, "model = \"ocm\"", "model = \"ocm\"\ncommand_rms_deg = 1"), r), "(no error)");
+  // Neal-Smith from the analysis.
+  auto ns_with = [&](const std::string& line) {
+    return replace(kGood, "model = \"crossover\"\nomega_c_rad_s = 1.5\ndelay_s = 0.25",
+                   "model = \"neal_smith\"\nfrom = \"analysis\"" + line);
+  };
+  EXPECT_EQ(field_with_resolver(ns_with(""), r), "(no error)");
+  EXPECT_EQ(field_of(ns_with("")), "pilot.model");
+  EXPECT_EQ(field_with_resolver(ns_with("\ngain = 2"), r), "pilot.gain");
+  EXPECT_EQ(field_with_resolver(ns_with("\ndelay_s = 0.3"), r), "pilot.delay_s");
+  EXPECT_EQ(field_with_resolver(ns_with("\ncategory = \"D\""), r), "pilot.category");
+  EXPECT_EQ(field_with_resolver(ns_with("\nvariant = \"new\""), r), "pilot.variant");
+  EXPECT_EQ(field_with_resolver(ns_with("\ndroop_db = 1"), r), "pilot.droop_db");
+  EXPECT_EQ(field_with_resolver(ns_with("\nbandwidth_rad_s = -1"), r), "pilot.bandwidth_rad_s");
+  EXPECT_EQ(field_with_resolver(ns_with("\nfast_pole_rad_s = 0"), r), "pilot.fast_pole_rad_s");
+  EXPECT_EQ(field_with_resolver(replace(ns_with(""), "from = \"analysis\"", "from = \"table\""), r), "pilot.from");
+  EXPECT_EQ(field_with_resolver(replace(kGood, "model = \"crossover\"", "model = \"ocm_pilot\""), r), "pilot.model");
 }
 
 TEST(Experiment, BadCompensatorSpecNamesField) {
