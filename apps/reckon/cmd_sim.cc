@@ -167,7 +167,13 @@ struct SweepArgs {
 std::pair<int, int> parse_shard(const std::string& s) {
   const auto slash = s.find('/');
   if (slash == std::string::npos) throw InputError("--shard", s, "expected I/N");
-  const double i = parse_number("--shard", s.substr(0, slash)), n = parse_number("--shard", s.substr(slash + 1));
+  double i = 0, n = 0;
+  try {
+    i = parse_number("--shard", s.substr(0, slash));
+    n = parse_number("--shard", s.substr(slash + 1));
+  } catch (const InputError&) {
+    throw InputError("--shard", s, "expected I/N with 0 <= I < N integers");  // name the whole value
+  }
   if (n < 1 || i < 0 || i >= n || i != std::floor(i) || n != std::floor(n))
     throw InputError("--shard", s, "expected I/N with 0 <= I < N integers");
   return {static_cast<int>(i), static_cast<int>(n)};
@@ -197,6 +203,8 @@ void sweep(const SweepArgs& a) {
   for (std::size_t k = 0; k < res.size(); ++k) {
     json p = point_json(res[k], pts[k].config);
     p["index"] = pts[k].point_id;
+    // A pilot chosen by an analysis is chosen again at every delay.
+    if (e.pilot_request.kind != sm::PilotRequestKind::none) p["pilot"] = pilot_json(pts[k].config);
     points.push_back(p);
   }
   doc["points"] = points;

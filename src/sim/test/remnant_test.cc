@@ -5,7 +5,9 @@
 
 #include <cmath>
 
+#include "airframe/catalogue.h"
 #include "sim/forcing.h"
+#include "sim/monte_carlo.h"
 #include "sim/ocm_pilot.h"
 #include "test_ocm_model.h"
 
@@ -96,6 +98,32 @@ TEST(Forcing, ButterworthCommandHasAnalyticStatistics) {
   const double rho = std::exp(-z * w * h) * (std::cos(wd * h) + z / std::sqrt(1 - z * z) * std::sin(wd * h));
   // SE of a sample covariance of correlated normals: sqrt((1 + rho^2)/n) v.
   EXPECT_NEAR(sx / runs / v, rho, 4 * std::sqrt((1 + rho * rho) / runs));
+}
+
+TEST(Remnant, OcmRunsBitIdenticalWithAndWithoutThreads) {
+  // The remnant and the forcing come from the run's own streams.
+  std::vector<PointSpec> pts;
+  for (int p = 0; p < 2; ++p) {
+    PointSpec ps;
+    ps.point_id = static_cast<std::uint64_t>(p);
+    LoopConfig& c = ps.config;
+    c.aircraft = airframe::load_catalogue_aircraft("utility-uav");
+    c.task = ocm_forcing_task(0.02, 1.0, 10.0);
+    c.pilot.kind = PilotKind::ocm;
+    c.pilot.ocm = testing::small_ocm_model();
+    c.pilot.command_rms_rad = 0.02;
+    c.pilot.rate_window_s = 1.0 / 30;
+    c.delays.additional_s = 0.033 * p;
+    pts.push_back(ps);
+  }
+  const auto a = run_points(pts, 4, 5, 1);
+  const auto b = run_points(pts, 4, 5, 2);
+  for (std::size_t p = 0; p < pts.size(); ++p)
+    for (std::size_t r = 0; r < 4; ++r) {
+      EXPECT_EQ(a[p].runs[r].metrics.rmste_rad, b[p].runs[r].metrics.rmste_rad);
+      EXPECT_EQ(a[p].runs[r].metrics.rmsde_rad, b[p].runs[r].metrics.rmsde_rad);
+    }
+  EXPECT_NE(a[0].runs[0].metrics.rmsde_rad, a[0].runs[1].metrics.rmsde_rad);
 }
 
 }  // namespace
