@@ -276,7 +276,7 @@ void merge(const std::vector<std::string>& files, bool as_json) {
 
 struct ReproArgs {
   sm::ReproduceOptions o;
-  std::string data_dir, plots;
+  std::string data_dir, plots, pilot = "crossover";
   int threads = 0;
   bool json = false, no_extras = false;
 };
@@ -381,6 +381,10 @@ std::vector<std::string> write_plots(const std::string& dir, int stick_hz) {
 
 void reproduce(ReproArgs a) {
   a.o.threads = a.threads > 0 ? a.threads : default_threads();
+  if (a.pilot == "neal-smith") a.o.pilot_request.kind = sm::PilotRequestKind::neal_smith_analysis;
+  else if (a.pilot == "ocm") a.o.pilot_request.kind = sm::PilotRequestKind::ocm;
+  else if (a.pilot != "crossover") throw InputError("--pilot", a.pilot, "must be crossover, neal-smith or ocm");
+  a.o.pilot_resolver = sim_pilot_resolver();
   a.o.extras = !a.no_extras;
   const std::filesystem::path dir = a.data_dir.empty() ? reckon::data_dir() / "thesis" : std::filesystem::path(a.data_dir);
   const sm::Reproduction r = sm::reproduce_section55(a.o, dir);
@@ -416,8 +420,11 @@ void reproduce(ReproArgs a) {
   std::printf("reckon reproduce sim: thesis Section 5.5 (Tables 5.2-5.5), %d runs per point, seed %llu\n", r.runs,
               static_cast<unsigned long long>(r.seed));
   std::printf("task: %s%s\n", r.task_label.c_str(), r.task_synthetic ? " [SYNTHETIC]" : "");
-  std::printf("pilot: %s gain %.4g stick/rad, lead %.3g s, lag %.3g s, delay %.3g s; uncompensated loop margins:\n",
-              sm::to_string(r.pilot.kind).c_str(), r.pilot.gain, r.pilot.lead_s, r.pilot.lag_s, r.pilot.delay_s);
+  if (r.pilot.kind == sm::PilotKind::ocm)
+    std::printf("pilot: ocm, delay %.3g s (%s)\n", r.pilot.delay_s, r.pilot.source.c_str());
+  else
+    std::printf("pilot: %s gain %.4g stick/rad, lead %.3g s, lag %.3g s, delay %.3g s; uncompensated loop margins:\n",
+                sm::to_string(r.pilot.kind).c_str(), r.pilot.gain, r.pilot.lead_s, r.pilot.lag_s, r.pilot.delay_s);
   for (const auto& m : r.margins)
     std::printf("  +%3.0f ms: GM %6.2f dB at %.2f rad/s, PM %6.1f deg at %.2f rad/s\n", m.additional_delay_ms, m.gain_margin_db,
                 m.phase_crossover_rad_s, m.phase_margin_deg, m.crossover_rad_s);
@@ -436,6 +443,7 @@ void register_reproduce_sim(CLI::App& parent) {
   c->add_option("--seed", args->o.seed, "seed (1)");
   c->add_option("--threads", args->threads, "worker threads (default: all cores)");
   c->add_option("--task", args->o.task, "task file in data/tasks (mil1797a-1a)");
+  c->add_option("--pilot", args->pilot, "crossover (default) | neal-smith (hq's Neal-Smith pilot) | ocm (hq's OCM pilot with remnant), chosen on the 183 ms loop");
   c->add_option("--pilot-omega-c", args->o.pilot_omega_c_rad_s, "crossover pilot's crossover, rad/s (1.5)");
   c->add_option("--pilot-delay", args->o.pilot_delay_s, "pilot delay, s (0.25)");
   c->add_option("--sigma-w", args->o.turbulence_sigma_ft_s, "turbulence sigma_w, ft/s (1)");

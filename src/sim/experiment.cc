@@ -119,25 +119,6 @@ class Table {
   std::set<std::string> seen_;
 };
 
-// Fills the task- and rate-dependent defaults of an analysed pilot, then asks
-// the resolver.
-PilotSpec resolve_requested_pilot(PilotRequest rq, const PilotResolver& resolver, LoopConfig c) {
-  PilotSpec& p = c.pilot;
-  if (rq.kind == PilotRequestKind::ocm) {
-    if (rq.forcing_bandwidth_rad_s == 0)
-      rq.forcing_bandwidth_rad_s = c.task.forcing_bandwidth_rad_s > 0 ? c.task.forcing_bandwidth_rad_s : 1.0;
-    if (p.rate_window_s == 0) p.rate_window_s = 1.0 / c.rates.display_hz;
-    if (p.command_rms_rad == 0) {
-      p.command_rms_rad = task_command_rms_rad(c.task, c.duration_s, c.rates.stick_hz);
-      if (!(p.command_rms_rad > 0))
-        throw InputError("pilot.command_rms_deg", "(missing)", "the task's command is zero: give the command RMS that scales the remnant");
-    }
-  }
-  PilotSpec out = resolver(rq, c);
-  out.validate();
-  return out;
-}
-
 }  // namespace
 
 Experiment parse_experiment(const std::string& text, const std::filesystem::path& base_dir,
@@ -372,6 +353,23 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
   }
   c.validate();
   return ex;
+}
+
+PilotSpec resolve_requested_pilot(PilotRequest rq, const PilotResolver& resolver, LoopConfig c) {
+  PilotSpec& p = c.pilot;
+  if (rq.kind == PilotRequestKind::ocm) {
+    if (rq.forcing_bandwidth_rad_s == 0)
+      rq.forcing_bandwidth_rad_s = c.task.forcing_bandwidth_rad_s > 0 ? c.task.forcing_bandwidth_rad_s : 1.0;
+    if (p.rate_window_s == 0) p.rate_window_s = 1.0 / c.rates.display_hz;
+    if (p.command_rms_rad == 0) {
+      p.command_rms_rad = task_command_rms_rad(c.task, c.duration_s, c.rates.stick_hz);
+      if (!(p.command_rms_rad > 0))
+        throw InputError("pilot.command_rms_deg", "(missing)", "the task's command is zero: give the command RMS that scales the remnant");
+    }
+  }
+  PilotSpec out = resolver(rq, c);
+  out.validate();
+  return out;
 }
 
 Experiment load_experiment(const std::filesystem::path& path, const PilotResolver& resolver) {

@@ -81,6 +81,11 @@ CompensatorHook make_compensator_hook(const std::string& spec, const airframe::A
                                       const std::filesystem::path& base_dir);
 bool compensators_available();
 
+// An analysed pilot for `loop`: fills the task- and rate-dependent defaults
+// (OCM: command RMS, rate window, forcing bandwidth), asks the resolver,
+// validates. `loop.pilot` carries the options already given.
+PilotSpec resolve_requested_pilot(PilotRequest request, const PilotResolver& resolver, LoopConfig loop);
+
 // The RMS of the task's command over its duration (table and forcing), rad.
 double task_command_rms_rad(const Task& task, double duration_s, int stick_hz);
 

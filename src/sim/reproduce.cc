@@ -108,7 +108,15 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
   rep.seed = o.seed;
   rep.task_label = task.label;
   rep.task_synthetic = task.synthetic;
-  const LoopConfig base = base_config(ac, o, task);
+  const LoopConfig crossover_base = base_config(ac, o, task);
+  LoopConfig base = crossover_base;
+  if (o.pilot_request.kind != PilotRequestKind::none) {
+    if (!o.pilot_resolver) throw InputError("--pilot", "analysis", "needs hq's analysis, which this program does not provide");
+    base.pilot = PilotSpec{};
+    base.pilot.kind = o.pilot_request.kind == PilotRequestKind::ocm ? PilotKind::ocm : PilotKind::neal_smith;
+    base.pilot.fast_pole_rad_s = 20.0;
+    base.pilot = resolve_requested_pilot(o.pilot_request, o.pilot_resolver, base);
+  }
   rep.pilot = base.pilot;
 
   struct VariantDef {
@@ -203,7 +211,7 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
       LoopConfig bl = base;
       bl.pilot = PilotSpec{};
       bl.pilot.kind = PilotKind::neal_smith;
-      bl.pilot.gain = 3.0 * base.pilot.gain;
+      bl.pilot.gain = 3.0 * crossover_base.pilot.gain;
       bl.pilot.lead_s = 0.5;
       bl.pilot.delay_s = o.pilot_delay_s;
       bl.pilot.fast_pole_rad_s = 20;
@@ -257,8 +265,9 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
     rep.extras.push_back(p.v);
   }
 
-  // Margins of the uncompensated loop Y_p(s) Y_c(s) e^{-s (pilot + total delay)}.
-  {
+  // Margins of the uncompensated loop Y_p(s) Y_c(s) e^{-s (pilot + total delay)}
+  // (the OCM pilot has no rational face: its baseline margin is in its report).
+  if (rep.pilot.kind != PilotKind::ocm) {
     Pilot pilot(rep.pilot, 1.0 / base.rates.stick_hz);
     lti::StateSpace yc = ac.pilot_model();
     yc.set_delay_s(0.0);
@@ -281,10 +290,15 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
   }
 
   std::ostringstream pil;
-  pil << "pilot: McRuer crossover model (eq. 2.12) with crossover at " << o.pilot_omega_c_rad_s
-      << " rad/s on the aircraft alone (|Y_p Y_c| = 1), no lead or lag (Y_c is close to K/s), T_N = 0.1 s, delay "
-      << o.pilot_delay_s << " s (the MIL-STD-1797A Neal-Smith pilot delay); the same pilot at every delay. The thesis' "
-      << "Section 5.5 pilot is not given";
+  if (o.pilot_request.kind != PilotRequestKind::none) {
+    pil << "pilot: " << rep.pilot.source << "; chosen once on the uncompensated baseline loop and held fixed across "
+        << "delays. The thesis' Section 5.5 pilot is not given";
+  } else {
+    pil << "pilot: McRuer crossover model (eq. 2.12) with crossover at " << o.pilot_omega_c_rad_s
+        << " rad/s on the aircraft alone (|Y_p Y_c| = 1), no lead or lag (Y_c is close to K/s), T_N = 0.1 s, delay "
+        << o.pilot_delay_s << " s (the MIL-STD-1797A Neal-Smith pilot delay); the same pilot at every delay. The thesis' "
+        << "Section 5.5 pilot is not given";
+  }
   rep.assumptions = {
       "aircraft: utility-uav as printed in Appendix G (Cm_alpha = +0.0005/deg), baseline delay 183 ms split into 150 ms "
       "uplink (stick to elevator) and 33 ms downlink (telemetry to display)",

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/monte_carlo.h"
+#include "sim/pilot_request.h"
 
 namespace reckon::sim {
 
@@ -27,6 +28,11 @@ struct ReproduceOptions {
   double turbulence_sigma_ft_s = 1.0;
   double cm_alpha_sensitivity_per_deg = 0.0025;
   bool extras = true;  // sensitivity, horizon and lead-pilot rows
+  // Another pilot than the crossover one: chosen by an analysis (Neal-Smith
+  // or OCM, pilot_request.h) once on the uncompensated baseline loop and
+  // held fixed across delays, like the crossover pilot. Needs the resolver.
+  PilotRequest pilot_request;
+  PilotResolver pilot_resolver;
 };
 
 struct ReproPoint {
@@ -53,7 +59,7 @@ struct Reproduction {
   std::vector<ReproVariant> variants;  // the four tables
   std::vector<ReproVariant> extras;    // sensitivity, horizon, lead pilot
   PilotSpec pilot;
-  std::vector<LoopMargins> margins;    // uncompensated loop Y_p Y_c e^{-s tau}
+  std::vector<LoopMargins> margins;    // uncompensated loop Y_p Y_c e^{-s tau} (none for the OCM)
   std::string task_label;
   bool task_synthetic = false;
   std::vector<std::string> assumptions;

@@ -196,6 +196,19 @@ with tempfile.TemporaryDirectory() as tmp:
         failures.append(f"reproduce sim pilot lacks model/gain/6 margins: {pilot}")
     if not rep.get("assumptions"):
         failures.append("reproduce sim: no assumptions")
+    # With hq's Neal-Smith pilot (chosen on the 183 ms loop, fixed): its
+    # numbers, its source, the margins at every delay, and the same pilot as
+    # `reckon hq neal-smith` finds at 183 ms.
+    rep_ns = run_json("reproduce", "sim", "--runs", "2", "--no-extras", "--pilot", "neal-smith")
+    pn = rep_ns.get("pilot", {})
+    hq0 = run_json("hq", "neal-smith", "--aircraft", "utility-uav")
+    hq0_p = (hq0.get("points") or [hq0])[0] if hq0 else {}
+    if pn.get("model") != "neal_smith" or len(pn.get("margins", [])) != 6 or "source" not in pn:
+        failures.append(f"reproduce sim --pilot neal-smith: pilot {pn}")
+    elif hq0_p.get("pilot_gain") and not close(pn["gain"], hq0_p["pilot_gain"], 1e-9):
+        failures.append(f"reproduce sim --pilot neal-smith gain {pn['gain']} != hq neal-smith {hq0_p['pilot_gain']}")
+    if any(a.startswith("pilot: McRuer") for a in rep_ns.get("assumptions", [])):
+        failures.append("reproduce sim --pilot neal-smith still states the crossover pilot as an assumption")
 
     # The analysed pilots. Neal-Smith: the same pilot `reckon hq neal-smith` finds
     # for the loop (183 ms + one 33.3 ms frame), with its margins.
@@ -237,6 +250,7 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error(["simulate", write("from.toml", EXPERIMENT.replace('model = "crossover"', 'model = "crossover"\nfrom = "analysis"'))],
                  "pilot.from")
     expect_error(["simulate", os.path.join(tmp, "missing.toml")], "missing.toml")
+    expect_error(["reproduce", "sim", "--pilot", "human"], "--pilot", "human")
     expect_error(["sweep", exp, "--delays", "0:x:0.1"], "--delays")
     expect_error(["sweep", exp, "--delays", "-0.1:0.1:0.1"], "--delays", "-0.1")
     expect_error(["sweep", exp], "--delays")
