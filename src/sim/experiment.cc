@@ -1,5 +1,6 @@
 #include "sim/experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -360,7 +361,8 @@ PilotSpec resolve_requested_pilot(PilotRequest rq, const PilotResolver& resolver
   if (rq.kind == PilotRequestKind::ocm) {
     if (rq.forcing_bandwidth_rad_s == 0)
       rq.forcing_bandwidth_rad_s = c.task.forcing_bandwidth_rad_s > 0 ? c.task.forcing_bandwidth_rad_s : 1.0;
-    if (p.rate_window_s == 0) p.rate_window_s = 1.0 / c.rates.display_hz;
+    // One display frame (a held display shows no faster change), at least one stick period.
+    if (p.rate_window_s == 0) p.rate_window_s = std::max(1.0 / c.rates.display_hz, 1.0 / c.rates.stick_hz);
     if (p.command_rms_rad == 0) {
       p.command_rms_rad = task_command_rms_rad(c.task, c.duration_s, c.rates.stick_hz);
       if (!(p.command_rms_rad > 0))

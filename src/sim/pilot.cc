@@ -111,7 +111,7 @@ Pilot::Pilot(const PilotSpec& spec, double dt_s) : spec_(spec), dt_(dt_s) {
   if (!(dt_s > 0)) throw InputError("stick rate", format_number(1.0 / dt_s), "must be > 0");
   if (spec.kind == PilotKind::ocm) {
     spec.validate();
-    ocm_ = OcmPilotDynamics(spec.ocm, dt_s, std::max(spec.rate_window_s, dt_s), spec.command_rms_rad, spec.remnant);
+    ocm_ = OcmPilotDynamics(spec.ocm, dt_s, spec.rate_window_s, spec.command_rms_rad, spec.remnant);
     linear_.name = "pilot ocm (no rational linear face)";
     return;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "airframe/catalogue.h"
+#include "common/error.h"
 #include "sim/forcing.h"
 #include "sim/monte_carlo.h"
 #include "sim/ocm_pilot.h"
@@ -66,6 +67,24 @@ TEST(Remnant, SameSeedSameStickAndNoRemnantIsSilent) {
   a.reset(3);
   for (int k = 0; k < 200; ++k) other = std::max(other, std::abs(a.step(0.0) - b.step(0.0)));
   EXPECT_GT(other, 0.0);  // another seed, another remnant
+}
+
+TEST(Remnant, BadOptionsNameTheField) {
+  const auto m = testing::small_ocm_model();
+  auto field = [&](double window, double rms) {
+    try {
+      OcmPilotDynamics p(m, 1.0 / 120, window, rms, true);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(field(1.0 / 240, 0.02), "pilot.rate_window_s");  // shorter than a stick period: not clamped
+  EXPECT_EQ(field(1.0 / 30, 0.0), "pilot.command_rms_deg");
+  EXPECT_EQ(field(1.0 / 30, 0.02), "(no error)");
+  auto bad = std::make_shared<OcmPilotModel>(*m);
+  bad->L = lti::Matrix::Zero(3, 1);
+  EXPECT_THROW(OcmPilotDynamics(bad, 1.0 / 120, 1.0 / 30, 0.02, true), InputError);
 }
 
 TEST(Forcing, ButterworthCommandHasAnalyticStatistics) {
