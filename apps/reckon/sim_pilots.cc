@@ -107,6 +107,10 @@ sm::PilotSpec ocm_pilot(const sm::PilotRequest& rq, const sm::LoopConfig& c, con
              (c.compensator.active() ? " seen through " + c.compensator.spec : "");
   const hq::OcmResult& r = op.result;
   const double s = p.command_rms_rad;  // the OCM is linear in the command scale
+  p.report.emplace_back("observation_noise_ratio", o.observation_noise_ratio);
+  p.report.emplace_back("motor_noise_ratio", o.motor_noise_ratio);
+  p.report.emplace_back("forcing_bandwidth_rad_s", o.forcing_bandwidth_rad_s);
+  p.report.emplace_back("pade_order", o.pade_order);
   p.report.emplace_back("ocm_states", static_cast<double>(op.A.rows()));
   p.report.emplace_back("predicted_rms_error_deg", r.rms_error * s * kDeg);
   p.report.emplace_back("predicted_rms_stick", r.rms_control * s);

@@ -20,7 +20,8 @@
 //                analysis finds for this loop (aircraft + total delay, or the
 //                compensator's pilot_view): variant ("original" | "milstd"),
 //                category ("A" | "B" | "C") or bandwidth_rad_s, droop_db (-3),
-//                fast_pole_rad_s (20), stick_limit; gain/lead/lag/delay are its
+//                fast_pole_rad_s (20), stick_limit; gain, lead_s, lag_s, delay_s and
+//                integrator are the analysis' (giving one is an error)
 //              model = "crossover": omega_c_rad_s, lead_s, lag_s, neuromuscular_s, delay_s
 //              model = "ocm": the OCM pilot with remnant (hq's solution for this
 //                loop): delay_s (tau, 0.2), observation_noise_ratio (0.01),
