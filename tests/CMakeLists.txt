@@ -27,3 +27,13 @@ set_tests_properties(sim_contracts PROPERTIES TIMEOUT 300)
 
 # The hq -> sim pilot bridge (OCM covariance, Neal-Smith pilot).
 add_subdirectory(sim_pilots)
+
+# reckon design ... and the hq --compensator specs (issue 4).
+add_test(NAME cli_design_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/design_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
+set_tests_properties(cli_design_contracts PROPERTIES TIMEOUT 900)
+
+# hq criteria of compensated loops (thesis Figures 3.46-3.55): links hq and
+# compensate, which may not include each other, so it lives here.
+reckon_test(compensated_hq_test
+  SOURCES compensated_hq_test.cc
+  DEPS reckon_hq reckon_compensate reckon_airframe)

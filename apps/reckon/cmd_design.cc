@@ -1,6 +1,8 @@
 // reckon design lead-lag|velocity|predictor|kalman-predictor|washout|sensitivity:
 // the delay compensators of the compensate module (thesis Sections 2.5,
-// 3.2-3.3, 4.2, 5.5). Every command takes --json.
+// 3.2-3.3, 4.2, 5.5). Every command takes --json. Where a model is given the
+// compensated, uncompensated and delay-free loops are graded by hq's
+// Bandwidth criterion (the one implementation in reckon).
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -11,11 +13,13 @@
 #include "common/error.h"
 #include "compensate/kalman_predictor.h"
 #include "compensate/lead_lag.h"
-#include "compensate/sensitivity.h"
 #include "compensate/spec.h"
 #include "compensate/state_predictor.h"
 #include "compensate/velocity_predictor.h"
 #include "compensate/washout.h"
+#include "design_sensitivity.h"
+#include "hq/bandwidth.h"
+#include "hq_json.h"
 #include "lti/discretise.h"
 #include "lti/model_json.h"
 #include "model_input.h"
@@ -32,11 +36,8 @@ double checked_delay(double d, const char* field = "--delay") {
   return d;
 }
 
-json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-json metrics_json(const cp::LoopMetrics& m) {
-  return {{"omega_180_rad_s", opt(m.omega_180_rad_s)}, {"omega_bw_phase_rad_s", opt(m.omega_bw_phase_rad_s)}, {"tau_p_s", opt(m.tau_p_s)}};
-}
+// hq's Bandwidth (Category A) of what the pilot sees.
+json metrics_json(const lti::DelayedSystem& seen) { return bandwidth_json(hq::bandwidth(seen)); }
 
 void emit(const json& doc, bool as_json) {
   if (as_json) {
@@ -121,9 +122,9 @@ void register_design_commands(CLI::App& app) {
         const LoadedModel m = load_model(c->model);
         doc["name"] = m.name;
         doc["total_delay_s"] = m.sys.delay_s() + o.delay_s;
-        doc["compensated"] = metrics_json(cp::loop_metrics(l.pilot_view(m.sys, o.delay_s)));
-        doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, o.delay_s)));
-        doc["delay_free"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, 0.0)));
+        doc["compensated"] = metrics_json(l.pilot_view(m.sys, o.delay_s));
+        doc["uncompensated"] = metrics_json(lti::DelayedSystem(m.sys, o.delay_s));
+        doc["delay_free"] = metrics_json(lti::DelayedSystem(m.sys, 0.0));
       }
       emit(doc, c->json_out);
     });
@@ -158,8 +159,8 @@ void register_design_commands(CLI::App& app) {
       if (!c->model.aircraft.empty() || !c->model.model_file.empty()) {
         const LoadedModel m = load_model(c->model);
         doc["name"] = m.name;
-        doc["compensated"] = metrics_json(cp::loop_metrics(v.pilot_view(m.sys, o.delay_s)));
-        doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, o.delay_s)));
+        doc["compensated"] = metrics_json(v.pilot_view(m.sys, o.delay_s));
+        doc["uncompensated"] = metrics_json(lti::DelayedSystem(m.sys, o.delay_s));
       }
       emit(doc, c->json_out);
     });
@@ -190,9 +191,9 @@ void register_design_commands(CLI::App& app) {
       doc["name"] = m.name;
       doc["delay_s"] = add;
       doc["total_delay_s"] = m.sys.delay_s() + add;
-      doc["compensated"] = metrics_json(cp::loop_metrics(p.pilot_view(m.sys, add)));
-      doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, add)));
-      doc["delay_free"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, 0.0)));
+      doc["compensated"] = metrics_json(p.pilot_view(m.sys, add));
+      doc["uncompensated"] = metrics_json(lti::DelayedSystem(m.sys, add));
+      doc["delay_free"] = metrics_json(lti::DelayedSystem(m.sys, 0.0));
       if (*rate > 0) {
         const auto d = lti::c2d_zoh(model, 1.0 / *rate);
         doc["discrete"] = {{"rate_hz", *rate}, {"Ad", lti::matrix_to_json(d.Ad)}, {"Bd", lti::matrix_to_json(d.Bd)}};
@@ -232,9 +233,9 @@ void register_design_commands(CLI::App& app) {
         doc["kalman"]["states"] = st;
       }
       const lti::DelayedSystem view = std::visit([&](const auto& x) { return x.pilot_view(m.sys, o.delay_s); }, p);
-      doc["compensated"] = metrics_json(cp::loop_metrics(view));
-      doc["uncompensated"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, o.delay_s)));
-      doc["delay_free"] = metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, 0.0)));
+      doc["compensated"] = metrics_json(view);
+      doc["uncompensated"] = metrics_json(lti::DelayedSystem(m.sys, o.delay_s));
+      doc["delay_free"] = metrics_json(lti::DelayedSystem(m.sys, 0.0));
       emit(doc, c->json_out);
     });
   }
@@ -266,59 +267,66 @@ void register_design_commands(CLI::App& app) {
 
   // reckon design sensitivity
   {
-    auto* cmd = design->add_subcommand("sensitivity", "predictor robustness: perturbed model (Section 3.3.3.1, Table D.4) and wrong delay (Table D.5)");
+    auto* cmd = design->add_subcommand(
+        "sensitivity", "predictor robustness through Bandwidth and Neal-Smith: perturbed model (Section 3.3.3.1, Table D.4), wrong delay (Table D.5)");
     auto c = std::make_shared<Common>();
-    auto lf_frac = std::make_shared<double>(0.5);
-    auto cm_frac = std::make_shared<double>(0.2);
-    auto delay_frac = std::make_shared<double>(0.33);
+    auto o = std::make_shared<SensitivityOptions>();
+    auto category = std::make_shared<std::string>("A");
+    auto variant = std::make_shared<std::string>("original");
     add_common(cmd, *c);
-    cmd->add_option("--literal-fraction", *lf_frac, "omega_sp, zeta_sp, T_theta2, K_theta perturbation")->default_val(0.5);
-    cmd->add_option("--derivative-fraction", *cm_frac, "Cm_alpha, Cm_q, Cm_delta_e perturbation")->default_val(0.2);
-    cmd->add_option("--delay-fraction", *delay_frac, "compensated-delay error")->default_val(0.33);
+    cmd->add_option("--literal-fraction", o->literal_fraction, "omega_sp, zeta_sp, T_theta2, K_theta perturbation")->default_val(0.5);
+    cmd->add_option("--derivative-fraction", o->derivative_fraction, "Cm_alpha, Cm_q, Cm_delta_e perturbation")->default_val(0.2);
+    cmd->add_option("--delay-fraction", o->delay_fraction, "compensated-delay error, (0, 1]")->default_val(0.33);
+    cmd->add_option("--predict", o->predict, "theta | q (predicted pitch rate, integrated)")->default_val("theta");
+    cmd->add_option("--category", *category, "A|B|C: Bandwidth level boundaries and the Neal-Smith bandwidth (Table 2.1)")->default_val("A");
+    cmd->add_option("--variant", *variant, "Neal-Smith original | milstd")->default_val("original");
     cmd->callback([=] {
       const LoadedModel m = load_model(c->model);
-      if (!m.aircraft) throw InputError("--model", c->model.model_file, "sensitivity needs an aircraft (TOML or --aircraft)");
-      const double add = checked_delay(c->delay);
-      const lti::DelayedSystem free(m.sys, 0.0);
-      auto run = [&](const lti::StateSpace& model, double horizon) {
-        cp::StatePredictorOptions o;
-        o.delay_s = horizon;
-        const lti::DelayedSystem view = cp::StatePredictor(model, o).pilot_view(m.sys, add);
-        json r = metrics_json(cp::loop_metrics(view));
-        r["max_phase_error_deg_0p5_to_5"] = cp::max_phase_error_deg(view, free, 0.5, 5.0);
-        return r;
-      };
-      json cases = json::array();
-      auto add_case = [&](const std::string& param, double factor, const json& r) {
-        json e = r;
-        e["parameter"] = param;
-        e["factor"] = factor;
-        cases.push_back(e);
-      };
-      add_case("nominal", 1.0, run(m.sys, add));
-      for (const auto& p : cp::literal_factor_perturbations(*m.aircraft, *lf_frac)) add_case(p.parameter, p.factor, run(p.model, add));
-      for (const auto& p : cp::derivative_perturbations(*m.aircraft, *cm_frac)) add_case(p.parameter, p.factor, run(p.model, add));
-      for (double k : {1 - *delay_frac, 1 + *delay_frac}) add_case("delay", k, run(m.sys, add * k));
-      // Spread per parameter.
-      json spread = json::object();
-      for (const auto& e : cases) {
-        const std::string p = e["parameter"];
-        for (const char* key : {"omega_bw_phase_rad_s", "tau_p_s"}) {
-          if (e[key].is_null()) continue;
-          const double v = e[key];
-          auto& s = spread[p][key];
-          if (s.is_null()) s = {{"min", v}, {"max", v}};
-          s["min"] = std::min(s["min"].get<double>(), v);
-          s["max"] = std::max(s["max"].get<double>(), v);
+      o->delay_s = checked_delay(c->delay);
+      o->bandwidth.category = hq::parse_category(*category);
+      o->neal_smith.category = o->bandwidth.category;
+      o->neal_smith.variant = hq::parse_neal_smith_variant(*variant);
+      const SensitivityStudy st = run_sensitivity(m, *o);
+      auto case_json = [](const CriteriaCase& k) {
+        json e = {{"group", k.group},
+                  {"bandwidth", bandwidth_json(k.bandwidth)},
+                  {"neal_smith", neal_smith_json(k.neal_smith)},
+                  {"compensator", k.compensator.empty() ? json(nullptr) : json(k.compensator)},
+                  {"compensated_delay_s", k.compensated_delay_s}};
+        if (!k.parameter.empty()) {
+          e["parameter"] = k.parameter;
+          e["label"] = case_label(k);
+          e["factor"] = k.factors.size() == 1 ? json(k.factors[0]) : json(nullptr);
+          e["factors"] = k.factors;
         }
+        return e;
+      };
+      json perturbations = json::array();
+      for (const auto& k : st.perturbations) perturbations.push_back(case_json(k));
+      json spread = json::object();
+      for (const auto& g : st.spread) {
+        json metrics = json::object();
+        for (const auto& ms : g.metrics)
+          metrics[ms.metric] = {{"min", ms.min ? json(*ms.min) : json(nullptr)},
+                                {"max", ms.max ? json(*ms.max) : json(nullptr)},
+                                {"min_case", ms.min_case},
+                                {"max_case", ms.max_case},
+                                {"undefined", ms.undefined}};
+        spread[g.group] = {{"cases", g.cases},
+                           {"metrics", metrics},
+                           {"level_changes", {{"bandwidth", g.bandwidth_level_changes}, {"neal_smith", g.neal_smith_level_changes}}}};
       }
       emit({{"name", m.name},
-            {"delay_s", add},
-            {"total_delay_s", m.sys.delay_s() + add},
-            {"delay_free", metrics_json(cp::loop_metrics(free))},
-            {"uncompensated", metrics_json(cp::loop_metrics(lti::DelayedSystem(m.sys, add)))},
-            {"criteria", "Bandwidth quantities (omega_bw_phase, tau_p) by compensate::loop_metrics; Neal-Smith not yet wired (hq)"},
-            {"cases", cases},
+            {"delay_s", o->delay_s},
+            {"total_delay_s", m.sys.delay_s() + o->delay_s},
+            {"category", hq::to_string(o->bandwidth.category)},
+            {"neal_smith_variant", hq::to_string(o->neal_smith.variant)},
+            {"fractions", {{"literal", o->literal_fraction}, {"derivative", o->derivative_fraction}, {"delay", o->delay_fraction}}},
+            {"criteria", "hq::bandwidth and hq::neal_smith of each loop built by the --compensator path (make_loop)"},
+            {"delay_free", case_json(st.delay_free)},
+            {"uncompensated", case_json(st.uncompensated)},
+            {"nominal", case_json(st.nominal)},
+            {"perturbations", perturbations},
             {"spread", spread}},
            c->json_out);
     });

@@ -52,7 +52,8 @@ lti::StateSpace parse_tf_block(const std::string& spec) {
 
 }  // namespace
 
-HqLoop make_loop(const LoadedModel& m, const std::string& spec) {
+HqLoop make_loop(const LoadedModel& m, const std::string& spec,
+                 const std::optional<compensate::LoadedPredictorModel>& predictor_model, const std::string& label) {
   HqLoop loop;
   loop.name = m.name;
   loop.model_delay_s = m.sys.delay_s();
@@ -73,6 +74,8 @@ HqLoop make_loop(const LoadedModel& m, const std::string& spec) {
     compensate::SpecContext context;
     context.plant = plant;
     context.aircraft = m.aircraft;
+    context.predictor_model = predictor_model;
+    context.predictor_model_label = label;
     std::shared_ptr<const compensate::Compensator> comp = compensate::parse_compensator_spec(spec, context);
     loop.compensator = comp->spec();
     loop.at = [plant, comp](double d) { return comp->pilot_view(plant, d); };

@@ -4,9 +4,11 @@
 // reads (what the pilot sees per unit of his output, a DelayedSystem).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "compensate/spec.h"
 #include "lti/delayed_system.h"
 #include "model_input.h"
 
@@ -40,6 +42,11 @@ struct HqLoop {
 //   tf:num=B0,B1,...;den=A0,A1,...   a delay-free SISO transfer function
 //                                    (descending powers)
 //   ss:FILE.json                     a delay-free state-space JSON block
-HqLoop make_loop(const LoadedModel& m, const std::string& compensator_spec);
+// `predictor_model`: build a predictor, observer or kalman spec from this
+// model instead of m's (a perturbed model in memory, as model=FILE does from
+// a file; `reckon design sensitivity`); ignored by the other kinds.
+HqLoop make_loop(const LoadedModel& m, const std::string& compensator_spec,
+                 const std::optional<compensate::LoadedPredictorModel>& predictor_model = std::nullopt,
+                 const std::string& predictor_model_label = "in-memory");
 
 }  // namespace reckon::cli

@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // A usage error (unknown option, unconvertible value) is one line too.
+    std::cerr << "reckon: error: " << e.what() << "\n";
+    return e.get_exit_code();
   } catch (const reckon::InputError& e) {
     std::cerr << "reckon: error: " << e.what() << "\n";
     return 2;

@@ -399,6 +399,11 @@ ModelSettings model_settings(const Stage& st, const SpecContext& ctx) {
   m.delay = delay_key(st.keys);
   m.model = ctx.plant;
   m.aircraft = ctx.aircraft;
+  if (ctx.predictor_model) {
+    m.model = ctx.predictor_model->sys;
+    if (ctx.predictor_model->aircraft) m.aircraft = ctx.predictor_model->aircraft;
+    m.model_file = "<" + ctx.predictor_model_label + ">";
+  }
   if (auto it = st.keys.find("model"); it != st.keys.end()) {
     std::filesystem::path p(it->second);
     if (p.is_relative() && !ctx.base_dir.empty()) p = ctx.base_dir / p;

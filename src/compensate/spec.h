@@ -38,6 +38,13 @@
 
 namespace reckon::compensate {
 
+// A predictor's own model: an aircraft TOML's pilot_model() or a state-space
+// JSON (model=FILE), or one built in memory (SpecContext::predictor_model).
+struct LoadedPredictorModel {
+  lti::StateSpace sys;
+  std::optional<airframe::Aircraft> aircraft;
+};
+
 struct SpecContext {
   // The aircraft model being compensated (stick -> theta, pilot's sign,
   // baseline delay), e.g. cli::LoadedModel::sys. The predictor's model
@@ -48,6 +55,12 @@ struct SpecContext {
   std::optional<airframe::Aircraft> aircraft;
   // Relative model=FILE paths are resolved here (empty: current directory).
   std::filesystem::path base_dir;
+  // The predictor's model when it is neither `plant` nor in a file: a model
+  // perturbed in memory (the robustness studies, Section 3.3.3.1). Used as
+  // model=FILE is, and model=FILE overrides it; spec() then shows
+  // model=<predictor_model_label>, a name and not a file.
+  std::optional<LoadedPredictorModel> predictor_model = std::nullopt;  // initialised: brace-init callers may omit it
+  std::string predictor_model_label = "in-memory";
 };
 
 // Throws InputError as described above. The design is checked at parse time
@@ -56,10 +69,6 @@ std::unique_ptr<Compensator> parse_compensator_spec(const std::string& text, con
 
 // Loads a model=FILE: an aircraft TOML (its pilot_model()) or a state-space
 // JSON. InputError naming `field` when it cannot be read.
-struct LoadedPredictorModel {
-  lti::StateSpace sys;
-  std::optional<airframe::Aircraft> aircraft;
-};
 LoadedPredictorModel load_predictor_model(const std::filesystem::path& path, const std::string& field);
 
 }  // namespace reckon::compensate

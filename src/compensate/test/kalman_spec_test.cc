@@ -1,9 +1,11 @@
 // Kalman predictors of Section 5.5 (eq. 5.1-5.11), the spec parser and the
-// compensated loops of Figures 3.46-3.55.
+// perturbed predictor models of Section 3.3.3.1 / Table D.4 (their
+// Bandwidth and Neal-Smith are tested in tests/compensated_hq_test.cc).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <set>
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
@@ -191,36 +193,50 @@ TEST(Compensated, F8AndVraReturnToTheDelayFreeLoopWithThePredictor) {
 
 #include "compensate/sensitivity.h"
 
-TEST(LoopMetrics, IntegratorWithDelayClosedForm) {
-  // K/s e^{-s tau}: phase -90 - w tau: omega_BW_phase = pi/(4 tau),
-  // omega_180 = pi/(2 tau), tau_p (eq. 2.14) = tau/2.
-  lti::StateSpace integ(lti::Matrix::Zero(1, 1), lti::Matrix::Ones(1, 1), lti::Matrix::Constant(1, 1, 2.0), lti::Matrix::Zero(1, 1));
-  const double tau = 0.25;
-  const rc::LoopMetrics m = rc::loop_metrics(lti::DelayedSystem(integ, tau));
-  ASSERT_TRUE(m.omega_bw_phase_rad_s && m.omega_180_rad_s && m.tau_p_s);
-  EXPECT_NEAR(*m.omega_bw_phase_rad_s, std::numbers::pi / (4 * tau), 1e-4);
-  EXPECT_NEAR(*m.omega_180_rad_s, std::numbers::pi / (2 * tau), 1e-4);
-  EXPECT_NEAR(*m.tau_p_s, tau / 2, 1e-5);  // omega_180 interpolated on the grid
+TEST(Sensitivity, TableD4IsTheFullFactorialOfTheCmPerturbations) {
+  // Table D.4 flew every sign combination of Cm_alpha, Cm_q, Cm_delta_e
+  // +/-20%: eight distinct predictor models, each with M_alpha, M_q and
+  // M_delta_e scaled by its factors (they are linear in the Cm's, eq. A.4-A.8).
+  const auto ac = reckon::airframe::load_catalogue_aircraft("utility-uav");
+  const auto d4 = rc::table_d4_perturbations(ac, 0.2);
+  ASSERT_EQ(d4.size(), 8u);
+  std::set<std::vector<double>> seen;
+  for (const auto& p : d4) {
+    ASSERT_EQ(p.factors.size(), 3u);
+    seen.insert(p.factors);
+    for (double k : p.factors) EXPECT_TRUE(std::abs(k - 0.8) < 1e-12 || std::abs(k - 1.2) < 1e-12);
+    EXPECT_NEAR(p.aircraft.derivatives.M_q_per_s, p.factors[1] * ac.derivatives.M_q_per_s, 1e-9 * std::abs(ac.derivatives.M_q_per_s));
+    EXPECT_NEAR(p.aircraft.derivatives.M_delta_e_per_s2, p.factors[2] * ac.derivatives.M_delta_e_per_s2, 1e-9 * std::abs(ac.derivatives.M_delta_e_per_s2));
+  }
+  EXPECT_EQ(seen.size(), 8u);
+  // One at a time: the other two Cm's untouched.
+  const auto one = rc::derivative_perturbations(ac, 0.2);
+  ASSERT_EQ(one.size(), 6u);
+  EXPECT_EQ(one[2].parameter, "Cm_q");
+  EXPECT_DOUBLE_EQ(one[2].aircraft.stability_derivatives->Cm_alpha, ac.stability_derivatives->Cm_alpha);
+  EXPECT_DOUBLE_EQ(one[2].aircraft.stability_derivatives->Cm_q, 0.8 * ac.stability_derivatives->Cm_q);
+  // VRA is given by literal factors: no Cm's to perturb.
+  EXPECT_TRUE(rc::table_d4_perturbations(reckon::airframe::load_catalogue_aircraft("vra-105"), 0.2).empty());
+  EXPECT_THROW(rc::derivative_perturbations(ac, 1.0), reckon::InputError);
 }
 
-TEST(Compensated, PredictorRestoresThePhaseBandwidth) {
-  // Figures 3.46-3.53 in Bandwidth terms: omega_BW_phase of the
-  // compensated loop returns to the delay-free one (F-8 SAS to 1%, VRA to
-  // 10% at 0.2 s), while the uncompensated loop loses more than 20%.
-  struct Case {
-    const char* name;
-    double delay, tol;
-  };
-  for (const Case& c : {Case{"f8-dfbw-landing:sas", 0.1, 0.01}, Case{"f8-dfbw-landing:sas", 0.2, 0.01}, Case{"vra-105", 0.1, 0.03},
-                        Case{"vra-105", 0.2, 0.1}, Case{"vra-75", 0.2, 0.1}}) {
-    const rc::SpecContext ctx = context(c.name);
-    const auto comp = rc::parse_compensator_spec("predictor:delay=" + std::to_string(c.delay), ctx);
-    const double free = *rc::loop_metrics(lti::DelayedSystem(ctx.plant, 0.0)).omega_bw_phase_rad_s;
-    const double delayed = *rc::loop_metrics(lti::DelayedSystem(ctx.plant, c.delay)).omega_bw_phase_rad_s;
-    const double fixed = *rc::loop_metrics(comp->pilot_view(ctx.plant, c.delay)).omega_bw_phase_rad_s;
-    EXPECT_LT(delayed, 0.88 * free) << c.name;
-    EXPECT_NEAR(fixed / free, 1.0, c.tol) << c.name << " " << c.delay;
-  }
+TEST(Sensitivity, LiteralFactorPerturbationsChangeOnlyTheirFactor) {
+  // The predictor's model of "omega_sp * 1.5" has omega_sp 1.5 times the
+  // aircraft's and the other literal factors unchanged (Section 3.3.3.1).
+  const auto ac = reckon::airframe::load_catalogue_aircraft("vra-105");
+  const auto lf = ac.literal_factors();
+  const auto ps = rc::literal_factor_perturbations(ac, 0.5);
+  ASSERT_EQ(ps.size(), 8u);
+  const auto w = ps[1].aircraft.literal_factors();
+  EXPECT_EQ(ps[1].parameter, "omega_sp");
+  EXPECT_NEAR(w.omega_sp_rad_s, 1.5 * lf.omega_sp_rad_s, 1e-9);
+  EXPECT_NEAR(w.zeta_sp, lf.zeta_sp, 1e-9);
+  EXPECT_NEAR(w.T_theta2_s, lf.T_theta2_s, 1e-9);
+  EXPECT_NEAR(w.K_theta, lf.K_theta, 1e-9 * std::abs(lf.K_theta));
+  const auto k = ps[6].aircraft.literal_factors();  // K_theta * 0.5
+  EXPECT_EQ(ps[6].parameter, "K_theta");
+  EXPECT_NEAR(k.K_theta, 0.5 * lf.K_theta, 1e-9 * std::abs(lf.K_theta));
+  EXPECT_NEAR(k.omega_sp_rad_s, lf.omega_sp_rad_s, 1e-9);
 }
 
 #include <filesystem>
