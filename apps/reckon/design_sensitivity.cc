@@ -111,18 +111,18 @@ SensitivityStudy run_sensitivity(const LoadedModel& m, const SensitivityOptions&
 
   // The predictor built from a perturbed model, compensating the true aircraft.
   auto perturbed = [&](const std::string& group, const compensate::PerturbedModel& p) {
-    CriteriaCase c;
+    CriteriaCase label;
+    label.group = group;
+    label.parameter = p.parameter;
+    label.factors = p.factors;
+    const HqLoop loop =
+        make_loop(m, predictor_spec(o.delay_s, o.predict), compensate::LoadedPredictorModel{p.model, p.aircraft}, case_label(label));
+    CriteriaCase c = grade(loop, o.delay_s, o);
     c.group = group;
     c.parameter = p.parameter;
     c.factors = p.factors;
-    const HqLoop loop =
-        make_loop(m, predictor_spec(o.delay_s, o.predict), compensate::LoadedPredictorModel{p.model, p.aircraft}, case_label(c));
-    CriteriaCase g = grade(loop, o.delay_s, o);
-    g.group = c.group;
-    g.parameter = c.parameter;
-    g.factors = c.factors;
-    g.compensated_delay_s = o.delay_s;
-    s.perturbations.push_back(g);
+    c.compensated_delay_s = o.delay_s;
+    s.perturbations.push_back(c);
   };
   for (const auto& p : compensate::literal_factor_perturbations(*m.aircraft, o.literal_fraction)) perturbed("literal_factors", p);
   for (const auto& p : compensate::derivative_perturbations(*m.aircraft, o.derivative_fraction)) perturbed("derivatives", p);
