@@ -37,3 +37,6 @@ set_tests_properties(cli_design_contracts PROPERTIES TIMEOUT 900)
 reckon_test(compensated_hq_test
   SOURCES compensated_hq_test.cc
   DEPS reckon_hq reckon_compensate reckon_airframe)
+# reckon reproduce link (issue 7 item 8): keys, values, bad inputs.
+add_test(NAME cli_link_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_contracts.py $<TARGET_FILE:reckon>)
+set_tests_properties(cli_link_contracts PROPERTIES TIMEOUT 600)

@@ -4,6 +4,7 @@ add_executable(reckon main.cc cli_common.cc model_input.cc cmd_model.cc cmd_lti.
   cmd_hq.cc cmd_reproduce_hq.cc hq_input.cc hq_json.cc)
 target_sources(reckon PRIVATE cmd_sim.cc sim_pilots.cc)
 target_sources(reckon PRIVATE design_sensitivity.cc)
+target_sources(reckon PRIVATE cmd_reproduce_link.cc)
 target_link_libraries(reckon PRIVATE reckon_sim)
 target_link_libraries(reckon PRIVATE reckon_lti reckon_airframe reckon_link reckon_stats reckon_compensate reckon_hq CLI11::CLI11 nlohmann_json::nlohmann_json)
 reckon_warnings(reckon)

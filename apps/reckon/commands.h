@@ -10,4 +10,5 @@ void register_stats_commands(CLI::App& app);  // stats describe|ttest|chi2|rsm, 
 void register_hq_commands(CLI::App& app);     // hq bandwidth|neal-smith|ocm, reproduce hq
 void register_design_commands(CLI::App& app);  // design lead-lag|velocity|predictor|kalman-predictor|washout|sensitivity
 void register_sim_commands(CLI::App& app);     // simulate, sweep [merge], reproduce sim
+void register_link_study_commands(CLI::App& app);  // reproduce link
 }  // namespace reckon::cli

@@ -4,7 +4,7 @@
 # model, and the --compensator SPEC parser. Each design has a linear face
 # (pilot_view) and a discrete step.
 reckon_module(compensate
-  SOURCES lead_lag.cc washout.cc display_law.cc input_model.cc state_predictor.cc
+  SOURCES lead_lag.cc washout.cc display_law.cc input_model.cc horizon_gains.cc state_predictor.cc
           observer_predictor.cc turbulence.cc kalman_predictor.cc velocity_predictor.cc spec.cc sensitivity.cc
   DEPS reckon_lti reckon_airframe reckon_common)
 add_subdirectory(test)

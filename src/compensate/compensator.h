@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "common/error.h"
 #include "lti/delayed_system.h"
 #include "lti/state_space.h"
 
@@ -21,6 +22,10 @@ struct StationFrame {
   double alpha_delayed_rad = 0.0;
   double q_delayed_rad_s = 0.0;
   double theta_delayed_rad = 0.0;  // theta_D
+  // False when no new telemetry arrived since the last frame (a dropout):
+  // the state fields are then stale and a predictor holds its last good
+  // state instead of reading them (issue 7 item 7).
+  bool fresh = true;
 };
 
 class DiscreteCompensator {
@@ -31,6 +36,20 @@ class DiscreteCompensator {
   // washout. The station draws it at theta_B + (shown - theta_D), eq. 4.14.
   virtual double step(const StationFrame& frame) = 0;
   virtual void reset() = 0;
+
+  // Run-time prediction horizon, for a predictor that follows the measured
+  // link delay (issue 7 item 8). allow_horizon_changes() prepares (and
+  // allocates) for horizons 0..max_horizon_s; set_horizon_s() then changes
+  // tau without allocation, giving the predictor a design for tau would
+  // have. Compensators whose horizon is fixed at design (lead/lag, velocity
+  // predictor, none) refuse with InputError.
+  virtual bool horizon_adjustable() const { return false; }
+  virtual void allow_horizon_changes(double max_horizon_s) {
+    throw InputError("horizon", format_number(max_horizon_s), "this compensator's horizon is fixed at design (only predictor, observer and kalman can follow the link delay)");
+  }
+  virtual void set_horizon_s(double tau_s) {
+    throw InputError("horizon", format_number(tau_s), "this compensator's horizon is fixed at design (only predictor, observer and kalman can follow the link delay)");
+  }
 };
 
 class Compensator {

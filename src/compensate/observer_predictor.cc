@@ -100,7 +100,12 @@ DiscreteObserverPredictor::DiscreteObserverPredictor(const ObserverPredictor& p,
       K_gamma_(p.predictor().K_gamma()),
       input_(p.options().input),
       integrate_(p.predictor().integrates()),
-      dt_s_(dt_s) {
+      dt_s_(dt_s),
+      tau_s_(p.options().delay_s),
+      model_delay_s_(p.model().delay_s()),
+      A_(p.model().A()),
+      B_(p.model().B()),
+      K_(p.predictor().K()) {
   const auto n = p.model().n_states();
   // Model ZOH (Ad, Bd) so that a correct estimate stays correct, and the
   // frame gain Ld = int_0^dt e^{(A - L Cm) s} ds L, the zero-order-hold image
@@ -111,28 +116,29 @@ DiscreteObserverPredictor::DiscreteObserverPredictor(const ObserverPredictor& p,
       lti::StateSpace(p.observer_A(), p.L(), lti::Matrix::Identity(n, n), lti::Matrix::Zero(n, p.L().cols())), dt_s);
   Ld_ = dl.Bd;
   Cm_ = p.Cm();
+  Aopen_ = dm.Ad;
   Ad_ = dm.Ad - Ld_ * Cm_;
   Bu_ = dm.Bd;
   By_ = Ld_;
   xhat_ = lti::Vector::Zero(n);
   next_ = lti::Vector::Zero(n);
-  const auto frames = static_cast<std::size_t>(std::llround(p.observer_input_delay_s() / dt_s));
-  ring_.assign(frames, 0.0);
+  N_ = static_cast<int>(std::llround(p.observer_input_delay_s() / dt_s));
+  ring_.assign(static_cast<std::size_t>(N_) + 1, 0.0);
 }
 
-double DiscreteObserverPredictor::step(const lti::Vector& y, double stick) {
+double DiscreteObserverPredictor::step(const lti::Vector& y, double stick, bool fresh) {
   const double u = input_.apply(stick);
-  double u_delayed = u;
-  if (!ring_.empty()) {
-    u_delayed = ring_[head_];
-    ring_[head_] = u;
-    head_ = (head_ + 1) % ring_.size();
-  }
+  // The ring holds the last ring_.size() sticks; the one N frames ago
+  // drives the observer (N = 0: this frame's).
+  const std::size_t cap = ring_.size();
+  ring_[head_] = u;
+  const double u_delayed = ring_[(head_ + cap - static_cast<std::size_t>(N_)) % cap];
+  head_ = (head_ + 1) % cap;
   // The prediction uses the estimate of the current (delayed) frame.
   const double z = K_phi_.row(0).dot(xhat_) + K_gamma_ * u;
-  next_.noalias() = Ad_ * xhat_;
+  next_.noalias() = (fresh ? Ad_ : Aopen_) * xhat_;
   next_.noalias() += Bu_ * u_delayed;
-  next_.noalias() += By_ * y;
+  if (fresh) next_.noalias() += By_ * y;
   xhat_.swap(next_);
   if (!integrate_) return z;
   theta_ += dt_s_ * z;
@@ -144,6 +150,26 @@ void DiscreteObserverPredictor::reset(double theta0) {
   std::fill(ring_.begin(), ring_.end(), 0.0);
   head_ = 0;
   theta_ = theta0;
+}
+
+void DiscreteObserverPredictor::allow_horizon_changes(double max_horizon_s) {
+  gains_ = HorizonGains(A_, B_, K_, max_horizon_s);
+  const auto n_max = static_cast<std::size_t>(std::llround((max_horizon_s + model_delay_s_) / dt_s_));
+  if (ring_.size() < n_max + 1) {
+    // Keep the history in order, oldest first, in the larger ring.
+    std::vector<double> grown(n_max + 1, 0.0);
+    const std::size_t cap = ring_.size();
+    for (std::size_t i = 0; i < cap; ++i) grown[grown.size() - cap + i] = ring_[(head_ + i) % cap];
+    ring_.swap(grown);
+    head_ = 0;
+  }
+}
+
+void DiscreteObserverPredictor::set_horizon_s(double tau_s) {
+  if (gains_.empty()) throw InputError("horizon_s", format_number(tau_s), "call allow_horizon_changes() first (it builds the gains table)");
+  K_gamma_ = gains_.evaluate(tau_s, K_phi_);
+  tau_s_ = tau_s;
+  N_ = static_cast<int>(std::llround((tau_s + model_delay_s_) / dt_s_));
 }
 
 }  // namespace reckon::compensate

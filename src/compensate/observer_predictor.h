@@ -67,29 +67,45 @@ class ObserverPredictor {
 };
 
 // Discrete face: xhat[k+1] = Ad xhat + Bd u[k - N] + Ld (y[k] - Cm xhat)
-// with the model's zero-order hold (Ad, Bd) and Ld the ZOH image of L, the stick delayed in a preallocated
-// ring buffer of round(observer_input_delay / dt) frames. No allocation per
-// step.
+// with the model's zero-order hold (Ad, Bd) and Ld the ZOH image of L, the
+// stick delayed in a preallocated ring buffer of N = round(observer input
+// delay / dt) frames. No allocation per step.
+//
+// A frame without fresh telemetry (a dropout) gets the time update alone,
+// xhat[k+1] = Ad xhat + Bd u[k - N]: the estimate of the delayed state keeps
+// moving with the stick the aircraft received, and the prediction is made
+// from it; no innovation is formed from a stale sample.
 class DiscreteObserverPredictor {
  public:
   DiscreteObserverPredictor(const ObserverPredictor& p, double dt_s);
   // y: telemetered measured states (delayed, trim removed), in options().measured order.
-  double step(const lti::Vector& y, double stick);
+  double step(const lti::Vector& y, double stick, bool fresh = true);
   void reset(double theta0_rad = 0.0);
   const lti::Vector& estimate() const { return xhat_; }
-  int delay_frames() const { return static_cast<int>(ring_.size()); }
+  int delay_frames() const { return N_; }
   // Ad - Ld Cm: the estimation-error dynamics per frame.
   const lti::Matrix& error_dynamics() const { return Ad_; }
+  // Run-time horizon (compensator.h): tau changes K phi, K Gamma and the
+  // frames N the observer's stick is delayed by (tau + the model's delay).
+  void allow_horizon_changes(double max_horizon_s);
+  void set_horizon_s(double tau_s);
+  double horizon_s() const { return tau_s_; }
+  const lti::Matrix& K_phi() const { return K_phi_; }
+  double K_gamma() const { return K_gamma_; }
 
  private:
-  lti::Matrix Ad_, Bu_, By_, Ld_, Cm_, K_phi_;  // Ad_ = Ad - Ld Cm
+  lti::Matrix Ad_, Aopen_, Bu_, By_, Ld_, Cm_, K_phi_;  // Ad_ = Ad - Ld Cm, Aopen_ = Ad
   double K_gamma_;
   InputModel input_;
   bool integrate_;
   double dt_s_, theta_ = 0.0;
+  double tau_s_, model_delay_s_;
+  HorizonGains gains_;
+  lti::Matrix A_, B_, K_;  // continuous model, for the horizon table
   lti::Vector xhat_, next_;
-  std::vector<double> ring_;
+  std::vector<double> ring_;  // stick history: capacity >= N + 1
   std::size_t head_ = 0;
+  int N_ = 0;
 };
 
 }  // namespace reckon::compensate

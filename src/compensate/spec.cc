@@ -154,10 +154,18 @@ class DiscreteStateStage : public DiscreteCompensator {
     require_station_states(names_);
   }
   double step(const StationFrame& f) override {
-    for (std::size_t i = 0; i < names_.size(); ++i) x_(static_cast<Eigen::Index>(i)) = frame_state(f, names_[i]);
+    // A stale frame: predict from the last good state (x_ keeps it).
+    if (f.fresh)
+      for (std::size_t i = 0; i < names_.size(); ++i) x_(static_cast<Eigen::Index>(i)) = frame_state(f, names_[i]);
     return f_.step(x_, f.stick);
   }
-  void reset() override { f_.reset(0.0); }
+  void reset() override {
+    f_.reset(0.0);
+    x_.setZero();
+  }
+  bool horizon_adjustable() const override { return true; }
+  void allow_horizon_changes(double max_horizon_s) override { f_.allow_horizon_changes(max_horizon_s); }
+  void set_horizon_s(double tau_s) override { f_.set_horizon_s(tau_s); }
 
  private:
   DiscreteStatePredictor f_;
@@ -172,10 +180,14 @@ class DiscreteObserverStage : public DiscreteCompensator {
     require_station_states(names_);
   }
   double step(const StationFrame& f) override {
-    for (std::size_t i = 0; i < names_.size(); ++i) y_(static_cast<Eigen::Index>(i)) = frame_state(f, names_[i]);
-    return f_.step(y_, f.stick);
+    if (f.fresh)
+      for (std::size_t i = 0; i < names_.size(); ++i) y_(static_cast<Eigen::Index>(i)) = frame_state(f, names_[i]);
+    return f_.step(y_, f.stick, f.fresh);
   }
   void reset() override { f_.reset(0.0); }
+  bool horizon_adjustable() const override { return true; }
+  void allow_horizon_changes(double max_horizon_s) override { f_.allow_horizon_changes(max_horizon_s); }
+  void set_horizon_s(double tau_s) override { f_.set_horizon_s(tau_s); }
 
  private:
   DiscreteObserverPredictor f_;
@@ -193,6 +205,15 @@ class DiscreteWashoutStage : public DiscreteCompensator {
   void reset() override {
     if (inner_) inner_->reset();
     w_.reset(0.0);
+  }
+  bool horizon_adjustable() const override { return inner_ && inner_->horizon_adjustable(); }
+  void allow_horizon_changes(double max_horizon_s) override {
+    if (!inner_) DiscreteCompensator::allow_horizon_changes(max_horizon_s);
+    inner_->allow_horizon_changes(max_horizon_s);
+  }
+  void set_horizon_s(double tau_s) override {
+    if (!inner_) DiscreteCompensator::set_horizon_s(tau_s);
+    inner_->set_horizon_s(tau_s);
   }
 
  private:

@@ -77,7 +77,11 @@ lti::DelayedSystem StatePredictor::pilot_view(const lti::StateSpace& plant, doub
 }
 
 DiscreteStatePredictor::DiscreteStatePredictor(const StatePredictor& p, double dt_s)
-    : K_phi_(p.K_phi()), K_gamma_(p.K_gamma()), input_(p.options().input), integrate_(p.integrates()), dt_s_(dt_s) {
+    : A_(p.model().A()),
+      B_(p.model().B()),
+      K_(p.K()),
+      tau_s_(p.options().delay_s),
+      K_phi_(p.K_phi()), K_gamma_(p.K_gamma()), input_(p.options().input), integrate_(p.integrates()), dt_s_(dt_s) {
   if (!std::isfinite(dt_s) || dt_s <= 0) throw InputError("dt_s", format_number(dt_s), "must be finite and > 0");
 }
 
@@ -89,5 +93,15 @@ double DiscreteStatePredictor::step(const lti::Vector& x, double stick) {
 }
 
 void DiscreteStatePredictor::reset(double theta0) { theta_ = theta0; }
+
+void DiscreteStatePredictor::allow_horizon_changes(double max_horizon_s) {
+  gains_ = HorizonGains(A_, B_, K_, max_horizon_s);
+}
+
+void DiscreteStatePredictor::set_horizon_s(double tau_s) {
+  if (gains_.empty()) throw InputError("horizon_s", format_number(tau_s), "call allow_horizon_changes() first (it builds the gains table)");
+  K_gamma_ = gains_.evaluate(tau_s, K_phi_);
+  tau_s_ = tau_s;
+}
 
 }  // namespace reckon::compensate

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "compensate/horizon_gains.h"
 #include "compensate/input_model.h"
 #include "lti/delayed_system.h"
 #include "lti/state_space.h"
@@ -81,8 +82,17 @@ class DiscreteStatePredictor {
   double step(const lti::Vector& measured_state, double stick);
   void reset(double theta0_rad = 0.0);
   int n_states() const { return static_cast<int>(K_phi_.cols()); }
+  // Run-time horizon (compensator.h): the gains table is built here.
+  void allow_horizon_changes(double max_horizon_s);
+  void set_horizon_s(double tau_s);  // InputError before allow_horizon_changes or outside its range
+  double horizon_s() const { return tau_s_; }
+  const lti::Matrix& K_phi() const { return K_phi_; }
+  double K_gamma() const { return K_gamma_; }
 
  private:
+  lti::Matrix A_, B_, K_;  // the model, kept for the horizon table
+  HorizonGains gains_;
+  double tau_s_;
   lti::Matrix K_phi_;  // 1 x n
   double K_gamma_;
   InputModel input_;

@@ -150,6 +150,34 @@ double DelayProfile::max_s() const {
   return 0.0;
 }
 
+std::vector<std::pair<double, double>> DelayProfile::breakpoints(double t_end) const {
+  if (!(t_end > 0) || !std::isfinite(t_end)) throw InputError("t_end_s", format_number(t_end), "must be finite and > 0");
+  std::vector<std::pair<double, double>> p;
+  switch (kind_) {
+    case Kind::fixed: p = {{0.0, a_}}; break;
+    case Kind::ramp: p = {{0.0, a_}, {c_, b_}}; break;
+    case Kind::steps:
+      p.emplace_back(std::min(0.0, steps_.front().first), steps_.front().second);
+      for (std::size_t i = 1; i < steps_.size(); ++i) {
+        p.emplace_back(steps_[i].first, steps_[i - 1].second);
+        p.emplace_back(steps_[i].first, steps_[i].second);
+      }
+      break;
+    case Kind::square: {
+      p.emplace_back(0.0, a_);
+      for (long k = 0; static_cast<double>(k) * c_ <= t_end; ++k) {
+        const double mid = (static_cast<double>(k) + 0.5) * c_, next = static_cast<double>(k + 1) * c_;
+        p.emplace_back(mid, a_);
+        p.emplace_back(mid, b_);
+        p.emplace_back(next, b_);
+        p.emplace_back(next, a_);
+      }
+      break;
+    }
+  }
+  return p;
+}
+
 std::string DelayProfile::describe() const {
   switch (kind_) {
     case Kind::fixed: return format_number(a_);

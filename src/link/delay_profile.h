@@ -27,6 +27,11 @@ class DelayProfile {
 
   double at(double t_s) const;
   double max_s() const;
+  // The profile over [0, t_end_s] as piecewise-linear (time, delay) points,
+  // exactly: two points at one time mark a jump (the later value holds from
+  // then on). For the simulation (sim::DelaySchedule), which cannot see
+  // this module. InputError unless t_end_s is finite and > 0.
+  std::vector<std::pair<double, double>> breakpoints(double t_end_s) const;
   std::string describe() const;
 
  private:

@@ -17,9 +17,12 @@ class CompensateStage final : public DisplayStage {
     frame_.alpha_delayed_rad = in.alpha_delayed_rad;
     frame_.q_delayed_rad_s = in.q_delayed_rad_s;
     frame_.theta_delayed_rad = in.theta_delayed_rad;
+    frame_.fresh = in.fresh;
     return c_->step(frame_);
   }
   void reset() override { c_->reset(); }
+  void allow_horizon_changes(double max_horizon_s) override { c_->allow_horizon_changes(max_horizon_s); }
+  void set_horizon_s(double tau_s) override { c_->set_horizon_s(tau_s); }
 
  private:
   std::unique_ptr<compensate::DiscreteCompensator> c_;

@@ -11,6 +11,7 @@ struct DisplayInput {
   double alpha_delayed_rad = 0.0;
   double q_delayed_rad_s = 0.0;
   double theta_delayed_rad = 0.0;
+  bool fresh = true;  // false: no new telemetry this frame (the fields are the held last good sample)
 };
 
 class DisplayStage {
@@ -18,6 +19,9 @@ class DisplayStage {
   virtual ~DisplayStage() = default;
   virtual double step(const DisplayInput& in) = 0;
   virtual void reset() = 0;
+  // Run-time horizon (compensate/compensator.h): the default refuses.
+  virtual void allow_horizon_changes(double max_horizon_s);
+  virtual void set_horizon_s(double tau_s);
 };
 
 }  // namespace reckon::sim

@@ -34,6 +34,13 @@ void Delays::validate() const {
   check(additional_s, "delays.additional_s");
 }
 
+void DisplayStage::allow_horizon_changes(double max_horizon_s) {
+  throw InputError("horizon", format_number(max_horizon_s), "this display stage cannot change its prediction horizon");
+}
+void DisplayStage::set_horizon_s(double tau_s) {
+  throw InputError("horizon", format_number(tau_s), "this display stage cannot change its prediction horizon");
+}
+
 void LoopConfig::validate() const {
   aircraft.validate();
   plant.validate();
@@ -46,10 +53,14 @@ void LoopConfig::validate() const {
   metrics.validate();
   if (!(duration_s >= 0) || !std::isfinite(duration_s))
     throw InputError("duration_s", format_number(duration_s), "must be finite and >= 0");
+  link.validate();
+  if (link.active() && delays.mode == AdditionalDelayMode::frames)
+    throw InputError("delays.mode", "frames", "a time-varying link (delay schedule or dropouts) needs mode = interpolated");
 }
 
 void TimeHistory::resize(std::size_t n) {
-  for (auto* v : {&t, &theta_T, &theta_D, &theta_shown, &stick, &elevator, &gust, &theta}) v->assign(n, 0.0);
+  for (auto* v : {&t, &theta_T, &theta_D, &theta_shown, &stick, &elevator, &gust, &theta, &horizon_s, &data_age_s, &link_lost})
+    v->assign(n, 0.0);
 }
 
 namespace {
@@ -94,25 +105,64 @@ Simulation::Simulation(const LoopConfig& config)
   additional_eff_s_ = d.additional_effective_s(r.display_hz);
   total_delay_s_ = d.uplink_s + d.downlink_s + additional_eff_s_;
   frames_ = d.mode == AdditionalDelayMode::frames ? frames_for_delay(d.additional_s, frame) : 0;
-  if (config_.compensator.active()) {
-    stage_ = config_.compensator.make(frame, additional_eff_s_);
-    shift_s_ = config_.compensator.compensated_delay_s ? config_.compensator.compensated_delay_s(additional_eff_s_) : 0.0;
+  const double duration = config_.duration_s > 0 ? config_.duration_s : config_.task.duration_s();
+  if (!(duration > 0)) throw InputError("duration_s", format_number(duration), "must be > 0 (task is empty)");
+  const LinkConditions& L = config_.link;
+  link_ = L.active();
+  double down_cont = d.downlink_s + (d.mode == AdditionalDelayMode::interpolated ? d.additional_s : 0.0);
+  double hist_s = total_delay_s_;
+  if (link_) {
+    const double peak = L.added_delay.empty() ? d.additional_s : L.added_delay.max_s();
+    fixed_horizon_s_ = !std::isnan(L.fixed_horizon_s) ? L.fixed_horizon_s
+                       : L.added_delay.empty()       ? d.additional_s
+                                                     : L.added_delay.mean_s(0.0, duration);
+    if (std::isnan(L.fixed_horizon_s)) fixed_horizon_s_ += L.horizon_offset_s;
+    if (fixed_horizon_s_ < 0 || fixed_horizon_s_ > L.max_horizon_s)
+      throw InputError("link.horizon_offset_s", format_number(L.horizon_offset_s),
+                       "puts the fixed horizon at " + format_number(fixed_horizon_s_) + " s, outside [0, max_horizon_s]");
+    // The newest arrived sample is at most the peak delay plus a frame old
+    // when it is read; the RMSTE history must reach back over the longest
+    // silence as well.
+    down_cont = d.downlink_s + peak + frame;
+    double longest = 0;
+    for (const Interval& g : L.dropouts) longest = std::max(longest, g.end_s - g.start_s);
+    hist_s = d.uplink_s + down_cont + longest + L.link_timeout_s + 1.0;
+    std::size_t cap = 4;
+    while (static_cast<double>(cap) < (down_cont + frame) / dt_tel + 8) cap *= 2;
+    in_flight_.assign(cap, InFlight{0, 0});
+    flight_mask_ = cap - 1;
   }
-  const double down_cont = d.downlink_s + (d.mode == AdditionalDelayMode::interpolated ? d.additional_s : 0.0);
+  hist_max_s_ = hist_s;
+  if (config_.compensator.active()) {
+    const double built_for = link_ ? fixed_horizon_s_ : additional_eff_s_;
+    stage_ = config_.compensator.make(frame, built_for);
+    shift_s_ = config_.compensator.compensated_delay_s ? config_.compensator.compensated_delay_s(built_for) : 0.0;
+    if (link_ && L.horizon != HorizonPolicy::fixed) stage_->allow_horizon_changes(L.max_horizon_s);
+  }
   uplink_ = DelayLine(dt_stick, d.uplink_s + 2 * dt_stick, 0.0, 0.0, d.interpolation);
   down_alpha_ = DelayLine(dt_tel, down_cont + 2 * dt_tel, 0.0, 0.0, d.interpolation);
   down_q_ = down_alpha_;
   down_theta_ = down_alpha_;
-  theta_hist_ = DelayLine(dt_stick, total_delay_s_ + 2 * dt_stick, 0.0, 0.0, DelayInterpolation::linear);
+  theta_hist_ = DelayLine(dt_stick, hist_s + 2 * dt_stick, 0.0, 0.0, DelayInterpolation::linear);
   frame_alpha_ = FrameDelay(frames_);
   frame_q_ = FrameDelay(frames_);
   frame_theta_ = FrameDelay(frames_);
-  const double duration = config_.duration_s > 0 ? config_.duration_s : config_.task.duration_s();
-  if (!(duration > 0)) throw InputError("duration_s", format_number(duration), "must be > 0 (task is empty)");
   n_samples_ = static_cast<int>(std::floor(duration * r.stick_hz + 1e-9)) + 1;
   for (const Task::StepEvent& s : config_.task.steps()) steps_.push_back({s.t_s, s.from_rad, s.to_rad});
   for (auto* v : {&t_, &thT_, &eT_, &eD_, &th_}) v->assign(static_cast<std::size_t>(n_samples_), 0.0);
 }
+
+namespace {
+// The latency-measurement noise stream (the `c` of derive_seed), apart from
+// the purposes in random.h so that adding it changed no other stream.
+constexpr std::uint64_t kLatencyStream = 101;
+
+bool in_dropout(const std::vector<Interval>& gaps, double t) {
+  for (const Interval& g : gaps)
+    if (t >= g.start_s && t < g.end_s) return true;
+  return false;
+}
+}  // namespace
 
 RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
   Rng turb_rng(derive_seed(seed, static_cast<std::uint64_t>(Stream::turbulence)));
@@ -140,6 +190,25 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
   const double inv_tick = 1.0 / tick_hz_;
   const std::size_t n_events = event_ticks_.size();
 
+  // Active link state (link_conditions.h).
+  const LinkConditions& L = config_.link;
+  Rng latency_rng(derive_seed(seed, kLatencyStream));
+  added_ = DelaySchedule::Cursor(&L.added_delay);
+  const bool scheduled = !L.added_delay.empty();
+  const double frame_s = 1.0 / config_.rates.display_hz;
+  std::size_t flight_head = 0, flight_n = 0;
+  double newest_s = -1e300, newest_rx_s = 0, held_a = 0, held_q = 0, held_th = 0;
+  double horizon = stage_ ? fixed_horizon_s_ : 0.0, estimate = 0;
+  bool got_sample = false, estimated = false, lost = false;
+  double horizon_sum = 0, horizon_err2 = 0;
+  int horizon_frames = 0;  // frames after the first sample arrived
+  double base_err2 = 0;
+  int base_n = 0;
+  const double base_lag = d.uplink_s + d.downlink_s;
+  RunResult r;
+  LinkRunStats& ls = r.link;
+  const double first_age = d.downlink_s + (scheduled ? L.added_delay.at(0.0) : d.additional_s);
+
   double stick_hold = 0, shown_hold = 0, thD_hold = 0, gust_now = 0;
   long long second = 0;
   std::size_t ei = 0;
@@ -155,17 +224,90 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       down_alpha_.push(m[0]);
       down_q_.push(m[1]);
       down_theta_.push(m[2]);
+      if (link_) {
+        // Sent now, arrives after the downlink delay of this moment; lost
+        // if it arrives inside a dropout.
+        const double arrives = t + d.downlink_s + (scheduled ? added_.at(t) : d.additional_s);
+        if (!in_dropout(L.dropouts, arrives) && flight_n <= flight_mask_) {
+          in_flight_[(flight_head + flight_n) & flight_mask_] = {t, arrives};
+          ++flight_n;
+        }
+      }
     }
     if (flags & 2u) {
-      const double td = t - down_read;
-      double a = down_alpha_.value_at(td), q = down_q_.value_at(td), th = down_theta_.value_at(td);
-      if (frames_ > 0) {
-        a = frame_alpha_.step(a);
-        q = frame_q_.step(q);
-        th = frame_theta_.step(th);
+      if (!link_) {
+        const double td = t - down_read;
+        double a = down_alpha_.value_at(td), q = down_q_.value_at(td), th = down_theta_.value_at(td);
+        if (frames_ > 0) {
+          a = frame_alpha_.step(a);
+          q = frame_q_.step(q);
+          th = frame_theta_.step(th);
+        }
+        thD_hold = th;
+        shown_hold = stage_ ? stage_->step({stick_hold, a, q, th}) : th;
+      } else {
+        // Arrivals up to now; the newest time stamp wins (older, overtaken
+        // samples are discarded). The rest stay in flight, in order.
+        double best = newest_s, best_rx = newest_rx_s;
+        std::size_t keep = 0;
+        for (std::size_t k = 0; k < flight_n; ++k) {
+          const InFlight f = in_flight_[(flight_head + k) & flight_mask_];
+          if (f.arrives_s <= t) {
+            if (f.sent_s > best) {
+              best = f.sent_s;
+              best_rx = f.arrives_s;
+            }
+          } else {
+            in_flight_[(flight_head + keep++) & flight_mask_] = f;
+          }
+        }
+        flight_n = keep;
+        const bool fresh = best > newest_s;
+        if (fresh) {
+          newest_s = best;
+          newest_rx_s = best_rx;
+          got_sample = true;
+          held_a = down_alpha_.value_at(newest_s);
+          held_q = down_q_.value_at(newest_s);
+          held_th = down_theta_.value_at(newest_s);
+        }
+        ++ls.frames;
+        if (!fresh) ++ls.stale_frames;
+        const bool now_lost = got_sample && t - newest_rx_s > L.link_timeout_s;
+        if (now_lost && !lost) ++ls.losses;
+        lost = now_lost;
+        if (lost) ls.lost_s += frame_s;
+        const double age = got_sample ? t - newest_s : first_age;
+        if (stage_ && fresh && L.horizon != HorizonPolicy::fixed) {
+          double tau;
+          if (L.horizon == HorizonPolicy::tracking) {
+            // Latency of the shown sample as the station measures it: display
+            // time minus its time stamp (resolution-limited), plus noise;
+            // the known fixed downlink part removed; smoothed (EWMA).
+            const double res = L.stamp_resolution_s;
+            const double stamp = res > 0 ? std::floor(newest_s / res + 1e-9) * res : newest_s;
+            const double measured = t - stamp + L.latency_noise_s * latency_rng.normal() - d.downlink_s;
+            estimate = estimated ? estimate + L.tracking_gain * (measured - estimate) : measured;
+            estimated = true;
+            tau = estimate;
+          } else {
+            tau = age - d.downlink_s;
+          }
+          // A horizon is a time ahead: below 0 or past the prepared range it
+          // has no meaning, so the noisy estimate is kept inside.
+          horizon = std::clamp(tau + L.horizon_offset_s, 0.0, L.max_horizon_s);
+          stage_->set_horizon_s(horizon);
+        }
+        if (got_sample) {
+          horizon_sum += horizon;
+          const double miss = horizon - L.horizon_offset_s - (age - d.downlink_s);
+          horizon_err2 += miss * miss;
+          ++horizon_frames;
+        }
+        thD_hold = held_th;
+        const double out = stage_ ? stage_->step({stick_hold, held_a, held_q, held_th, fresh}) : held_th;
+        if (!lost) shown_hold = out;  // link lost: the display freezes on the last good picture
       }
-      thD_hold = th;
-      shown_hold = stage_ ? stage_->step({stick_hold, a, q, th}) : th;
     }
     if (flags & 4u) {
       const double thT = config_.task.command_at(t) + forcing_.next(task_rng);
@@ -175,9 +317,20 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       const double theta = plant_.theta();
       theta_hist_.push(theta);
       const auto k = static_cast<std::size_t>(i);
+      double lag_now = lag, age = 0;
+      if (link_) {
+        // The delay left between the aircraft and the display now.
+        age = got_sample ? t - newest_s : first_age;
+        lag_now = std::clamp(d.uplink_s + age - horizon, 0.0, hist_max_s_);
+        if (t >= config_.metrics.start_s) {
+          const double e = thT - theta_hist_.value_at(t - base_lag);
+          base_err2 += e * e;
+          ++base_n;
+        }
+      }
       t_[k] = t;
       thT_[k] = thT;
-      eT_[k] = thT - theta_hist_.value_at(t - lag);
+      eT_[k] = thT - theta_hist_.value_at(t - lag_now);
       eD_[k] = thT - shown_hold;
       th_[k] = theta;
       if (h) {
@@ -189,6 +342,9 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
         h->elevator[k] = plant_.elevator_rad();
         h->gust[k] = gust_now;
         h->theta[k] = theta;
+        h->horizon_s[k] = link_ ? horizon : shift_s_;
+        h->data_age_s[k] = link_ ? age : d.downlink_s + additional_eff_s_;
+        h->link_lost[k] = lost ? 1.0 : 0.0;
       }
       if (++i == n_samples_) break;
     }
@@ -204,9 +360,13 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       ++second;
     }
   }
-  RunResult r;
   r.metrics = compute_metrics(t_, thT_, eT_, eD_, th_, steps_, config_.metrics, n_samples_);
   r.pilot_saturated = !config_.open_loop && pilot_.saturated();
+  if (base_n > 0) ls.rms_baseline_error_rad = std::sqrt(base_err2 / base_n);
+  if (link_ && horizon_frames > 0) {
+    ls.horizon_mean_s = horizon_sum / horizon_frames;
+    ls.horizon_rms_error_s = stage_ ? std::sqrt(horizon_err2 / horizon_frames) : 0.0;
+  }
   return r;
 }
 

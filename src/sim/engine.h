@@ -20,6 +20,15 @@
 // one tick run in the order telemetry, display, stick, plant input.
 // Everything is allocated at construction; Simulation::run() does not
 // allocate.
+//
+// With config.link active (link_conditions.h: a time-varying downlink delay,
+// dropouts) the display reads the newest telemetry sample that has arrived
+// instead of the continuous transport delay, frames without a newer sample
+// are stale (the predictor holds its last good state), a silence longer
+// than link.link_timeout_s freezes the display ("link lost"), and the
+// predictor's horizon follows link.horizon (fixed / tracking / oracle).
+// RMSTE is then adjusted by the delay left between the aircraft and the
+// display at each sample: uplink + age of the shown sample - horizon.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -31,6 +40,7 @@
 #include "sim/delay_line.h"
 #include "sim/display_stage.h"
 #include "sim/forcing.h"
+#include "sim/link_conditions.h"
 #include "sim/metrics.h"
 #include "sim/pilot.h"
 #include "sim/plant.h"
@@ -84,6 +94,7 @@ struct LoopConfig {
   GustSpec gust;
   MetricOptions metrics;
   CompensatorHook compensator;
+  LinkConditions link;  // inactive by default: the fixed-delay loop above
   void validate() const;
 };
 
@@ -91,12 +102,34 @@ struct LoopConfig {
 // with --csv).
 struct TimeHistory {
   std::vector<double> t, theta_T, theta_D, theta_shown, stick, elevator, gust, theta;
+  // With an active link: the predictor's horizon (0 without a compensator),
+  // the age of the shown sample (display time - its time stamp) and 1 while
+  // the link is lost.
+  std::vector<double> horizon_s, data_age_s, link_lost;
   void resize(std::size_t n);
+};
+
+// What a run's link did (active link only).
+struct LinkRunStats {
+  int frames = 0, stale_frames = 0;  // display frames, those without a newer sample
+  int losses = 0;                    // alive -> lost transitions
+  double lost_s = 0;                 // time the display showed "link lost"
+  // Over the frames after the first sample arrived: the mean predictor
+  // horizon, and the RMS of horizon - offset - (age of the shown sample - downlink_s)
+  // (compensated runs; 0 without a compensator).
+  double horizon_mean_s = 0;
+  double horizon_rms_error_s = 0;
+  // RMS of theta_T(t) - theta(t - uplink - downlink) over the metrics
+  // window: the aircraft against the command with only the fixed 183 ms
+  // baseline shifted out, the same yardstick whatever the horizon (RMSTE's
+  // shift depends on it).
+  double rms_baseline_error_rad = 0;
 };
 
 struct RunResult {
   RunMetrics metrics;
   bool pilot_saturated = false;
+  LinkRunStats link;
 };
 
 class Simulation {
@@ -128,6 +161,15 @@ class Simulation {
   DelayLine uplink_, down_alpha_, down_q_, down_theta_, theta_hist_;
   FrameDelay frame_alpha_, frame_q_, frame_theta_;
   std::vector<StepInfo> steps_;
+  // Active link (link_conditions.h).
+  struct InFlight {
+    double sent_s, arrives_s;
+  };
+  bool link_ = false;
+  double fixed_horizon_s_ = 0.0, hist_max_s_ = 0.0;
+  DelaySchedule::Cursor added_;
+  std::vector<InFlight> in_flight_;  // ring of samples not yet arrived
+  std::size_t flight_mask_ = 0;
   // Per-run buffers (stick grid).
   std::vector<double> t_, thT_, eT_, eD_, th_;
 };
