@@ -23,6 +23,8 @@
 #include "lti/discretise.h"
 #include "lti/pade.h"
 #include "lti/transfer_function.h"
+#include "compensate/kalman_predictor.h"
+#include "lti/matrix_exponential.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
 
@@ -129,6 +131,43 @@ void BM_LinearLoopZoh(benchmark::State& state) {
   state.counters["states"] = static_cast<double>(sys.n_states());
 }
 BENCHMARK(BM_LinearLoopZoh)->Unit(benchmark::kMicrosecond);
+
+// A run-time horizon change of the Section 5.5 Kalman predictor (issue 7
+// item 8): the exact table evaluation (compensate/horizon_gains.h) against
+// recomputing phi, Gamma by Van Loan at the new horizon (what building a
+// predictor for that delay costs; it allocates).
+void BM_HorizonChange(benchmark::State& state) {
+  const airframe::Aircraft ac = airframe::load_catalogue_aircraft("utility-uav");
+  compensate::KalmanPredictorOptions o;
+  o.variant = compensate::KalmanVariant::alpha_q_theta_kalman;
+  o.delay_s = 0.25;
+  const auto p = std::get<compensate::ObserverPredictor>(compensate::make_section55_predictor(ac, o));
+  compensate::DiscreteObserverPredictor d(p, 1.0 / 30);
+  d.allow_horizon_changes(1.0);
+  double tau = 0.1;
+  for (auto _ : state) {
+    tau = tau > 0.4 ? 0.1 : tau + 0.000713;
+    d.set_horizon_s(tau);
+    benchmark::DoNotOptimize(d.K_gamma());
+  }
+  state.counters["states"] = static_cast<double>(p.model().n_states());
+}
+BENCHMARK(BM_HorizonChange);
+
+void BM_HorizonVanLoan(benchmark::State& state) {
+  const airframe::Aircraft ac = airframe::load_catalogue_aircraft("utility-uav");
+  compensate::KalmanPredictorOptions o;
+  o.variant = compensate::KalmanVariant::alpha_q_theta_kalman;
+  const auto p = std::get<compensate::ObserverPredictor>(compensate::make_section55_predictor(ac, o));
+  const lti::Matrix K = p.predictor().K();
+  double tau = 0.1;
+  for (auto _ : state) {
+    tau = tau > 0.4 ? 0.1 : tau + 0.000713;
+    const lti::DelayIntegral v = lti::van_loan(p.model().A(), p.model().B(), tau);
+    benchmark::DoNotOptimize((K * v.gamma)(0, 0));
+  }
+}
+BENCHMARK(BM_HorizonVanLoan);
 
 void octave_side_by_side() {
   const char* env = std::getenv("RECKON_BENCH_OCTAVE");

@@ -30,6 +30,36 @@ TEST(DelayProfile, ShapesAndParsing) {
   EXPECT_EQ(steps.describe(), "steps:0=0.25,10=0.6,20=0.25");
 }
 
+// Piecewise-linear reading of breakpoints (a jump: the later point holds).
+double read_breakpoints(const std::vector<std::pair<double, double>>& p, double t) {
+  if (t < p.front().first) return p.front().second;
+  std::size_t i = 0;
+  while (i < p.size() && p[i].first <= t) ++i;
+  if (i == p.size()) return p.back().second;
+  const auto& a = p[i - 1];
+  const auto& b = p[i];
+  return a.second + (b.second - a.second) * (t - a.first) / (b.first - a.first);
+}
+
+TEST(DelayProfile, BreakpointsReproduceTheProfileExactly) {
+  for (const char* text : {"0.25", "ramp:0.1:0.4:45", "steps:0=0.25,10=0.6,20=0.25", "square:0.1:0.4:15", "square:0.1:0.7:4"}) {
+    const auto p = DelayProfile::parse("--delay", text);
+    const auto b = p.breakpoints(45.0);
+    for (int k = 0; k <= 45 * 130; ++k) {
+      const double t = k / 130.0;
+      ASSERT_NEAR(read_breakpoints(b, t), p.at(t), 1e-15) << text << " at " << t;
+    }
+    // The jumps themselves: either side of each square-wave edge.
+    if (std::string(text) == "square:0.1:0.4:15") {
+      ASSERT_EQ(read_breakpoints(b, 7.5 - 1e-9), 0.1) << text;
+      ASSERT_EQ(read_breakpoints(b, 7.5), 0.4) << text;
+      ASSERT_EQ(read_breakpoints(b, 15.0 - 1e-9), 0.4) << text;
+      ASSERT_EQ(read_breakpoints(b, 15.0), 0.1) << text;
+    }
+  }
+  EXPECT_THROW(DelayProfile::fixed(0.1).breakpoints(0.0), InputError);
+}
+
 TEST(DelayProfile, BadTextNamesTheField) {
   for (const char* bad : {"-0.1", "abc", "ramp:0.1:0.4", "ramp:0.1:0.4:0", "steps:5=0.1,1=0.2", "steps:",
                           "warp:1", "nan", "square:0.1:x:1"}) {
