@@ -21,6 +21,12 @@ lti::Matrix state_row(const lti::StateSpace& sys, const std::string& name, const
 }
 
 namespace {
+bool has_state(const lti::StateSpace& s, const std::string& name) {
+  for (const auto& st : s.states)
+    if (st.name == name) return true;
+  return false;
+}
+
 bool default_names(const lti::StateSpace& s) {
   for (int i = 0; i < s.n_states(); ++i)
     if (s.states[i].name != "x" + std::to_string(i + 1)) return false;
@@ -57,8 +63,17 @@ StatePredictor::StatePredictor(const lti::StateSpace& model, const StatePredicto
   o.input.validate();
   if (o.predict != "theta" && o.predict != "q")
     throw InputError("predict", o.predict, "must be theta (predicted directly) or q (predicted pitch rate, integrated)");
-  K_ = state_row(model, o.predict, "predict");
   integrate_ = o.predict == "q";
+  if (o.predict == "theta" && !has_state(model, "theta") && model.n_outputs() == 1) {
+    // A state-space model without a state named theta (a JSON file with
+    // default names): predict its output, theta by the model contract --
+    // eq. 3.8 as printed, z = C phi x + C Phi B u.
+    if (model.D().norm() != 0)
+      throw InputError("predict", "theta", "the model has no state named theta and its output has a direct feedthrough D");
+    K_ = model.C();
+  } else {
+    K_ = state_row(model, o.predict, "predict");
+  }
   const lti::DelayIntegral d = lti::van_loan(model.A(), model.B(), o.delay_s);  // eq. 4.11-4.12
   phi_ = d.phi;
   gamma_ = d.gamma;

@@ -47,6 +47,8 @@ class StatePredictor {
  public:
   // `model`: SISO, stick -> (any output), states named. InputError for a
   // negative delay, a non-SISO model or an unknown `predict` state.
+  // predict = "theta" on a model without a state named theta predicts the
+  // model's output (K = C, eq. 3.8), which must then have D = 0.
   StatePredictor(const lti::StateSpace& model, const StatePredictorOptions& options);
 
   const lti::StateSpace& model() const { return model_; }

@@ -10,6 +10,7 @@ import cmath
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -505,6 +506,39 @@ if w and u:
         check_close("washout alone = uncompensated " + k, w["points"][0][k], u["points"][0][k], rtol=1e-12)
     if w.get("compensator") != "washout:tau=1":
         fail(f"washout canonical spec {w.get('compensator')!r}")
+
+# ---------------------------------------------------------------- held-out state-space models
+# `hq bandwidth --compensator predictor:delay=T` on seeded random pitch models given as state-space JSON
+# without state names (predict=theta then predicts the output, eq. 3.8): the phase bandwidth recovers at
+# least 70% of what the 0.2 s delay took (measured worst 18%), omega_BW too for zeta_sp >= 0.5 (measured
+# worst 11%; a lightly damped short period's gain bandwidth recovers less, docs/compensate.md).
+rng = random.Random(4)
+with tempfile.TemporaryDirectory() as tmp:
+    for i in range(6):
+        Za, Mq, Ma, Mde, d0 = rng.uniform(-2, -0.5), rng.uniform(-3, -0.5), rng.uniform(-25, -2), rng.uniform(5, 20), rng.uniform(0, 0.1)
+        wn = math.sqrt(Za * Mq - Ma)
+        zeta = -(Za + Mq) / (2 * wn)
+        path = os.path.join(tmp, f"heldout{i}.json")
+        with open(path, "w") as f:
+            json.dump({"name": f"heldout{i}", "A": [[Za, 1, 0], [Ma, Mq, 0], [0, 1, 0]], "B": [[0], [Mde], [0]],
+                       "C": [[0, 0, 1]], "D": [[0]], "delay_s": d0}, f)
+        pts = [run_json("hq", "bandwidth", "--model", path, *a).get("points", [{}])[0]
+               for a in (["--delay", "0"], ["--delay", "0.2"], ["--delay", "0.2", "--compensator", "predictor:delay=0.2"])]
+        if not all(p.get("omega_bw_phase_rad_s") for p in pts):
+            fail(f"heldout{i}: phase bandwidth missing {pts}")
+            continue
+        f_, u_, c_ = (p["omega_bw_phase_rad_s"] for p in pts)
+        if not u_ < 0.92 * f_:
+            fail(f"heldout{i}: the 0.2 s delay does not lower omega_BW_phase ({u_} vs {f_})")
+        if not abs(c_ - f_) < 0.3 * abs(u_ - f_):
+            fail(f"heldout{i}: compensated omega_BW_phase {c_} not near delay-free {f_} (uncompensated {u_})")
+        f_, u_, c_ = (p["omega_bw_rad_s"] for p in pts)
+        if zeta >= 0.5 and not abs(c_ - f_) < 0.3 * abs(u_ - f_):
+            fail(f"heldout{i} (zeta {zeta:.2f}): compensated omega_BW {c_} not near delay-free {f_} (uncompensated {u_})")
+        ns = run_json("hq", "neal-smith", "--model", path, "--delay", "0.2", "--compensator", "predictor:delay=0.2")
+        p = ns.get("points", [{}])[0]
+        if p.get("resonance_db") is None and "resonance_db" not in p.get("reasons", {}):
+            fail(f"heldout{i}: Neal-Smith null without a reason")
 
 # Bad spec strings: one line naming the field and the value.
 for spec, field, value in [("predictor:delay=-0.2", "compensator.delay", "-0.2"),

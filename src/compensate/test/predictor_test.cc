@@ -289,3 +289,24 @@ TEST(VelocityPredictor, MatchesThePureLeadAtTheTuningFrequencyAndRamps) {
   o.tuning_hz = 15;
   EXPECT_THROW(rc::VelocityPredictor{o}, reckon::InputError);  // at Nyquist
 }
+
+TEST(StatePredictor, ModelWithoutNamedStatesPredictsItsOutput) {
+  // A state-space JSON need not name its states; predict=theta then predicts
+  // the output, z = C phi x + C Phi B u (eq. 3.8 as printed). For the UAV,
+  // whose output is the theta state, that is the same predictor.
+  const lti::StateSpace named = uav();
+  lti::StateSpace unnamed(named.A(), named.B(), named.C(), named.D(), named.delay_s());
+  ASSERT_NE(unnamed.states[2].name, "theta");
+  rc::StatePredictorOptions o;
+  o.delay_s = 0.2;
+  const rc::StatePredictor a(named, o), b(unnamed, o);
+  EXPECT_NEAR((a.K_phi() - b.K_phi()).norm(), 0.0, 1e-14);
+  EXPECT_NEAR(a.K_gamma(), b.K_gamma(), 1e-14);
+  EXPECT_NEAR(std::abs(a.pilot_view(named, 0.2).response(2.0) - b.pilot_view(unnamed, 0.2).response(2.0)), 0.0, 1e-12);
+  // A feedthrough would need a D u(t) term the predictor does not have.
+  lti::StateSpace with_d(named.A(), named.B(), named.C(), lti::Matrix::Constant(1, 1, 0.5));
+  EXPECT_THROW(rc::StatePredictor(with_d, o), reckon::InputError);
+  // predict=q still needs a state named q.
+  o.predict = "q";
+  EXPECT_THROW(rc::StatePredictor(unnamed, o), reckon::InputError);
+}
