@@ -63,8 +63,10 @@ void run_bandwidth(const HqInput& in, const std::string& category_text) {
   }
 }
 
-void run_neal_smith(const HqInput& in, const std::string& variant, const std::string& category, double bandwidth) {
+void run_neal_smith(const HqInput& in, const std::string& variant, const std::string& category, double bandwidth,
+                    double stability_pole) {
   hq::NealSmithOptions opts;
+  opts.stability_pole_rad_s = stability_pole;
   opts.variant = hq::parse_neal_smith_variant(variant);
   opts.category = hq::parse_category(category);
   if (bandwidth != 0.0) opts.bandwidth_rad_s = bandwidth;
@@ -145,7 +147,11 @@ void register_hq_commands(CLI::App& app) {
     auto variant = std::make_shared<std::string>("original");
     auto category = std::make_shared<std::string>("A");
     auto bandwidth = std::make_shared<double>(0.0);
+    auto stability_pole = std::make_shared<double>(hq::NealSmithOptions{}.stability_pole_rad_s);
     in->add_to(cmd);
+    cmd->add_option("--stability-pole", *stability_pole,
+                    "pilot roll-off p/(s+p) in the closed-loop stability check, rad/s (thesis 3.2.2; 0: pure pilot)")
+        ->default_val(*stability_pole);
     cmd->add_option("--variant", *variant, "original (0.3 s pilot delay) or milstd (0.25 s, (5s+1)/s)")->default_val("original");
     auto* b = cmd->add_option("--bandwidth", *bandwidth, "target bandwidth, rad/s (default: Table 2.1 for the category)");
     auto* c = cmd->add_option("--category", *category, "flight-phase category A|B|C: Table 2.1 bandwidth 3.5/1.5/2.5 rad/s");
@@ -154,7 +160,7 @@ void register_hq_commands(CLI::App& app) {
     cmd->callback([=] {
       if (b->count() > 0 && !(*bandwidth > 0))
         throw InputError("--bandwidth", format_number(*bandwidth), "must be a positive frequency in rad/s");
-      run_neal_smith(*in, *variant, *category, *bandwidth);
+      run_neal_smith(*in, *variant, *category, *bandwidth, *stability_pole);
     });
   }
   {

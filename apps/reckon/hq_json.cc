@@ -39,6 +39,7 @@ json neal_smith_json(const hq::NealSmithResult& r) {
          {"bandwidth_rad_s", r.bandwidth_rad_s},
          {"pilot_delay_s", r.pilot_delay_s},
          {"integrator_added", r.integrator_added},
+         {"stability_pole_rad_s", r.stability_pole_rad_s},
          {"pilot_gain", opt(r.pilot_gain)},
          {"lead_s", opt(r.lead_s)},
          {"lag_s", opt(r.lag_s)},

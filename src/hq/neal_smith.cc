@@ -38,6 +38,13 @@ struct Loop {
   cd pilot(double w) const { return gain * cd(1, w * tau1) / cd(1, w * tau2); }
   cd open(double w, cd plant_response) const { return pilot(w) * fixed(w, plant_response); }
   cd open(double w) const { return open(w, plant.response(w)); }
+  // The loop the stability check sees: the pilot with his high-frequency
+  // roll-off p/(s + p) (NealSmithOptions::stability_pole_rad_s; 0 = none).
+  double stability_pole = 0;
+  cd open_rolled_off(double w) const {
+    const cd l = open(w);
+    return stability_pole > 0 ? l * stability_pole / cd(stability_pole, w) : l;
+  }
   double closed_db(double w, cd plant_response) const {
     const cd l = open(w, plant_response);
     return db(std::abs(l / (1.0 + l)));
@@ -54,7 +61,7 @@ struct Grid {
 // right-half-plane poles; k free integrators in L): the unwrapped change of
 // arg(1 + L(jw)) over 0+ < w < inf must be k pi/2.
 bool closed_loop_stable(const Loop& loop, int k, double w_lo, double w_bw) {
-  auto f = [&loop](double w) { return 1.0 + loop.open(w); };
+  auto f = [&loop](double w) { return 1.0 + loop.open_rolled_off(w); };
   const double max_delay = max_path_delay_s(loop.plant) + loop.pilot_delay_s;
   ResponseWalk walk(f, w_lo, std::arg(f(w_lo)) * kDeg, max_delay);
   double w_end = std::max(1e3, 100 * w_bw);
@@ -103,6 +110,9 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
   if (!(r.bandwidth_rad_s > 0) || !std::isfinite(r.bandwidth_rad_s))
     throw InputError("--bandwidth", format_number(r.bandwidth_rad_s), "must be a positive frequency in rad/s");
   if (!(opts.droop_db < 0)) throw InputError("droop_db", format_number(opts.droop_db), "must be negative");
+  if (!(opts.stability_pole_rad_s >= 0) || !std::isfinite(opts.stability_pole_rad_s))
+    throw InputError("--stability-pole", format_number(opts.stability_pole_rad_s),
+                     "must be a finite frequency >= 0 rad/s (0: check the pure lead/lag pilot)");
   const int plant_integrators = sys.integrators();
   r.pilot_delay_s = opts.variant == NealSmithVariant::original ? 0.3 : 0.25;
   r.integrator_added = opts.variant == NealSmithVariant::milstd && plant_integrators == 0;
@@ -111,6 +121,8 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
   auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
 
   Loop loop{sys, r.pilot_delay_s, r.integrator_added};
+  loop.stability_pole = opts.stability_pole_rad_s;
+  r.stability_pole_rad_s = opts.stability_pole_rad_s;
 
   // Plant response cached on a log grid 1e-3 wbw .. 30 wbw (wbw itself on it).
   Grid grid;
@@ -159,12 +171,16 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
   };
   // Resonance: the largest |theta/theta_c| above the droop frequency (the
   // frequency of the droop minimum), so it may be negative (criteria.md 2.3).
+  // Searched up to the pilot's roll-off when one is set: above it the pure
+  // lead of eq. 2.17 is not a pilot (with a feedthrough loop its gain, and so
+  // a spurious peak, grows without bound there).
+  const double w_res_max = opts.stability_pole_rad_s > 0 ? std::min(w_hi, opts.stability_pole_rad_s) : w_hi;
   auto resonance_at = [&](double phi, double* w_at) {
     double w_droop = 0;
     droop_at(phi, &w_droop);
     double m = -std::numeric_limits<double>::infinity();
     std::size_t im = 0;
-    for (std::size_t i = 0; i < grid.w.size(); ++i) {
+    for (std::size_t i = 0; i < grid.w.size() && grid.w[i] <= w_res_max; ++i) {
       if (grid.w[i] < w_droop) continue;
       const double c = loop.closed_db(grid.w[i], grid.p[i]);
       if (c > m) {
@@ -173,7 +189,7 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
       }
     }
     *w_at = grid.w[im];
-    if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop) {
+    if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop && grid.w[im + 1] <= w_res_max) {
       const double x = golden_maximum([&](double lw) { return loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),
                                       std::log(grid.w[im + 1]), 1e-12);
       const double c = loop.closed_db(std::exp(x));

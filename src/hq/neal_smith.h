@@ -29,6 +29,15 @@ struct NealSmithOptions {
   std::optional<double> bandwidth_rad_s;  // overrides the category's Table 2.1 value
   Category category = Category::A;
   double droop_db = -3.0;
+  // Closed-loop stability, which the criterion presumes but does not define,
+  // is checked with the pilot rolled off by p/(s + p): the fast pole at
+  // s = -20 the thesis gave its Neal-Smith pilot (Section 3.2.2), "far enough
+  // above the pilot's" bandwidth not to matter there. Without it a pure-lead
+  // pilot has unbounded gain, and against a loop with direct feedthrough (the
+  // state predictor's D = C Phi B of eq. 3.9) every pilot would be unstable.
+  // Resonance, droop and compensation are those of the eq. 2.17 pilot.
+  // 0 checks the pure lead/lag pilot.
+  double stability_pole_rad_s = 20.0;
 };
 
 struct NealSmithResult {
@@ -36,6 +45,7 @@ struct NealSmithResult {
   double bandwidth_rad_s = 0.0;
   double pilot_delay_s = 0.0;
   bool integrator_added = false;      // the MIL-STD-1797A (5s+1)/s term
+  double stability_pole_rad_s = 0.0;  // roll-off used in the stability check (0: none)
   std::optional<double> pilot_gain;   // K_p
   std::optional<double> lead_s;       // tau_p1
   std::optional<double> lag_s;        // tau_p2 (0 for pure lead)
