@@ -19,12 +19,13 @@
 //
 // Known differences (docs/compensate.md):
 //   * Neal-Smith: eq. 3.9's undelayed path K Gamma u is a direct feedthrough,
-//     so with the Neal-Smith pilot's pure lead and 0.3 s delay the
-//     pilot-vehicle loop gain grows without bound at high frequency and hq's
-//     exact-delay Nyquist check finds every lead pilot destabilising (null,
-//     with that reason). The thesis (Figures 3.48-3.49, 3.55) shows values;
-//     reckon grades the compensated loop only where the pilot needs little
-//     or no lead (F-8 Category C at 0.1 s, lag-compensated random models).
+//     so a pure-lead pilot's loop gain grows without bound at high frequency
+//     and no such pilot is stable. hq checks stability with the pilot rolled
+//     off at 20 rad/s, the fast pole the thesis gave its Neal-Smith pilot
+//     (Section 3.2.2; NealSmithOptions::stability_pole_rad_s), and then
+//     grades every compensated model here but the utility UAV, whose larger
+//     feedthrough (its 183 ms baseline is in the horizon) puts the
+//     resonance near 15 rad/s instead of near the delay-free 4.8 rad/s.
 //   * tau_p (eq. 2.14) of the VRA and UAV is not restored: the feedthrough
 //     keeps the compensated phase from rolling off as the delay-free one, so
 //     omega_180 and 2 omega_180 move; only omega_BW is compared for them.
@@ -195,47 +196,52 @@ TEST(CompensatedHq, F8NealSmithReturnsToDelayFree) {
   EXPECT_EQ(c.level, f.level);
 }
 
-TEST(CompensatedHq, NealSmithReturnsToDelayFreeWhereAStablePilotExists) {
-  // Held-out models at 0.1 s, Category A. Where hq finds a stable pilot for
-  // the compensated loop, at most 25% of the delay's rise in resonance and
-  // in pilot compensation is left (measured worst 17%). Where it does not,
-  // the reason must be the known one (the feedthrough, header comment) and
-  // the uncompensated loop must not be the cause (it is graded or also
-  // null). At least four models must be graded, so the check cannot pass
-  // by finding none.
+TEST(CompensatedHq, NealSmithReturnsToDelayFree) {
+  // Held-out models at 0.1 s, Category A: where the criterion grades the
+  // uncompensated loop it must grade the compensated one, with at most 25%
+  // of the delay's rise in pilot compensation left (measured worst 16%) and
+  // at most 60% of its change in resonance (measured worst 57%: random4
+  // over-restores, 2.1 dB below delay-free; all others within 26%). The
+  // utility UAV is the known difference (header): its compensated resonance
+  // must be the feedthrough one, far above the delay-free frequency.
   int graded = 0;
   for (const Named& m : all_models()) {
     const Loops l = loops(m.aircraft, 0.1);
     const auto f = hq::neal_smith(l.free), u = hq::neal_smith(l.uncompensated), c = hq::neal_smith(l.compensated);
     if (!f.resonance_db || !u.resonance_db) continue;  // the criterion itself fails without compensation
-    if (!c.resonance_db) {
-      ASSERT_FALSE(c.reasons.empty()) << m.name;
-      EXPECT_EQ(c.reasons.front().second, "every pilot meeting the bandwidth and droop rules destabilises the loop") << m.name;
+    ASSERT_TRUE(c.resonance_db) << m.name << ": " << (c.reasons.empty() ? "" : c.reasons.front().second);
+    if (m.name == "utility-uav") {
+      EXPECT_GT(*c.resonance_rad_s, 3.0 * *f.resonance_rad_s) << m.name;
+      EXPECT_GT(*c.resonance_db, *u.resonance_db) << m.name;
       continue;
     }
     ++graded;
-    EXPECT_LT(left_over(*f.resonance_db, *u.resonance_db, *c.resonance_db), 0.25) << m.name;
+    EXPECT_LT(left_over(*f.resonance_db, *u.resonance_db, *c.resonance_db), 0.6) << m.name;
     EXPECT_LT(left_over(*f.compensation_deg, *u.compensation_deg, *c.compensation_deg), 0.25) << m.name;
+    EXPECT_NEAR(*c.resonance_rad_s, *f.resonance_rad_s, 0.05 * *f.resonance_rad_s) << m.name;
     EXPECT_GT(*u.resonance_db - *f.resonance_db, 3.0) << m.name;
   }
-  EXPECT_GE(graded, 4);
+  EXPECT_GE(graded, 14);
 }
 
-TEST(CompensatedHq, NealSmithNullIsTheFeedthrough) {
-  // The known difference, pinned: the VRA 105 (Category C) compensated loop
-  // has no stable Neal-Smith pilot, and the reason is the undelayed K Gamma
-  // path -- the same view with the feedthrough's high-frequency gain rolled
-  // off by a 100 rad/s first-order lag is graded again, near delay-free
-  // (measured -2.59 dB vs -2.63 delay-free and -1.17 uncompensated).
+TEST(CompensatedHq, NealSmithNeedsThePilotRollOff) {
+  // The VRA 105 (Category C) compensated loop: checked with the pure
+  // eq. 2.17 pilot no pilot is stable (the undelayed K Gamma path keeps the
+  // loop from rolling off); checked with the thesis's 20 rad/s pilot pole it
+  // is graded near delay-free (measured -2.66 dB vs -2.63 delay-free and
+  // -1.17 uncompensated).
   const Loops l = loops(af::load_catalogue_aircraft("vra-105"), 0.1);
   hq::NealSmithOptions o;
   o.category = hq::Category::C;
-  const auto c = hq::neal_smith(l.compensated, o);
-  EXPECT_FALSE(c.resonance_db);
+  hq::NealSmithOptions pure = o;
+  pure.stability_pole_rad_s = 0.0;
+  const auto strict = hq::neal_smith(l.compensated, pure);
+  EXPECT_FALSE(strict.resonance_db);
+  ASSERT_FALSE(strict.reasons.empty());
+  EXPECT_EQ(strict.reasons.front().second, "every pilot meeting the bandwidth and droop rules destabilises the loop");
   EXPECT_GT(std::abs(l.compensated.response(1e6)), 1e-3);  // |K Gamma|: the view does not roll off
-  const lti::StateSpace lag(lti::Matrix::Constant(1, 1, -100.0), lti::Matrix::Constant(1, 1, 100.0), lti::Matrix::Ones(1, 1),
-                            lti::Matrix::Zero(1, 1));
-  const auto f = hq::neal_smith(l.free, o), rolled = hq::neal_smith(l.compensated.after(lag), o);
-  ASSERT_TRUE(f.resonance_db && rolled.resonance_db);
-  EXPECT_NEAR(*rolled.resonance_db, *f.resonance_db, 0.3);
+  const auto f = hq::neal_smith(l.free, o), u = hq::neal_smith(l.uncompensated, o), c = hq::neal_smith(l.compensated, o);
+  ASSERT_TRUE(f.resonance_db && u.resonance_db && c.resonance_db);
+  EXPECT_NEAR(*c.resonance_db, *f.resonance_db, 0.3);
+  EXPECT_GT(std::abs(*u.resonance_db - *f.resonance_db), 1.0);
 }

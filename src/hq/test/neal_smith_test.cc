@@ -80,12 +80,70 @@ TEST(NealSmith, MilStdVariantAddsIntegratorOnlyWithoutFreeS) {
   EXPECT_TRUE(att.droop_db);
 }
 
+// The pilot roll-off (NealSmithOptions::stability_pole_rad_s, thesis 3.2.2)
+// enters only the stability check and caps the resonance search. On strictly
+// proper plants, whose loops roll off by themselves, it must change nothing:
+// every catalogue aircraft at 0, 0.1 and 0.2 s gives the same pilot, resonance
+// and Level with the roll-off and without.
+TEST(NealSmith, RollOffChangesNothingOnStrictlyProperPlants) {
+  int graded = 0;
+  for (const char* name : {"f8-dfbw-landing", "f8-dfbw-formation", "utility-uav", "vra-105", "vra-86", "vra-75"}) {
+    const lti::StateSpace plant = airframe::load_catalogue_aircraft(name).pilot_model();
+    for (double d : {0.0, 0.1, 0.2}) {
+      NealSmithOptions with, without;
+      without.stability_pole_rad_s = 0.0;
+      const NealSmithResult a = neal_smith(lti::DelayedSystem(plant, d), with);
+      const NealSmithResult b = neal_smith(lti::DelayedSystem(plant, d), without);
+      ASSERT_EQ(a.resonance_db.has_value(), b.resonance_db.has_value()) << name << " " << d;
+      if (!a.resonance_db) continue;
+      ++graded;
+      EXPECT_EQ(*a.resonance_db, *b.resonance_db) << name << " " << d;
+      EXPECT_EQ(*a.pilot_gain, *b.pilot_gain) << name << " " << d;
+      EXPECT_EQ(a.level, b.level) << name << " " << d;
+      EXPECT_LT(*a.resonance_rad_s, 20.0) << name << " " << d;
+    }
+  }
+  EXPECT_GE(graded, 12);
+}
+
+// A loop with direct feedthrough (the state predictor's D = C Phi B of eq.
+// 3.9): the pure-lead pilot's gain grows without bound, so without the
+// roll-off no pilot is stable; with the thesis's 20 rad/s pole the criterion
+// grades it, and a small feedthrough (which changes the plant a little at
+// omega_BW) leaves the result near that of the plant without it. VRA 105 at
+// 3.5 rad/s, D = 0.005: measured resonance -0.26 vs 0.05 dB; 0.1 s of delay
+// moves it by 5.4 dB, so 0.5 dB still separates "graded as the plant" from a
+// delay-sized change.
+TEST(NealSmith, FeedthroughNeedsThePilotRollOff) {
+  const lti::StateSpace plant = airframe::load_catalogue_aircraft("vra-105").pilot_model();
+  const lti::StateSpace d(lti::Matrix::Zero(0, 0), lti::Matrix::Zero(0, 1), lti::Matrix::Zero(1, 0),
+                          lti::Matrix::Constant(1, 1, 0.005));
+  const lti::DelayedSystem with_d({{plant, 0.0}, {d, 0.0}});
+  NealSmithOptions pure;
+  pure.stability_pole_rad_s = 0.0;
+  const NealSmithResult strict = neal_smith(with_d, pure);
+  EXPECT_FALSE(strict.resonance_db);
+  ASSERT_FALSE(strict.reasons.empty());
+  EXPECT_EQ(strict.reasons.front().second, "every pilot meeting the bandwidth and droop rules destabilises the loop");
+  const NealSmithResult graded = neal_smith(with_d);
+  const NealSmithResult plain = neal_smith(lti::DelayedSystem(plant));
+  ASSERT_TRUE(graded.resonance_db && plain.resonance_db);
+  EXPECT_EQ(graded.stability_pole_rad_s, 20.0);
+  EXPECT_NEAR(*graded.resonance_db, *plain.resonance_db, 0.5);
+  EXPECT_NEAR(*graded.compensation_deg, *plain.compensation_deg, 1.0);
+}
+
 TEST(NealSmith, BadInput) {
   EXPECT_THROW(parse_neal_smith_variant("modern"), InputError);
   NealSmithOptions o;
   o.bandwidth_rad_s = -1.0;
   EXPECT_THROW(neal_smith(test::delayed({1}, {1, 1, 0}), o), InputError);
   EXPECT_THROW(neal_smith(test::delayed({1}, {1, -2, 1}, 0.1)), InputError);
+  for (double p : {-1.0, std::nan("")}) {
+    NealSmithOptions bad;
+    bad.stability_pole_rad_s = p;
+    EXPECT_THROW(neal_smith(test::delayed({1}, {1, 1, 0}), bad), InputError) << p;
+  }
 }
 
 TEST(NealSmithLevels, ChartRegions) {
