@@ -70,11 +70,33 @@ for p in pts:
         check(k in p, "ocm key " + k)
 check(pts[0]["crossover_rad_s"] > pts[1]["crossover_rad_s"] > pts[2]["crossover_rad_s"], "OCM crossover regression")
 
+# Issue 4's check through the command line: the predictor-compensated VRA 105
+# (Category C, +0.1 s) grades as the delay-free loop (resonance within 0.3 dB,
+# compensation within 1 deg, same Level), the uncompensated one does not; with
+# the pure pilot in the stability check (--stability-pole 0) there is no
+# stable pilot, the feedthrough reason (docs/compensate.md).
+def ns_point(*extra):
+    rc, out, err = run("hq", "neal-smith", "--aircraft", "vra-105", "--category", "C", "--json", *extra)
+    check(rc == 0, "neal-smith %s exit 0: %s" % (extra, err))
+    return json.loads(out)["points"][0]
+free = ns_point("--delay", "0")
+unc = ns_point("--delay", "0.1")
+comp = ns_point("--delay", "0.1", "--compensator", "predictor:delay=0.1")
+strict = ns_point("--delay", "0.1", "--compensator", "predictor:delay=0.1", "--stability-pole", "0")
+check(comp["stability_pole_rad_s"] == 20.0, "default pilot roll-off 20 rad/s")
+check(abs(comp["resonance_db"] - free["resonance_db"]) < 0.3, "compensated resonance as delay-free: %r" % comp)
+check(abs(comp["compensation_deg"] - free["compensation_deg"]) < 1.0, "compensated compensation as delay-free")
+check(comp["level"] == free["level"], "compensated Level as delay-free")
+check(abs(unc["compensation_deg"] - free["compensation_deg"]) > 5.0, "uncompensated compensation differs")
+check(strict["resonance_db"] is None and "destabilises" in strict["reasons"]["resonance_db"], "strict check: no stable pilot")
+
 # Bad input: non-zero exit, one line naming field and value.
 for args, field in [(["hq", "bandwidth", "--aircraft", "utility-uav", "--delays", "0.3:0.1:0.1"], "--delays"),
                     (["hq", "bandwidth", "--aircraft", "utility-uav", "--category", "D"], "--category"),
                     (["hq", "neal-smith", "--aircraft", "utility-uav", "--variant", "new"], "--variant"),
                     (["hq", "bandwidth", "--aircraft", "utility-uav", "--delay", "-0.1"], "--delay"),
+                    (["hq", "neal-smith", "--aircraft", "utility-uav", "--stability-pole", "-1"], "--stability-pole"),
+                    (["hq", "neal-smith", "--aircraft", "utility-uav", "--stability-pole", "nan"], "--stability-pole"),
                     (["hq", "bandwidth", "--aircraft", "utility-uav", "--compensator", "bogus"], "compensator")]:
     rc, out, err = run(*args)
     check(rc != 0 and out == "" and field in err and len(err.strip().splitlines()) == 1,
