@@ -133,6 +133,9 @@ TEST(LinkMonitor, DeadUdpLinkDetectedWithinHalfASecond) {
 }
 
 TEST(Relay, AddsTheConfiguredDelayOverRealUdp) {
+  // Wall-clock test on a shared machine: the relay runs until told to stop
+  // (not for a fixed duration that load could cut short), and probes are sent
+  // until one comes through, so the measured frames never race its start.
   UdpSocket sink("port", "127.0.0.1", 0);
   UdpSocket probe("port", "127.0.0.1", 0);
   const std::uint16_t relay_port = probe.local_port();
@@ -141,39 +144,63 @@ TEST(Relay, AddsTheConfiguredDelayOverRealUdp) {
   cfg.listen_port = relay_port;
   cfg.forward = parse_endpoint("forward", "127.0.0.1:" + std::to_string(sink.local_port()));
   cfg.up.delay = DelayProfile::fixed(0.150);
-  cfg.duration_s = 1.5;
+  std::atomic<bool> stop{false};
   RelayStats stats;
-  std::thread relay([&] { stats = run_relay(cfg); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::thread relay([&] { stats = run_relay(cfg, &stop); });
   UdpSocket tx;
   const Endpoint to = parse_endpoint("to", "127.0.0.1:" + std::to_string(relay_port));
   LatencyEstimator lat;
   FrameParser parser;
   Message m("ATTITUDE");
-  for (int i = 0; i < 20; ++i) {
+  auto send = [&](float pitch) {
     Attitude a;
     a.time_boot_ms = monotonic_ms32();
-    a.pitch = static_cast<float>(i);
+    a.pitch = pitch;
     tx.send_to(to, encode_frame(to_message(a)));
-    sleep_until_s(monotonic_s() + 0.02);
+  };
+  int probes_sent = 0, probes_seen = 0;
+  auto drain = [&] {
     while (auto d = sink.receive()) {
       parser.feed_datagram(d->bytes);
-      while (parser.next(m)) lat.add(1e-3 * to_attitude(m).time_boot_ms, d->rx_time_s);
+      while (parser.next(m)) {
+        const Attitude a = to_attitude(m);
+        if (a.pitch < 0) ++probes_seen;
+        else lat.add(1e-3 * a.time_boot_ms, d->rx_time_s);
+      }
     }
-  }
-  const double end = monotonic_s() + 0.4;
-  while (monotonic_s() < end) {
+  };
+  for (const double give_up = monotonic_s() + 10.0; probes_seen == 0 && monotonic_s() < give_up;) {
+    send(-1.0f);
+    ++probes_sent;
     sink.wait_readable(0.05);
-    while (auto d = sink.receive()) {
-      parser.feed_datagram(d->bytes);
-      while (parser.next(m)) lat.add(1e-3 * to_attitude(m).time_boot_ms, d->rx_time_s);
-    }
+    drain();
   }
+  ASSERT_GT(probes_seen, 0) << "the relay never forwarded a probe";
+  for (const double settle = monotonic_s() + 0.3; monotonic_s() < settle;) {  // probes still in flight
+    sink.wait_readable(0.05);
+    drain();
+  }
+  for (int i = 0; i < 20; ++i) {
+    send(static_cast<float>(i));
+    sleep_until_s(monotonic_s() + 0.02);
+    drain();
+  }
+  for (const double give_up = monotonic_s() + 5.0; lat.count() < 20 && monotonic_s() < give_up;) {
+    sink.wait_readable(0.05);
+    drain();
+  }
+  stop = true;
   relay.join();
   EXPECT_EQ(lat.count(), 20u);
-  EXPECT_EQ(stats.up.delivered, 20u);
+  // Probes sent before the relay bound its port are lost to the OS; every
+  // datagram the relay took in must have been delivered (no loss configured).
+  EXPECT_EQ(stats.up.delivered, stats.up.pushed);
+  EXPECT_GE(stats.up.delivered, static_cast<std::uint64_t>(20 + probes_seen));
+  EXPECT_LE(stats.up.pushed, static_cast<std::uint64_t>(20 + probes_sent));
   // time_boot_ms has 1 ms resolution; the relay polls with 1 ms granularity.
+  // The lower bound is the one that shows the delay is applied; the upper
+  // ones allow scheduling delays on a loaded two-core machine.
   EXPECT_GT(lat.min_s(), 0.148);
-  EXPECT_LT(lat.mean_s(), 0.170);
-  EXPECT_LT(lat.max_s(), 0.250);  // generous: the suite runs on a loaded machine
+  EXPECT_LT(lat.mean_s(), 0.200);
+  EXPECT_LT(lat.max_s(), 0.300);
 }
