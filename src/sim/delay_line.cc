@@ -29,29 +29,6 @@ void DelayLine::push(double value) {
   ++count_;
 }
 
-double DelayLine::sample(long long k) const {
-  if (k < 0) return initial_;
-  const long long oldest = count_ - static_cast<long long>(buf_.size());
-  if (k < oldest) k = oldest;
-  if (k > count_ - 1) k = count_ - 1;
-  return buf_[static_cast<std::size_t>(k & mask_)];
-}
-
-double DelayLine::value_at(double t_s) const {
-  if (count_ == 0) return initial_;
-  const double x = (t_s - t0_) / dt_;
-  // A hair below an integer through rounding counts as that integer.
-  if (x < -1e-9) return initial_;
-  auto k = static_cast<long long>(x + 1e-9);
-  double f = x - static_cast<double>(k);
-  if (f < 0) f = 0;
-  if (k >= count_ - 1) return sample(count_ - 1);
-  if (mode_ == DelayInterpolation::hold) return sample(k);
-  const double a = sample(k);
-  if (f < 1e-9) return a;
-  return a + f * (sample(k + 1) - a);
-}
-
 FrameDelay::FrameDelay(int frames, double initial) {
   if (frames < 0) throw InputError("frames", std::to_string(frames), "must be >= 0");
   buf_.assign(static_cast<std::size_t>(frames) + 1, initial);

@@ -32,20 +32,38 @@ class DelayLine {
   // Signal value at time t_s (<= time of the last sample). Times before the
   // oldest retained sample return that sample (the capacity covers
   // max_delay_s behind the newest sample).
-  double value_at(double t_s) const;
+  double value_at(double t_s) const;  // inline below: it is on the step loop's path
   // Time of the newest sample (t0 - dt before any push).
   double last_time_s() const { return t0_ + (static_cast<double>(count_) - 1.0) * dt_; }
   double dt_s() const { return dt_; }
   std::size_t capacity() const { return buf_.size(); }
 
  private:
-  double sample(long long k) const;  // k in [count_ - size, count_ - 1]
   std::vector<double> buf_;
   double dt_ = 1.0, t0_ = 0.0, initial_ = 0.0;
   long long count_ = 0;
   long long mask_ = 0;  // capacity - 1 (capacity is a power of two)
   DelayInterpolation mode_ = DelayInterpolation::linear;
 };
+
+inline double DelayLine::value_at(double t_s) const {
+  if (count_ == 0) return initial_;
+  const double x = (t_s - t0_) / dt_;
+  // A hair below an integer through rounding counts as that integer.
+  if (x < -1e-9) return initial_;
+  const auto k = static_cast<long long>(x + 1e-9);  // >= 0 here
+  if (k >= count_ - 1) return buf_[static_cast<std::size_t>((count_ - 1) & mask_)];
+  double f = x - static_cast<double>(k);
+  if (f < 0) f = 0;
+  // Older than the ring holds: the oldest retained sample (k + 1 clamped
+  // the same way).
+  const long long oldest = count_ - static_cast<long long>(buf_.size());
+  const long long k0 = k < oldest ? oldest : k;
+  const double a = buf_[static_cast<std::size_t>(k0 & mask_)];
+  if (mode_ == DelayInterpolation::hold || f < 1e-9) return a;
+  const long long k1 = k + 1 < oldest ? oldest : k + 1;
+  return a + f * (buf_[static_cast<std::size_t>(k1 & mask_)] - a);
+}
 
 class FrameDelay {
  public:

@@ -150,6 +150,19 @@ Simulation::Simulation(const LoopConfig& config)
   n_samples_ = static_cast<int>(std::floor(duration * r.stick_hz + 1e-9)) + 1;
   for (const Task::StepEvent& s : config_.task.steps()) steps_.push_back({s.t_s, s.from_rad, s.to_rad});
   for (auto* v : {&t_, &thT_, &eT_, &eD_, &th_}) v->assign(static_cast<std::size_t>(n_samples_), 0.0);
+  // The task's command is deterministic: looked up once here, not per run
+  // (the stick sample k falls on tick k * div_stick_, the same time run() computes).
+  command_.resize(static_cast<std::size_t>(n_samples_));
+  const double inv_tick = 1.0 / tick_hz_;
+  for (int k = 0; k < n_samples_; ++k)
+    command_[static_cast<std::size_t>(k)] =
+        config_.task.command_at(static_cast<double>(static_cast<long long>(k) * div_stick_) * inv_tick);
+  // Plant-input event j falls on tick j * div_plant_; the run stops at the
+  // last stick sample, before that tick's plant event.
+  const long long last_tick = static_cast<long long>(n_samples_ - 1) * div_stick_;
+  gust_.resize(static_cast<std::size_t>(last_tick / div_plant_ + 2));
+  for (std::size_t j = 0; j < gust_.size(); ++j)
+    gust_[j] = config_.gust.value(static_cast<double>(static_cast<long long>(j) * div_plant_) * inv_tick);
 }
 
 namespace {
@@ -211,7 +224,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
 
   double stick_hold = 0, shown_hold = 0, thD_hold = 0, gust_now = 0;
   long long second = 0;
-  std::size_t ei = 0;
+  std::size_t ei = 0, plant_events = 0;
   int i = 0;
   double m[3];
   for (;;) {
@@ -310,7 +323,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       }
     }
     if (flags & 4u) {
-      const double thT = config_.task.command_at(t) + forcing_.next(task_rng);
+      const double thT = command_[static_cast<std::size_t>(i)] + forcing_.next(task_rng);
       const double stick = config_.open_loop ? config_.pilot.gain * thT : pilot_.step(thT - shown_hold);
       stick_hold = stick;
       uplink_.push(stick);
@@ -350,7 +363,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
     }
     if (flags & 8u) {
       plant_.set_elevator_command(-K_G * uplink_.value_at(t - d.uplink_s));
-      gust_now = turbulence_.output() + config_.gust.value(t);
+      gust_now = turbulence_.output() + gust_[plant_events++];
       turbulence_.advance(turb_rng);
       plant_.set_gust(gust_now);
     }

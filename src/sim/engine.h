@@ -170,6 +170,8 @@ class Simulation {
   DelaySchedule::Cursor added_;
   std::vector<InFlight> in_flight_;  // ring of samples not yet arrived
   std::size_t flight_mask_ = 0;
+  std::vector<double> command_;  // task command at each stick sample (the same every run)
+  std::vector<double> gust_;     // discrete gust at each plant-input event (likewise)
   // Per-run buffers (stick grid).
   std::vector<double> t_, thT_, eT_, eD_, th_;
 };

@@ -159,7 +159,7 @@ double DiscreteTurbulence::output() const {
 
 void DiscreteTurbulence::advance(Rng& rng) {
   if (n_ == 0) return;
-  double w[kMaxStates], a[kMaxStates], b[kMaxStates];
+  double w[kMaxStates] = {}, a[kMaxStates], b[kMaxStates];  // zeroed: the unrolled mat-vec reads n_ of them (GCC cannot see that)
   for (int i = 0; i < n_; ++i) w[i] = rng.normal();
   small_matvec(Ad_.data(), n_, z_.data(), a);
   small_matvec(Lq_.data(), n_, w, b);
