@@ -341,6 +341,43 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     ex.compensator_spec = t.string("spec", "");
     t.reject_unknown();
   }
+  {
+    // [link]: a time-varying downlink (issue 7 items 7-8, link_conditions.h).
+    Table t(top.sub("link"), "link");
+    auto pairs = [&](const std::string& k) {
+      std::vector<std::pair<double, double>> out;
+      const std::vector<double> flat = [&] {
+        std::vector<double> v;
+        t.mark(k);
+        if (!t.has(k)) return v;
+        const toml::array* a = root["link"][k].as_array();
+        if (!a) throw InputError("link." + k, "(not an array)", "must be an array of [number, number] pairs");
+        for (const auto& e : *a) {
+          const toml::array* pr = e.as_array();
+          if (!pr || pr->size() != 2) throw InputError("link." + k, node_text(e), "each entry must be a [number, number] pair");
+          for (const auto& x : *pr) {
+            if (auto i = x.as_integer()) v.push_back(static_cast<double>(i->get()));
+            else if (auto f = x.as_floating_point()) v.push_back(f->get());
+            else throw InputError("link." + k, node_text(e), "each entry must be a [number, number] pair");
+          }
+        }
+        return v;
+      }();
+      for (std::size_t i = 0; i + 1 < flat.size(); i += 2) out.emplace_back(flat[i], flat[i + 1]);
+      return out;
+    };
+    LinkConditions& L = c.link;
+    if (const auto pts = pairs("delay_points_s"); !pts.empty()) L.added_delay = DelaySchedule(pts, "link.delay_points_s");
+    for (const auto& [a, b] : pairs("dropouts_s")) L.dropouts.push_back({a, b});
+    L.horizon = horizon_policy_from_string("link.horizon", t.string("horizon", "fixed"));
+    L.fixed_horizon_s = t.number("fixed_horizon_s", NAN);
+    L.horizon_offset_s = t.number("horizon_offset_s", 0.0);
+    L.link_timeout_s = t.number("timeout_s", L.link_timeout_s);
+    L.latency_noise_s = t.number("latency_noise_s", L.latency_noise_s);
+    L.tracking_gain = t.number("tracking_gain", L.tracking_gain);
+    t.reject_unknown();
+    L.validate();
+  }
   top.reject_unknown();
   ex.file = base_dir;
   if (!ex.compensator_spec.empty() && ex.compensator_spec != "none")

@@ -41,6 +41,12 @@
 //   [sensor_noise] alpha_deg, q_deg_s, theta_deg (standard deviation per sample)
 //   [plant]    deadband = true, limits = true
 //   [compensator] spec = "kalman:measure=theta" (compensate/spec.h grammar)
+//   [link]     delay_points_s = [[0, 0.1], [45, 0.4]] (added downlink delay,
+//              piecewise linear, a repeated time is a jump), dropouts_s =
+//              [[20, 22]], horizon = "fixed" | "tracking" | "oracle",
+//              fixed_horizon_s, horizon_offset_s (0), timeout_s (0.3),
+//              latency_noise_s (0.002), tracking_gain (1/16); needs
+//              delays.mode = "interpolated" (sim/link_conditions.h)
 //   [metrics]  desired_mil (5), adequate_mil (10), pio_amplitude_deg (1),
 //              pio_half_cycles (6), pio_max_half_period_s (2), start_s (0)
 #include <cstdint>

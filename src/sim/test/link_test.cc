@@ -7,6 +7,8 @@
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include <filesystem>
+
 #include "sim/experiment.h"
 #include "sim/link_study.h"
 #include "sim/monte_carlo.h"
@@ -192,6 +194,43 @@ TEST(LinkLoop, DropoutHoldsThenFreezesTheDisplayAsLinkLost) {
   EXPECT_NEAR(first_lost, 20.3, 0.05);
   EXPECT_NEAR(last_lost, 22.0, 0.05);
   EXPECT_TRUE(moved_while_stale);
+}
+
+TEST(LinkExperiment, ExampleFileAndBadLinkTables) {
+  // The documented example (src/sim/examples/link-tracking-1a.toml).
+  const std::filesystem::path file =
+      std::filesystem::path(RECKON_DATA_DIR).parent_path() / "src" / "sim" / "examples" / "link-tracking-1a.toml";
+  const Experiment e = load_experiment(file);
+  const LinkConditions& L = e.config.link;
+  ASSERT_TRUE(L.active());
+  EXPECT_DOUBLE_EQ(L.added_delay.at(22.5), 0.25);
+  EXPECT_DOUBLE_EQ(L.added_delay.max_s(), 0.4);
+  ASSERT_EQ(L.dropouts.size(), 1u);
+  EXPECT_DOUBLE_EQ(L.dropouts[0].start_s, 20.0);
+  EXPECT_DOUBLE_EQ(L.dropouts[0].end_s, 22.0);
+  EXPECT_EQ(L.horizon, HorizonPolicy::tracking);
+  const RunResult r = Simulation(e.config).run(derive_seed(e.seed, 0, 0));
+  EXPECT_EQ(r.link.losses, 1);
+  EXPECT_NEAR(r.link.lost_s, 1.7, 2.0 / 30);
+  EXPECT_NEAR(r.link.horizon_mean_s, 0.25, 0.01);  // tracks the ramp (mean 250 ms + sample age)
+
+  const std::string head =
+      "aircraft = \"utility-uav\"\n[delays]\nmode = \"interpolated\"\n[pilot]\nmodel = \"neal_smith\"\ngain = 1\n";
+  auto field_of = [&](const std::string& link) {
+    try {
+      parse_experiment(head + "[link]\n" + link, {});
+    } catch (const InputError& err) {
+      return err.field();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(field_of("delay_points_s = [[0, 0.1], [1]]\n"), "link.delay_points_s");
+  EXPECT_EQ(field_of("delay_points_s = [[1, 0.1], [0, 0.2]]\n"), "link.delay_points_s t_s");
+  EXPECT_EQ(field_of("dropouts_s = [[5, 4]]\n"), "link.dropouts");
+  EXPECT_EQ(field_of("horizon = \"psychic\"\n"), "link.horizon");
+  EXPECT_EQ(field_of("horizn = \"fixed\"\n"), "link.horizn");
+  EXPECT_EQ(field_of("timeout_s = 0\n"), "link.timeout_s");
+  EXPECT_EQ(field_of("delay_points_s = [[0, 0.1]]\n"), "(accepted)");
 }
 
 TEST(LinkLoop, SameSeedSameResultsWhateverTheThreads) {
