@@ -13,3 +13,11 @@ void sb02od_(const char* dico, const char* jobb, const char* fact, const char* u
              const int* ldu, const double* tol, int* iwork, double* dwork, const int* ldwork, int* bwork,
              int* info, std::size_t, std::size_t, std::size_t, std::size_t, std::size_t, std::size_t);
 }
+
+extern "C" {
+// Minimal (JOB = 'M'), controllable ('C') or observable ('O') realisation;
+// B is LDB x max(M, P) and C is LDC x N with LDC >= max(1, M, P).
+void tb01pd_(const char* job, const char* equil, const int* n, const int* m, const int* p, double* a, const int* lda,
+             double* b, const int* ldb, double* c, const int* ldc, int* nr, const double* tol, int* iwork,
+             double* dwork, const int* ldwork, int* info, std::size_t, std::size_t);
+}
