@@ -40,3 +40,7 @@ reckon_test(compensated_hq_test
 # reckon reproduce link (issue 7 item 8): keys, values, bad inputs.
 add_test(NAME cli_link_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/link_contracts.py $<TARGET_FILE:reckon>)
 set_tests_properties(cli_link_contracts PROPERTIES TIMEOUT 600)
+# The OCM pilot on compensated loops (pilot views of every compensator).
+reckon_test(compensated_ocm_test
+  SOURCES compensated_ocm_test.cc
+  DEPS reckon_hq reckon_compensate reckon_airframe)

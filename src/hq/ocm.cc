@@ -11,6 +11,7 @@
 #include "hq/response_walk.h"
 #include "hq/root_finding.h"
 #include "lti/matrix_exponential.h"
+#include "lti/minimal_realisation.h"
 #include "lti/riccati.h"
 
 namespace reckon::hq {
@@ -23,6 +24,10 @@ using cd = std::complex<double>;
 using CMatrix = Eigen::MatrixXcd;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
+// TB01PD's rank tolerance for the internal model's minimal realisation: the
+// Section 5.5 Kalman views' duplicated filter modes are found from 1e-10
+// (the UAV at 0.1 s), none of the catalogue's own modes before 1e-6.
+constexpr double kMinimalTol = 1e-8;
 
 // A X + X A' + Q = 0 by Kronecker products (the OCM's matrices are small).
 Matrix lyapunov(const Matrix& A, const Matrix& Q) {
@@ -38,16 +43,40 @@ Matrix lyapunov(const Matrix& A, const Matrix& Q) {
   return 0.5 * (X + X.transpose());
 }
 
-// integral_0^tau e^{As} W e^{A's} ds (Van Loan 1978).
-Matrix covariance_integral(const Matrix& A, const Matrix& W, double tau) {
+// integral_0^h e^{As} W e^{A's} ds over one step by Van Loan (1978).
+Matrix van_loan_step(const Matrix& A, const Matrix& W, double h) {
   const Eigen::Index n = A.rows();
   Matrix M = Matrix::Zero(2 * n, 2 * n);
   M.topLeftCorner(n, n) = -A;
   M.topRightCorner(n, n) = W;
   M.bottomRightCorner(n, n) = A.transpose();
-  const Matrix F = lti::expm(M * tau);
+  const Matrix F = lti::expm(M * h);
   const Matrix out = F.bottomRightCorner(n, n).transpose() * F.topRightCorner(n, n);
   return 0.5 * (out + out.transpose());
+}
+
+// integral_0^tau e^{As} W e^{A's} ds. Van Loan's block carries e^{-A tau},
+// so its absolute round-off grows as eps e^{r tau}, r the fastest stable
+// decay rate of A: negligible for the catalogue aircraft (r tau < 8), but a
+// Kalman filter's pole near -280 rad/s in a compensated pilot view gives
+// e^{56} over 0.2 s and an indefinite "covariance". Then the interval is
+// halved k times until r h <= kVanLoanRate and the steps are doubled back,
+// Q(2h) = e^{Ah} Q(h) e^{A'h} + Q(h).
+constexpr double kVanLoanRate = 8.0;
+Matrix covariance_integral(const Matrix& A, const Matrix& W, double tau) {
+  const double rate = A.rows() ? std::max(0.0, -A.eigenvalues().real().minCoeff()) * tau : 0.0;
+  int k = 0;
+  if (rate > kVanLoanRate) k = static_cast<int>(std::ceil(std::log2(rate / kVanLoanRate)));
+  if (k == 0) return van_loan_step(A, W, tau);
+  const double h = tau / std::ldexp(1.0, k);
+  Matrix Q = van_loan_step(A, W, h);
+  Matrix E = lti::expm(A * h);
+  for (int i = 0; i < k; ++i) {
+    Q = E * Q * E.transpose() + Q;
+    Q = 0.5 * (Q + Q.transpose());
+    E = E * E;
+  }
+  return Q;
 }
 
 struct Model {
@@ -78,7 +107,19 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
   positive("forcing_bandwidth_rad_s", o.forcing_bandwidth_rad_s);
 
   // chi = [plant (Pade delay), c, c_dot, u]; input udot; noise into the filter.
-  const lti::StateSpace p = sys.pade_state_space(o.pade_order);
+  // The controlled element as the pilot's internal model: a minimal
+  // realisation. A compensated loop's pilot view is a sum of delayed paths
+  // (a predictor's undelayed C Gamma u beside the delayed plant, a Kalman
+  // filter's path beside the plant's) that share poles, so its assembled
+  // state space carries duplicated modes that the stick cannot reach or the
+  // display does not show; at a duplicated free integrator the LQ and Kalman
+  // Riccati problems have no stabilising solution. Removing such modes
+  // leaves the transfer function, and so the OCM, unchanged.
+  const lti::StateSpace full = sys.pade_state_space(o.pade_order);
+  const lti::StateSpace reduced = lti::minimal_realisation(full, kMinimalTol);
+  // Kept as assembled when already minimal (the catalogue aircraft), so
+  // their results do not move with TB01PD's change of basis.
+  const lti::StateSpace& p = reduced.n_states() < full.n_states() ? reduced : full;
   Model m;
   m.n_plant = p.n_states();
   const int n = m.n_plant + 3;
@@ -110,7 +151,22 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
     return lti::lqr(m.A0, m.B0, Q, Matrix::Constant(1, 1, std::pow(10.0, log10_g))).K;
   };
   const double target_lu = 1.0 / o.neuromuscular_lag_s;
-  const double log_g = brent_root([&](double lg) { return std::log(gain_for(lg)(0, m.iu) / target_lu); }, -14.0, 8.0, 1e-10);
+  // Bracket g in [1e-14, 1e8]. Near-cheap control on a larger internal model
+  // (a compensated loop's) can defeat SB02OD's conditioning at 1e-14: raise
+  // the lower end a decade at a time until the LQ problem solves there (a
+  // strictly proper catalogue plant solves at 1e-14, so its bracket and
+  // result are unchanged).
+  double lo = -14.0;
+  const double hi = 8.0;
+  for (;; lo += 1.0) {
+    try {
+      gain_for(lo);
+      break;
+    } catch (const NumericalError&) {
+      if (lo + 1.0 >= -2.0) throw;
+    }
+  }
+  const double log_g = brent_root([&](double lg) { return std::log(gain_for(lg)(0, m.iu) / target_lu); }, lo, hi, 1e-10);
   const double g = std::pow(10.0, log_g);
   const Matrix K = gain_for(log_g);
   const double Lu = K(0, m.iu);
