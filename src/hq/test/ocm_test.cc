@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
@@ -47,6 +49,53 @@ TEST(Ocm, CrossoverRegressesAndCostGrowsWithDelay) {
     EXPECT_GT(r.cost_J, last_j) << "delay " << d;
     last_wc = *r.crossover_rad_s;
     last_j = r.cost_J;
+  }
+}
+
+// The OCM works on a minimal realisation of the controlled element, so a
+// realisation with extra modes the stick cannot reach or the display does
+// not show gives the same pilot. The split one, G/2 + G/2 with every mode
+// (the free integrator too) duplicated, is the shape of the alpha-q Kalman
+// predictor's pilot view; on it the LQ Riccati equation had no stabilising
+// solution.
+TEST(Ocm, NonMinimalRealisationGivesTheMinimalResult) {
+  const lti::StateSpace g = airframe::load_catalogue_aircraft("vra-105").pilot_model();
+  const auto n = g.n_states();
+  auto grown = [&](const lti::Matrix& a_new, const lti::Matrix& b_new, const lti::Matrix& c_new) {
+    const auto k = a_new.rows();
+    lti::Matrix A = lti::Matrix::Zero(n + k, n + k), B(n + k, 1), C(1, n + k);
+    A.topLeftCorner(n, n) = g.A();
+    A.bottomRightCorner(k, k) = a_new;
+    B << g.B(), b_new;
+    C << g.C(), c_new;
+    return lti::StateSpace(A, B, C, g.D());
+  };
+  const lti::Matrix one = lti::Matrix::Constant(1, 1, 1.0), zero = lti::Matrix::Zero(1, 1);
+  const lti::StateSpace uncontrollable = grown(-2.0 * one, zero, 0.7 * one);
+  const lti::StateSpace unobservable = grown(-0.5 * one, one, zero);
+  const lti::StateSpace split = grown(g.A(), g.B(), 0.5 * g.C());  // G + G/2, halved below
+  lti::Matrix half = split.C();
+  half.leftCols(n) *= 0.5;
+  const lti::StateSpace split_half(split.A(), split.B(), half, split.D());
+  for (double d : {0.0, 0.2}) {
+    const OcmResult want = ocm(lti::DelayedSystem(g, d));
+    for (const auto& [label, sys] : {std::pair{"uncontrollable", uncontrollable}, std::pair{"unobservable", unobservable},
+                                    std::pair{"split", split_half}}) {
+      SCOPED_TRACE(std::string(label) + " delay " + std::to_string(d));
+      OcmResult r;
+      ASSERT_NO_THROW(r = ocm(lti::DelayedSystem(sys, d)));
+      EXPECT_EQ(r.iterations, want.iterations);
+      // Round-off in another state basis, carried through a noise iteration
+      // stopped at a 1e-6 relative step: agreement to about 1e-8.
+      EXPECT_NEAR(r.cost_J, want.cost_J, 1e-7 * want.cost_J);
+      EXPECT_NEAR(r.rms_error, want.rms_error, 1e-7 * want.rms_error);
+      EXPECT_NEAR(r.rms_control, want.rms_control, 1e-7 * want.rms_control);
+      EXPECT_NEAR(r.control_rate_weight, want.control_rate_weight, 1e-7 * want.control_rate_weight);
+      ASSERT_TRUE(r.crossover_rad_s);
+      EXPECT_NEAR(*r.crossover_rad_s, *want.crossover_rad_s, 1e-6);
+      EXPECT_NEAR(*r.phase_margin_deg, *want.phase_margin_deg, 1e-5);
+      EXPECT_NEAR(*r.bacon_schmidt_resonance_db, *want.bacon_schmidt_resonance_db, 1e-6);
+    }
   }
 }
 
