@@ -70,6 +70,27 @@ for p in pts:
         check(k in p, "ocm key " + k)
 check(pts[0]["crossover_rad_s"] > pts[1]["crossover_rad_s"] > pts[2]["crossover_rad_s"], "OCM crossover regression")
 
+# The OCM on the Section 5.5 Kalman predictor views (failed with an
+# indefinite covariance / no stabilising Riccati solution before the OCM took
+# a minimal realisation of the controlled element): finite outputs, and the
+# same pilot as the state predictor, whose linear view is the same transfer
+# function, and better than the uncompensated delayed UAV.
+def ocm_point(*extra):
+    rc, out, err = run("hq", "ocm", "--aircraft", "utility-uav", "--delay", "0.1", "--json", *extra)
+    check(rc == 0, "ocm %s exit 0: %s" % (extra, err))
+    return json.loads(out)["points"][0] if rc == 0 else None
+kal = ocm_point("--compensator", "kalman:measure=alpha-q-theta-kalman,delay=0.1")
+aq = ocm_point("--compensator", "kalman:measure=alpha-q,delay=0.1")
+pred = ocm_point("--compensator", "predictor:delay=0.1")
+unc = ocm_point()
+if kal and aq and pred and unc:
+    check(no_nan(kal) and no_nan(aq), "kalman OCM outputs finite")
+    for k in ["cost_J", "rms_error", "crossover_rad_s", "phase_margin_deg", "hqr"]:
+        check(isinstance(kal[k], float) and math.isfinite(kal[k]), "kalman OCM %s finite: %s" % (k, kal[k]))
+    check(abs(kal["cost_J"] / pred["cost_J"] - 1) < 1e-5, "alpha-q-theta-kalman OCM J %s = predictor's %s" % (kal["cost_J"], pred["cost_J"]))
+    check(abs(kal["neuromuscular_lag_s"] - 0.1) < 1e-6, "kalman OCM tau_N 0.1 s")
+    check(0.05 < aq["cost_J"] < kal["cost_J"] < unc["cost_J"], "OCM J: alpha-q %s < alpha-q-theta-kalman %s < uncompensated %s" % (aq["cost_J"], kal["cost_J"], unc["cost_J"]))
+
 # Issue 4's check through the command line: the predictor-compensated VRA 105
 # (Category C, +0.1 s) grades as the delay-free loop (resonance within 0.3 dB,
 # compensation within 1 deg, same Level), the uncompensated one does not; with
