@@ -35,8 +35,9 @@ struct NealSmithOptions {
   // above the pilot's" bandwidth not to matter there. Without it a pure-lead
   // pilot has unbounded gain, and against a loop with direct feedthrough (the
   // state predictor's D = C Phi B of eq. 3.9) every pilot would be unstable.
-  // Resonance, droop and compensation are those of the eq. 2.17 pilot.
-  // 0 checks the pure lead/lag pilot.
+  // Resonance, droop and compensation are those of the eq. 2.17 pilot; the
+  // resonance is searched below p, where that pilot is meaningful.
+  // 0 checks the pure lead/lag pilot and searches up to 30 omega_BW.
   double stability_pole_rad_s = 20.0;
 };
 
