@@ -5,50 +5,15 @@ non-zero exit on bad input. Usage: cli_contracts.py /path/to/reckon /path/to/dat
 import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
-RECKON = sys.argv[1]
+import contract
+from contract import failures, fail, run, run_json, expect_error, close
+
+contract.RECKON = RECKON = sys.argv[1]
+contract.TIMEOUT_S = 120
 DATA = sys.argv[2]  # the repository data folder
-failures = []
-
-
-def run(*args, expect_ok=True):
-    p = subprocess.run([RECKON, *args], capture_output=True, text=True, timeout=120)
-    if expect_ok and p.returncode != 0:
-        failures.append(f"{' '.join(args)}: exit {p.returncode}: {p.stderr.strip()}")
-    return p
-
-
-def run_json(*args):
-    p = run(*args, "--json")
-    try:
-        return json.loads(p.stdout)
-    except json.JSONDecodeError as e:
-        failures.append(f"{' '.join(args)} --json: stdout is not one JSON document ({e}): {p.stdout[:200]!r}")
-        return {}
-
-
-def expect_error(args, *must_contain):
-    p = run(*args, expect_ok=False)
-    lines = [l for l in p.stderr.strip().splitlines() if l]
-    if p.returncode == 0:
-        failures.append(f"{' '.join(args)}: expected failure, got exit 0")
-    elif p.returncode < 0:
-        failures.append(f"{' '.join(args)}: crashed with signal {-p.returncode}")
-    elif len(lines) != 1:
-        failures.append(f"{' '.join(args)}: expected one error line, got {lines!r}")
-    else:
-        for s in must_contain:
-            if s not in lines[0]:
-                failures.append(f"{' '.join(args)}: error line {lines[0]!r} lacks {s!r}")
-    if p.stdout.strip():
-        failures.append(f"{' '.join(args)}: printed on stdout despite the error: {p.stdout[:100]!r}")
-
-
-def close(a, b, rtol=1e-9):
-    return abs(a - b) <= rtol * max(1.0, abs(b))
 
 
 # model list / show
@@ -151,7 +116,4 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error(["model", "show", "--model", write("nan.toml", uav.replace("Cm_q_per_rad = -24.0", "Cm_q_per_rad = nan"))],
                  "Cm_q")
 
-if failures:
-    print("\n".join("FAIL " + f for f in failures))
-    sys.exit(1)
-print("cli contracts: all passed")
+contract.finish("cli_contracts")

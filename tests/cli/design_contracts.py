@@ -11,51 +11,14 @@ import json
 import math
 import os
 import random
-import subprocess
 import sys
 import tempfile
 
-RECKON = sys.argv[1]
+import contract
+from contract import failures, fail, run, run_json, expect_error
+
+contract.RECKON = RECKON = sys.argv[1]
 DATA = sys.argv[2]  # the repository data folder
-failures = []
-
-
-def fail(what):
-    failures.append(what)
-    print("FAIL", what)
-
-
-def run(*args, expect_ok=True):
-    p = subprocess.run([RECKON, *args], capture_output=True, text=True, timeout=300)
-    if expect_ok and p.returncode != 0:
-        fail(f"{' '.join(args)}: exit {p.returncode}: {p.stderr.strip()}")
-    return p
-
-
-def run_json(*args):
-    p = run(*args, "--json")
-    try:
-        return json.loads(p.stdout)
-    except json.JSONDecodeError as e:
-        fail(f"{' '.join(args)} --json: stdout is not one JSON document ({e}): {p.stdout[:200]!r}")
-        return {}
-
-
-def expect_error(args, *must_contain):
-    p = run(*args, expect_ok=False)
-    lines = [l for l in p.stderr.strip().splitlines() if l]
-    if p.returncode == 0:
-        fail(f"{' '.join(args)}: expected failure, got exit 0")
-    elif p.returncode < 0:
-        fail(f"{' '.join(args)}: crashed with signal {-p.returncode}")
-    elif len(lines) != 1:
-        fail(f"{' '.join(args)}: expected one error line, got {lines!r}")
-    else:
-        for s in must_contain:
-            if s not in lines[0]:
-                fail(f"{' '.join(args)}: error line {lines[0]!r} lacks {s!r}")
-    if p.stdout.strip():
-        fail(f"{' '.join(args)}: printed on stdout despite the error: {p.stdout[:100]!r}")
 
 
 def check_close(what, got, want, rtol=1e-9, atol=0.0):
@@ -553,5 +516,4 @@ for spec, field, value in [("predictor:delay=-0.2", "compensator.delay", "-0.2")
                            ("teleport:delay=0.2", "compensator", "teleport")]:
     expect_error(["hq", "bandwidth", "--aircraft", "utility-uav", "--delay", "0.2", "--compensator", spec, "--json"], field, value)
 
-print(f"design_contracts: {len(failures)} failures")
-sys.exit(1 if failures else 0)
+contract.finish("design_contracts")

@@ -4,45 +4,12 @@ the documented keys, values that follow from the set-up (fixed horizon = the
 profile's mean, the dropout's lost time, reproducibility across threads), and
 one error line naming field and value for bad input.
 Usage: link_contracts.py /path/to/reckon"""
-import json
-import subprocess
 import sys
 
-RECKON = sys.argv[1]
-failures = []
+import contract
+from contract import failures, fail, run, run_json, expect_error
 
-
-def run(*args):
-    return subprocess.run([RECKON, *args], capture_output=True, text=True, timeout=300)
-
-
-def run_json(*args):
-    p = run(*args, "--json")
-    if p.returncode != 0:
-        failures.append(f"{' '.join(args)}: exit {p.returncode}: {p.stderr.strip()}")
-        return {}
-    try:
-        return json.loads(p.stdout)
-    except json.JSONDecodeError as e:
-        failures.append(f"{' '.join(args)}: stdout is not one JSON document ({e})")
-        return {}
-
-
-def expect_error(args, *must_contain):
-    p = run(*args)
-    lines = [l for l in p.stderr.strip().splitlines() if l]
-    if p.returncode == 0:
-        failures.append(f"{' '.join(args)}: expected failure, got exit 0")
-    elif p.returncode < 0:
-        failures.append(f"{' '.join(args)}: crashed with signal {-p.returncode}")
-    elif len(lines) != 1:
-        failures.append(f"{' '.join(args)}: expected one error line, got {lines!r}")
-    else:
-        for s in must_contain:
-            if s not in lines[0]:
-                failures.append(f"{' '.join(args)}: error line {lines[0]!r} lacks {s!r}")
-    if p.stdout.strip():
-        failures.append(f"{' '.join(args)}: printed on stdout despite the error")
+contract.RECKON = RECKON = sys.argv[1]
 
 
 base = ["reproduce", "link", "--runs", "3", "--seed", "7"]
@@ -122,7 +89,4 @@ expect_error(["reproduce", "link", "--runs", "2", "--compensator", "velocity"], 
 expect_error(["reproduce", "link", "--runs", "2", "--compensator", "bogus"], "compensator")
 expect_error(["reproduce", "link", "--runs", "2", "--horizon-offset", "5"], "horizon_offset_s", "5")
 
-if failures:
-    print("\n".join(failures))
-    sys.exit(1)
-print("reproduce link contracts: ok")
+contract.finish("link_contracts")

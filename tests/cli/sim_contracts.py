@@ -5,53 +5,16 @@ document on stdout with --json carrying the issue's keys, --csv columns,
 reproducibility, and one error line naming the field with a non-zero exit on
 bad input. Few, short runs. Usage: sim_contracts.py /path/to/reckon /path/to/data"""
 import csv
-import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
-RECKON = sys.argv[1]
+import contract
+from contract import failures, fail, run, run_json, expect_error, close
+
+contract.RECKON = RECKON = sys.argv[1]
 DATA = sys.argv[2]
-failures = []
-
-
-def run(*args, expect_ok=True):
-    p = subprocess.run([RECKON, *args], capture_output=True, text=True, timeout=300)
-    if expect_ok and p.returncode != 0:
-        failures.append(f"{' '.join(args)}: exit {p.returncode}: {p.stderr.strip()}")
-    return p
-
-
-def run_json(*args):
-    p = run(*args, "--json")
-    try:
-        return json.loads(p.stdout)
-    except json.JSONDecodeError as e:
-        failures.append(f"{' '.join(args)} --json: stdout is not one JSON document ({e}): {p.stdout[:200]!r}")
-        return {}
-
-
-def expect_error(args, *must_contain):
-    p = run(*args, expect_ok=False)
-    lines = [l for l in p.stderr.strip().splitlines() if l]
-    if p.returncode == 0:
-        failures.append(f"{' '.join(args)}: expected failure, got exit 0")
-    elif p.returncode < 0:
-        failures.append(f"{' '.join(args)}: crashed with signal {-p.returncode}")
-    elif len(lines) != 1:
-        failures.append(f"{' '.join(args)}: expected one error line, got {lines!r}")
-    else:
-        for s in must_contain:
-            if s not in lines[0]:
-                failures.append(f"{' '.join(args)}: error line {lines[0]!r} lacks {s!r}")
-    if p.stdout.strip():
-        failures.append(f"{' '.join(args)}: printed on stdout despite the error: {p.stdout[:100]!r}")
-
-
-def close(a, b, rtol=1e-9, atol=0.0):
-    return abs(a - b) <= rtol * max(1.0, abs(b)) + atol
 
 
 def check_summary(doc, key, where):
@@ -260,7 +223,4 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error(["sweep", "merge", shards[0], write("other.json", other)], "other.json")
     expect_error(["sweep", "merge", shards[0], shards[0]], "appears in two shards")
 
-for f in failures:
-    print("FAIL:", f)
-print(f"sim_contracts: {len(failures)} failure(s)")
-sys.exit(1 if failures else 0)
+contract.finish("sim_contracts")
