@@ -62,4 +62,14 @@ std::vector<double> parse_range(const std::string& field, const std::string& tex
   return out;
 }
 
+CLI::App* reproduce_parent(CLI::App& app) {
+  try {
+    return app.get_subcommand("reproduce");
+  } catch (const CLI::OptionNotFound&) {
+    auto* r = app.add_subcommand("reproduce", "regenerate the thesis's published numbers and compare");
+    r->require_subcommand(1);
+    return r;
+  }
+}
+
 }  // namespace reckon::cli

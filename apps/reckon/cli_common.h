@@ -1,5 +1,6 @@
 #pragma once
 // Shared pieces of the command line: JSON printing, list/range parsing.
+#include <CLI/CLI.hpp>
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,6 +17,10 @@ std::vector<double> parse_number_list(const std::string& field, const std::strin
 std::vector<double> parse_range(const std::string& field, const std::string& text);
 // Prints "  NAME =" and the rows of m, for the human-readable output.
 void print_matrix(const char* name, const Eigen::MatrixXd& m);
+
+// The `reckon reproduce` parent command, created by whichever command family
+// registers a reproduction first.
+CLI::App* reproduce_parent(CLI::App& app);
 
 // A finite double; throws InputError naming `field`.
 double parse_number(const std::string& field, const std::string& text);

@@ -22,16 +22,6 @@ using nlohmann::json;
 
 namespace {
 
-CLI::App* reproduce_command(CLI::App& app) {
-  try {
-    return app.get_subcommand("reproduce");
-  } catch (const CLI::OptionNotFound&) {
-    auto* r = app.add_subcommand("reproduce", "regenerate the thesis's published numbers and compare");
-    r->require_subcommand(1);
-    return r;
-  }
-}
-
 template <class T>
 json opt(const std::optional<T>& v) {
   return v ? json(*v) : json(nullptr);
@@ -109,7 +99,7 @@ std::string level_text(const std::optional<int>& l) { return l ? std::to_string(
 }  // namespace
 
 void register_reproduce_hq_command(CLI::App& app) {
-  auto* cmd = reproduce_command(app)->add_subcommand(
+  auto* cmd = reproduce_parent(app)->add_subcommand(
       "hq", "Chapter 3: Bandwidth, Neal-Smith and OCM predictions against the flight-test ratings");
   auto json_out = std::make_shared<bool>(false);
   auto data = std::make_shared<std::string>();

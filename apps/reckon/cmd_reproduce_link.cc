@@ -150,16 +150,6 @@ void run(LinkStudyArgs a) {
   for (const auto& s : st.assumptions) std::printf("  - %s\n", s.c_str());
 }
 
-CLI::App* reproduce_parent(CLI::App& app) {
-  try {
-    return app.get_subcommand("reproduce");
-  } catch (const CLI::OptionNotFound&) {
-    auto* r = app.add_subcommand("reproduce", "regenerate the thesis's published numbers and compare");
-    r->require_subcommand(1);
-    return r;
-  }
-}
-
 }  // namespace
 
 void register_link_study_commands(CLI::App& app) {

@@ -20,16 +20,6 @@ namespace st = reckon::stats;
 
 namespace {
 
-CLI::App* reproduce_command(CLI::App& app) {
-  try {
-    return app.get_subcommand("reproduce");
-  } catch (const CLI::OptionNotFound&) {
-    auto* r = app.add_subcommand("reproduce", "regenerate the thesis's published numbers and compare");
-    r->require_subcommand(1);
-    return r;
-  }
-}
-
 struct Args {
   std::string data_dir, figures;
   bool json = false, all = false;
@@ -142,7 +132,7 @@ void run(const Args& a) {
 
 void register_reproduce_stats_commands(CLI::App& app) {
   auto a = std::make_shared<Args>();
-  auto* c = reproduce_command(app)->add_subcommand(
+  auto* c = reproduce_parent(app)->add_subcommand(
       "stats", "Tables F.2, F.4-F.6, F.8, F.11-F.14, F.16-F.19 and models F.3-F.10 from the raw tables");
   c->add_option("--data-dir", a->data_dir, "folder of the thesis CSVs (default: the data folder's thesis/)");
   c->add_option("--figures", a->figures, "also draw Figures 5.1-5.8 (PNG and SVG) into this folder");

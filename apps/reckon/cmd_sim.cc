@@ -29,16 +29,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-CLI::App* reproduce_parent(CLI::App& app) {
-  try {
-    return app.get_subcommand("reproduce");
-  } catch (const CLI::OptionNotFound&) {
-    auto* r = app.add_subcommand("reproduce", "regenerate the thesis's published numbers and compare");
-    r->require_subcommand(1);
-    return r;
-  }
-}
-
 json summary_json(const sm::Summary& s) { return json{{"mean", s.mean}, {"std", s.std}, {"ci90", s.ci90}, {"n", s.n}}; }
 
 json pilot_json(const sm::LoopConfig& c) {

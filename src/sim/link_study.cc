@@ -6,37 +6,18 @@
 #include "airframe/catalogue.h"
 #include "common/error.h"
 #include "sim/experiment.h"
+#include "sim/reproduce.h"
 
 namespace reckon::sim {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kFt = 0.3048;
 
 // The Section 5.5 loop of reproduce sim, with the additional delay on an
 // interpolated downlink so that it can vary.
 LoopConfig base_loop(const airframe::Aircraft& ac, const LinkStudyOptions& o, const Task& task) {
-  LoopConfig c;
-  c.aircraft = ac;
-  c.task = task;
-  c.pilot.kind = PilotKind::crossover;
-  c.pilot.omega_c_rad_s = o.pilot_omega_c_rad_s;
-  c.pilot.delay_s = o.pilot_delay_s;
-  c.pilot.neuromuscular_s = 0.1;
-  c.pilot = resolve_pilot(c.pilot, ac.pilot_model());
-  c.delays.downlink_s = 0.033;
-  c.delays.uplink_s = ac.delay_s - 0.033;
+  LoopConfig c = section55_loop(ac, task, o.pilot_omega_c_rad_s, o.pilot_delay_s, o.turbulence_sigma_ft_s);
   c.delays.mode = AdditionalDelayMode::interpolated;
-  c.turbulence.kind = TurbulenceKind::von_karman_5_1;
-  c.turbulence.sigma_w_m_s = o.turbulence_sigma_ft_s * kFt;
-  c.turbulence.scale_length_m = 500 * kFt;
-  c.gust.peak_m_s = 4 * kFt;
-  c.gust.start_s = 20.0;
-  c.gust.omega_rad_s = 3.5;
-  c.gust.shape = "bump";
-  c.plant.noise_alpha_rad = std::sqrt(1.0 / 30) * kDeg;
-  c.plant.noise_q_rad_s = std::sqrt(1.0 / 20) * kDeg;
-  c.plant.noise_theta_rad = std::sqrt(1.0 / 30) * kDeg;
   c.link.link_timeout_s = o.link_timeout_s;
   c.link.latency_noise_s = o.latency_noise_s;
   c.link.tracking_gain = o.tracking_gain;

@@ -62,29 +62,7 @@ airframe::Aircraft with_cm_alpha(airframe::Aircraft ac, double per_deg) {
 }
 
 LoopConfig base_config(const airframe::Aircraft& ac, const ReproduceOptions& o, const Task& task) {
-  LoopConfig c;
-  c.aircraft = ac;
-  c.task = task;
-  c.pilot.kind = PilotKind::crossover;
-  c.pilot.omega_c_rad_s = o.pilot_omega_c_rad_s;
-  c.pilot.delay_s = o.pilot_delay_s;
-  c.pilot.neuromuscular_s = 0.1;
-  c.pilot = resolve_pilot(c.pilot, ac.pilot_model());
-  c.delays.downlink_s = 0.033;
-  c.delays.uplink_s = ac.delay_s - 0.033;
-  c.delays.mode = AdditionalDelayMode::frames;
-  c.turbulence.kind = TurbulenceKind::von_karman_5_1;
-  c.turbulence.sigma_w_m_s = o.turbulence_sigma_ft_s * kFt;
-  c.turbulence.scale_length_m = 500 * kFt;
-  c.gust.peak_m_s = 4 * kFt;
-  c.gust.start_s = 20.0;
-  c.gust.omega_rad_s = 3.5;
-  c.gust.shape = "bump";
-  // Eq. 5.11 read as per-sample variances of the telemetry (deg^2).
-  c.plant.noise_alpha_rad = std::sqrt(1.0 / 30) * kDeg;
-  c.plant.noise_q_rad_s = std::sqrt(1.0 / 20) * kDeg;
-  c.plant.noise_theta_rad = std::sqrt(1.0 / 30) * kDeg;
-  return c;
+  return section55_loop(ac, task, o.pilot_omega_c_rad_s, o.pilot_delay_s, o.turbulence_sigma_ft_s);
 }
 
 struct Batch {
@@ -321,6 +299,33 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
       "between events",
   };
   return rep;
+}
+
+LoopConfig section55_loop(const airframe::Aircraft& ac, const Task& task, double pilot_omega_c_rad_s, double pilot_delay_s,
+                          double turbulence_sigma_ft_s) {
+  LoopConfig c;
+  c.aircraft = ac;
+  c.task = task;
+  c.pilot.kind = PilotKind::crossover;
+  c.pilot.omega_c_rad_s = pilot_omega_c_rad_s;
+  c.pilot.delay_s = pilot_delay_s;
+  c.pilot.neuromuscular_s = 0.1;
+  c.pilot = resolve_pilot(c.pilot, ac.pilot_model());
+  c.delays.downlink_s = 0.033;
+  c.delays.uplink_s = ac.delay_s - 0.033;
+  c.delays.mode = AdditionalDelayMode::frames;
+  c.turbulence.kind = TurbulenceKind::von_karman_5_1;
+  c.turbulence.sigma_w_m_s = turbulence_sigma_ft_s * kFt;
+  c.turbulence.scale_length_m = 500 * kFt;
+  c.gust.peak_m_s = 4 * kFt;
+  c.gust.start_s = 20.0;
+  c.gust.omega_rad_s = 3.5;
+  c.gust.shape = "bump";
+  // Eq. 5.11 read as per-sample variances of the telemetry (deg^2).
+  c.plant.noise_alpha_rad = std::sqrt(1.0 / 30) * kDeg;
+  c.plant.noise_q_rad_s = std::sqrt(1.0 / 20) * kDeg;
+  c.plant.noise_theta_rad = std::sqrt(1.0 / 30) * kDeg;
+  return c;
 }
 
 }  // namespace reckon::sim

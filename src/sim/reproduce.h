@@ -67,6 +67,15 @@ struct Reproduction {
   std::uint64_t seed = 0;
 };
 
+// The Section 5.5 loop (Appendix G airframe given by the caller): the
+// aircraft's baseline split 150 ms up / 33 ms down (G.2), a crossover pilot
+// (eq. 2.12), eq. 5.1 turbulence with L = 500 ft, the 4 ft/s 1 - cos gust at
+// 20 s, eq. 5.11 sensor noise, the additional delay as whole display frames.
+// Shared by reproduce sim and reproduce link (which moves the additional
+// delay to an interpolated downlink so that it can vary).
+LoopConfig section55_loop(const airframe::Aircraft& ac, const Task& task, double pilot_omega_c_rad_s, double pilot_delay_s,
+                          double turbulence_sigma_ft_s);
+
 Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesystem::path& thesis_dir);
 
 }  // namespace reckon::sim
