@@ -22,11 +22,6 @@ using nlohmann::json;
 
 namespace {
 
-template <class T>
-json opt(const std::optional<T>& v) {
-  return v ? json(*v) : json(nullptr);
-}
-
 json summary_json(const hq::MethodSummary& s) {
   return json{{"mae_chr", opt(s.mae_chr)}, {"level_agreement", s.level_agreement}, {"points", s.points}, {"note", s.note}};
 }

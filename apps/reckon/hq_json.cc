@@ -2,15 +2,13 @@
 
 #include <optional>
 
+#include "cli_common.h"
+
 namespace reckon::cli {
 
 using nlohmann::json;
 
 namespace {
-template <class T>
-json opt(const std::optional<T>& v) {
-  return v ? json(*v) : json(nullptr);
-}
 
 json reasons_json(const std::vector<std::pair<std::string, std::string>>& reasons) {
   json r = json::object();

@@ -6,16 +6,12 @@
 #include <optional>
 #include <string>
 
+#include "cli_common.h"
 #include "stats/descriptive.h"
 #include "stats/groups.h"
 #include "stats/regression.h"
 
 namespace reckon::cli {
-
-inline nlohmann::json opt(const std::optional<double>& v) {
-  return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-inline nlohmann::json opt(const std::optional<bool>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
 // A key cell: a number where the text is one ("33" -> 33), else the text.
 nlohmann::json key_value(const std::string& text);

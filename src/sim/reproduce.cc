@@ -122,6 +122,17 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
     std::vector<std::size_t> comp, uncomp;
   };
   std::vector<Pending> main_rows, extra_rows;
+  // One point per table delay: compensated by `hook` and, when asked, the same
+  // loop uncompensated just before it (the order fixes each point's seed).
+  auto add_delay_points = [&batch](const LoopConfig& loop, const CompensatorHook& hook, Pending& p, bool uncompensated) {
+    for (double ms : kDelaysMs) {
+      LoopConfig c = loop;
+      c.delays.additional_s = ms * 1e-3;
+      if (uncompensated) p.uncomp.push_back(batch.add(c));
+      c.compensator = hook;
+      p.comp.push_back(batch.add(c));
+    }
+  };
   for (const VariantDef& d : defs) {
     Pending p;
     p.v.name = d.name;
@@ -130,12 +141,7 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
     p.v.spec = spec_for(d.measure, "");
     const CompensatorHook hook = make_compensator_hook(p.v.spec, ac, {});
     p.v.spec = hook.spec;
-    for (double ms : kDelaysMs) {
-      LoopConfig c = base;
-      c.delays.additional_s = ms * 1e-3;
-      c.compensator = hook;
-      p.comp.push_back(batch.add(c));
-    }
+    add_delay_points(base, hook, p, false);
     p.uncomp = uncomp_idx;
     main_rows.push_back(std::move(p));
   }
@@ -154,13 +160,7 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
       p.v.note = "airframe and predictor model with Cm_alpha at the edge of its +/-0.002/deg uncertainty (printed: +0.0005/deg)";
       const CompensatorHook hook = make_compensator_hook(spec_for("alpha-q", ""), acs, {});
       p.v.spec = hook.spec;
-      for (double ms : kDelaysMs) {
-        LoopConfig c = bs;
-        c.delays.additional_s = ms * 1e-3;
-        p.uncomp.push_back(batch.add(c));
-        c.compensator = hook;
-        p.comp.push_back(batch.add(c));
-      }
+      add_delay_points(bs, hook, p, true);
       extra_rows.push_back(std::move(p));
     }
     // Horizon including the 183 ms baseline (best variant).
@@ -201,13 +201,7 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
                  "predicted pitch at once (eq. 4.10 constant-input term)";
       const CompensatorHook hook = make_compensator_hook(spec_for("alpha-q-theta-kalman", ""), ac, {});
       p.v.spec = hook.spec;
-      for (double ms : kDelaysMs) {
-        LoopConfig c = bl;
-        c.delays.additional_s = ms * 1e-3;
-        p.uncomp.push_back(batch.add(c));
-        c.compensator = hook;
-        p.comp.push_back(batch.add(c));
-      }
+      add_delay_points(bl, hook, p, true);
       extra_rows.push_back(std::move(p));
     }
   }

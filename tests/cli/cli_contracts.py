@@ -36,10 +36,7 @@ if not close(doc.get("delay_s", -1), 0.183):
 
 with tempfile.TemporaryDirectory() as tmp:
     def write(name, text):
-        path = os.path.join(tmp, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
+        return contract.write_file(tmp, name, text)
 
     # A first-order lag 2/(s+2) with 0.1 s of its own delay.
     lag = write("lag.json", json.dumps({"name": "lag", "A": [[-2]], "B": [[2]], "C": [[1]], "D": [[0]],

@@ -10,6 +10,7 @@ Usage in a test script (its folder is on sys.path when run as a script):
     contract.finish("sim_contracts")
 """
 import json
+import os
 import subprocess
 import sys
 
@@ -56,6 +57,14 @@ def expect_error(args, *must_contain):
                 fail(f"{' '.join(args)}: error line {lines[0]!r} lacks {s!r}")
     if p.stdout.strip():
         fail(f"{' '.join(args)}: printed on stdout despite the error: {p.stdout[:100]!r}")
+
+
+def write_file(folder, name, text):
+    """Writes an input file for a test; returns its path."""
+    path = os.path.join(folder, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
 
 
 def close(a, b, rtol=1e-9, atol=0.0):

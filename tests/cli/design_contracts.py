@@ -240,10 +240,7 @@ if doc and A:
 
 with tempfile.TemporaryDirectory() as tmp:
     def write(name, text):
-        path = os.path.join(tmp, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
+        return contract.write_file(tmp, name, text)
 
     # One-state closed form: a = -2: phi = e^{-2 tau}, Gamma = b (1 - e^{-2 tau})/2.
     lag = write("lag.json", json.dumps({"name": "lag", "A": [[-2]], "B": [[3]], "C": [[1]], "D": [[0]], "states": ["theta"],

@@ -52,10 +52,7 @@ start_s = 3
 
 with tempfile.TemporaryDirectory() as tmp:
     def write(name, text):
-        path = os.path.join(tmp, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
+        return contract.write_file(tmp, name, text)
 
     exp = write("exp.toml", EXPERIMENT)
 

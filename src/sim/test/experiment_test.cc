@@ -101,7 +101,7 @@ TEST(Experiment, BadFilesNameTheField) {
 
 // A resolver standing in for the application's (apps/reckon/sim_pilots.cc):
 // it records what the experiment asked and returns a small OCM pilot.
-struct StubResolver {
+struct RecordingResolver {
   std::shared_ptr<PilotRequest> seen = std::make_shared<PilotRequest>();
   std::shared_ptr<LoopConfig> loop = std::make_shared<LoopConfig>();
   PilotResolver fn() const {
@@ -143,32 +143,32 @@ duration_s = 20
 )";
 
 TEST(Experiment, AnalysedPilotsAreResolvedWithTheirDefaults) {
-  const StubResolver stub;
-  const Experiment e = parse_experiment(kOcm, {}, "experiment", stub.fn());
+  const RecordingResolver recorder;
+  const Experiment e = parse_experiment(kOcm, {}, "experiment", recorder.fn());
   EXPECT_EQ(e.config.pilot.kind, PilotKind::ocm);
-  EXPECT_EQ(stub.seen->kind, PilotRequestKind::ocm);
-  EXPECT_DOUBLE_EQ(stub.seen->forcing_bandwidth_rad_s, 1.5);  // the task's omega_w
-  EXPECT_DOUBLE_EQ(stub.seen->observation_delay_s, 0.2);
+  EXPECT_EQ(recorder.seen->kind, PilotRequestKind::ocm);
+  EXPECT_DOUBLE_EQ(recorder.seen->forcing_bandwidth_rad_s, 1.5);  // the task's omega_w
+  EXPECT_DOUBLE_EQ(recorder.seen->observation_delay_s, 0.2);
   EXPECT_DOUBLE_EQ(e.config.pilot.rate_window_s, 1.0 / 30);  // one display frame
   // The remnant scale: the task's RMS command, sigma = 2 deg (zero table).
   EXPECT_NEAR(e.config.pilot.command_rms_rad, 2 * std::numbers::pi / 180, 1e-15);
   // A sweep point asks again, at its delay.
   config_at_delay(e, 0.1);
-  EXPECT_DOUBLE_EQ(stub.loop->delays.additional_s, 0.1);
+  EXPECT_DOUBLE_EQ(recorder.loop->delays.additional_s, 0.1);
   // Neal-Smith from the analysis.
   const std::string ns = replace(replace(kOcm, "model = \"ocm\"", "model = \"neal_smith\"\nfrom = \"analysis\"\ncategory = \"C\""),
                                  "name = \"ocm_forcing\"", "name = \"smoothed_step\"");
   const std::string ns_ok = replace(replace(ns, "sigma_deg = 2\n", ""), "bandwidth_rad_s = 1.5\n", "");
-  const Experiment n = parse_experiment(ns_ok, {}, "experiment", stub.fn());
-  EXPECT_EQ(stub.seen->kind, PilotRequestKind::neal_smith_analysis);
-  EXPECT_EQ(stub.seen->category, "C");
+  const Experiment n = parse_experiment(ns_ok, {}, "experiment", recorder.fn());
+  EXPECT_EQ(recorder.seen->kind, PilotRequestKind::neal_smith_analysis);
+  EXPECT_EQ(recorder.seen->category, "C");
   EXPECT_DOUBLE_EQ(n.config.pilot.gain, 0.5);
   EXPECT_DOUBLE_EQ(n.config.pilot.fast_pole_rad_s, 20.0);
 }
 
 TEST(Experiment, BadAnalysedPilotFieldsNameTheField) {
-  const StubResolver stub;
-  const PilotResolver r = stub.fn();
+  const RecordingResolver recorder;
+  const PilotResolver r = recorder.fn();
   // Without the application's resolver.
   EXPECT_EQ(field_of(kOcm), "pilot.model");
   auto ocm_with = [&](const std::string& line) { return replace(kOcm, "model = \"ocm\"", "model = \"ocm\"\n" + line); };
