@@ -1,6 +1,9 @@
 #pragma once
 // Fixed-capacity Eigen types for the step loop: dynamic size up to a compile-
 // time maximum, stored inline, so stepping never touches the heap.
+#include <cstddef>
+#include <utility>
+
 #include <Eigen/Dense>
 
 namespace reckon::sim {
@@ -14,18 +17,29 @@ using MatXin = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColM
 using MatXout = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxSignals, kMaxStates>;
 using VecS = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxSignals, 1>;
 
-// y = A x for a small column-major N x N A with N known at compile time:
-// the compiler unrolls it completely. The sum for each y[i] runs over j in
-// order, as in the run-time-n loop below, so both give identical results.
+// y = A x for a small column-major N x N A with N known at compile time.
+// Each y[i] is a sum over j in ascending order, as in the run-time-n loop of
+// small_matvec below, so both give identical results. The pack expansion
+// writes every term out with a scalar accumulator: GCC 12 at -O2 does not
+// unroll an indexed accumulator array and keeps it in memory, one store-to-
+// load round trip per multiply-add (measured, docs/performance.md).
+namespace detail {
+template <int N, int I, std::size_t... J>
+[[gnu::always_inline]] inline double row_times(const double* A, const double* x, std::index_sequence<J...>) {
+  double s = 0.0;
+  ((s += A[static_cast<int>(J) * N + I] * x[J]), ...);
+  return s;
+}
+template <int N, std::size_t... I>
+[[gnu::always_inline]] inline void matvec_rows(const double* A, const double* x, double* y, std::index_sequence<I...>) {
+  const double r[N] = {row_times<N, static_cast<int>(I)>(A, x, std::make_index_sequence<N>{})...};
+  ((y[I] = r[I]), ...);  // after all rows are formed: y may alias x
+}
+}  // namespace detail
+
 template <int N>
 [[gnu::always_inline]] inline void small_matvec_fixed(const double* A, const double* x, double* y) {
-  double acc[N];
-  for (int i = 0; i < N; ++i) acc[i] = 0.0;
-  for (int j = 0; j < N; ++j) {
-    const double xj = x[j];
-    for (int i = 0; i < N; ++i) acc[i] += A[j * N + i] * xj;
-  }
-  for (int i = 0; i < N; ++i) y[i] = acc[i];
+  detail::matvec_rows<N>(A, x, y, std::make_index_sequence<N>{});
 }
 
 // y = A x for a small column-major n x n A (explicit loops: Eigen's dynamic
