@@ -11,7 +11,6 @@ std::uint64_t splitmix(std::uint64_t& x) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
 }
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 }  // namespace
 
 std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
@@ -30,57 +29,38 @@ void Rng::reseed(std::uint64_t seed) {
   for (auto& s : s_) s = splitmix(x);
 }
 
-std::uint64_t Rng::next_u64() {
-  const std::uint64_t result = rotl(s_[0] + s_[3], 23) + s_[0];
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
-}
-
 double Rng::uniform() { return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53; }
 
-namespace {
-struct Ziggurat {
-  std::uint32_t kn[128];
-  double wn[128], fn[128];
-  Ziggurat() {
-    const double m1 = 2147483648.0;
-    double dn = 3.442619855899, tn = dn;
-    const double vn = 9.91256303526217e-3;
-    const double q = vn / std::exp(-0.5 * dn * dn);
-    kn[0] = static_cast<std::uint32_t>((dn / q) * m1);
-    kn[1] = 0;
-    wn[0] = q / m1;
-    wn[127] = dn / m1;
-    fn[0] = 1.0;
-    fn[127] = std::exp(-0.5 * dn * dn);
-    for (int i = 126; i >= 1; --i) {
-      dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
-      kn[i + 1] = static_cast<std::uint32_t>((dn / tn) * m1);
-      tn = dn;
-      fn[i] = std::exp(-0.5 * dn * dn);
-      wn[i] = dn / m1;
-    }
+namespace detail {
+Ziggurat::Ziggurat() {
+  const double m1 = 2147483648.0;
+  double dn = 3.442619855899, tn = dn;
+  const double vn = 9.91256303526217e-3;
+  const double q = vn / std::exp(-0.5 * dn * dn);
+  kn[0] = static_cast<std::uint32_t>((dn / q) * m1);
+  kn[1] = 0;
+  wn[0] = q / m1;
+  wn[127] = dn / m1;
+  fn[0] = 1.0;
+  fn[127] = std::exp(-0.5 * dn * dn);
+  for (int i = 126; i >= 1; --i) {
+    dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
+    kn[i + 1] = static_cast<std::uint32_t>((dn / tn) * m1);
+    tn = dn;
+    fn[i] = std::exp(-0.5 * dn * dn);
+    wn[i] = dn / m1;
   }
-};
-const Ziggurat kZig;
+}
+const Ziggurat kZiggurat;
+}  // namespace detail
+
+namespace {
+const detail::Ziggurat& kZig = detail::kZiggurat;
 
 inline std::uint32_t abs32(std::int32_t v) {
   return v < 0 ? static_cast<std::uint32_t>(-static_cast<std::int64_t>(v)) : static_cast<std::uint32_t>(v);
 }
 }  // namespace
-
-double Rng::normal() {
-  const auto hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(next_u64() >> 32));
-  const int iz = static_cast<int>(static_cast<std::uint32_t>(hz) & 127u);
-  if (abs32(hz) < kZig.kn[iz]) return hz * kZig.wn[iz];
-  return normal_tail(hz, iz);
-}
 
 double Rng::normal_tail(std::int32_t hz, int iz) {
   constexpr double r = 3.442619855899;
