@@ -24,11 +24,6 @@ void DelayLine::reset(double initial) {
   for (auto& v : buf_) v = initial;
 }
 
-void DelayLine::push(double value) {
-  buf_[static_cast<std::size_t>(count_ & mask_)] = value;
-  ++count_;
-}
-
 FrameDelay::FrameDelay(int frames, double initial) {
   if (frames < 0) throw InputError("frames", std::to_string(frames), "must be >= 0");
   buf_.assign(static_cast<std::size_t>(frames) + 1, initial);

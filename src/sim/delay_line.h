@@ -28,7 +28,10 @@ class DelayLine {
             DelayInterpolation mode = DelayInterpolation::linear);
   void reset(double initial = 0.0);
   // Appends the sample for the next grid time.
-  void push(double value);
+  void push(double value) {
+    buf_[static_cast<std::size_t>(count_ & mask_)] = value;
+    ++count_;
+  }
   // Signal value at time t_s (<= time of the last sample). Times before the
   // oldest retained sample return that sample (the capacity covers
   // max_delay_s behind the newest sample).

@@ -73,7 +73,6 @@ Plant::Plant(const airframe::Aircraft& ac, const PlantOptions& options, double t
     steps_.push_back({MatX(d.Ad), MatXin(d.Bd)});
   }
   x_ = VecX::Zero(n_);
-  tmp_ = VecX::Zero(n_);
 }
 
 void Plant::reset() {
@@ -91,12 +90,19 @@ void Plant::advance(int ticks) {
   const int i = (ticks >= 0 && ticks < static_cast<int>(index_.size())) ? index_[static_cast<std::size_t>(ticks)] : -1;
   if (i < 0) throw InputError("plant interval ticks", std::to_string(ticks), "was not prepared");
   const Step& s = steps_[static_cast<std::size_t>(i)];
-  small_matvec(s.Ad.data(), n_, x_.data(), tmp_.data());
-  const double* b0 = s.Bd.data();
-  const double* b1 = b0 + n_;
-  double* x = x_.data();
-  const double* t = tmp_.data();
-  for (int k = 0; k < n_; ++k) x[k] = t[k] + b0[k] * elevator_ + b1[k] * gust_alpha_;
+  with_state_count(n_, [&](auto size) {
+    constexpr int N = decltype(size)::value;
+    const int n = N > 0 ? N : n_;
+    double t[N > 0 ? N : kMaxStates];
+    double* x = x_.data();
+    if constexpr (N > 0)
+      small_matvec_fixed<N>(s.Ad.data(), x, t);
+    else
+      small_matvec_any(s.Ad.data(), n, x, t);
+    const double* b0 = s.Bd.data();
+    const double* b1 = b0 + n;
+    for (int k = 0; k < n; ++k) x[k] = t[k] + b0[k] * elevator_ + b1[k] * gust_alpha_;
+  });
 }
 
 void Plant::measure(Rng& rng, double out[3]) const {

@@ -76,7 +76,7 @@ class Plant {
   int n_ = 0;
   std::vector<int> index_;  // ticks -> steps_ index, -1 = not prepared
   std::vector<Step> steps_;
-  VecX x_, tmp_;
+  VecX x_;
   double elevator_ = 0, gust_alpha_ = 0;
 };
 

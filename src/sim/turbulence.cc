@@ -159,11 +159,21 @@ double DiscreteTurbulence::output() const {
 
 void DiscreteTurbulence::advance(Rng& rng) {
   if (n_ == 0) return;
-  double w[kMaxStates] = {}, a[kMaxStates], b[kMaxStates];  // zeroed: the unrolled mat-vec reads n_ of them (GCC cannot see that)
-  for (int i = 0; i < n_; ++i) w[i] = rng.normal();
-  small_matvec(Ad_.data(), n_, z_.data(), a);
-  small_matvec(Lq_.data(), n_, w, b);
-  for (int i = 0; i < n_; ++i) z_(i) = a[i] + b[i];
+  with_state_count(n_, [&](auto size) {
+    constexpr int N = decltype(size)::value;
+    const int n = N > 0 ? N : n_;
+    double w[N > 0 ? N : kMaxStates], a[N > 0 ? N : kMaxStates], b[N > 0 ? N : kMaxStates];
+    for (int i = 0; i < n; ++i) w[i] = rng.normal();
+    if constexpr (N > 0) {
+      small_matvec_fixed<N>(Ad_.data(), z_.data(), a);
+      small_matvec_fixed<N>(Lq_.data(), w, b);
+    } else {
+      small_matvec_any(Ad_.data(), n, z_.data(), a);
+      small_matvec_any(Lq_.data(), n, w, b);
+    }
+    double* z = z_.data();
+    for (int i = 0; i < n; ++i) z[i] = a[i] + b[i];
+  });
 }
 
 void GustSpec::validate() const {

@@ -2,6 +2,7 @@
 // Fixed-capacity Eigen types for the step loop: dynamic size up to a compile-
 // time maximum, stored inline, so stepping never touches the heap.
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 
 #include <Eigen/Dense>
@@ -19,7 +20,7 @@ using VecS = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxSigna
 
 // y = A x for a small column-major N x N A with N known at compile time.
 // Each y[i] is a sum over j in ascending order, as in the run-time-n loop of
-// small_matvec below, so both give identical results. The pack expansion
+// small_matvec_any below, so both give identical results. The pack expansion
 // writes every term out with a scalar accumulator: GCC 12 at -O2 does not
 // unroll an indexed accumulator array and keeps it in memory, one store-to-
 // load round trip per multiply-add (measured, docs/performance.md).
@@ -42,27 +43,45 @@ template <int N>
   detail::matvec_rows<N>(A, x, y, std::make_index_sequence<N>{});
 }
 
-// y = A x for a small column-major n x n A (explicit loops: Eigen's dynamic
-// GEMV path costs more than the arithmetic at n = 3). The common sizes go
-// to the unrolled kernels (plant, pilot, turbulence filter are 2..8 states).
-[[gnu::always_inline]] inline void small_matvec(const double* A, int n, const double* x, double* y) {
+// Calls f(std::integral_constant<int, N>{}) with N = n for n = 1..8 and
+// N = 0 (meaning: use the run-time n) otherwise, so a step kernel written
+// once is compiled with fixed-size local arrays for the common sizes.
+template <class F>
+[[gnu::always_inline]] inline void with_state_count(int n, F&& f) {
   switch (n) {
-    case 1: return small_matvec_fixed<1>(A, x, y);
-    case 2: return small_matvec_fixed<2>(A, x, y);
-    case 3: return small_matvec_fixed<3>(A, x, y);
-    case 4: return small_matvec_fixed<4>(A, x, y);
-    case 5: return small_matvec_fixed<5>(A, x, y);
-    case 6: return small_matvec_fixed<6>(A, x, y);
-    case 7: return small_matvec_fixed<7>(A, x, y);
-    case 8: return small_matvec_fixed<8>(A, x, y);
-    default: break;
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    case 6: return f(std::integral_constant<int, 6>{});
+    case 7: return f(std::integral_constant<int, 7>{});
+    case 8: return f(std::integral_constant<int, 8>{});
+    default: return f(std::integral_constant<int, 0>{});
   }
+}
+
+// y = A x for a column-major n x n A of any size (y must not alias x).
+inline void small_matvec_any(const double* A, int n, const double* x, double* y) {
   for (int i = 0; i < n; ++i) y[i] = 0.0;
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
     const double* col = A + j * n;
     for (int i = 0; i < n; ++i) y[i] += col[i] * xj;
   }
+}
+
+// y = A x for a small column-major n x n A (explicit loops: Eigen's dynamic
+// GEMV path costs more than the arithmetic at n = 3). The common sizes go
+// to the unrolled kernels (plant, pilot, turbulence filter are 2..8 states).
+[[gnu::always_inline]] inline void small_matvec(const double* A, int n, const double* x, double* y) {
+  with_state_count(n, [&](auto size) {
+    constexpr int N = decltype(size)::value;
+    if constexpr (N > 0)
+      small_matvec_fixed<N>(A, x, y);
+    else
+      small_matvec_any(A, n, x, y);
+  });
 }
 
 }  // namespace reckon::sim
