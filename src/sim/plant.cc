@@ -101,7 +101,8 @@ void Plant::advance(int ticks) {
       small_matvec_any(s.Ad.data(), n, x, t);
     const double* b0 = s.Bd.data();
     const double* b1 = b0 + n;
-    for (int k = 0; k < n; ++k) x[k] = t[k] + b0[k] * elevator_ + b1[k] * gust_alpha_;
+    const double e = elevator_, g = gust_alpha_;
+    for_each_state<N>(n, [&](int k) { x[k] = t[k] + b0[k] * e + b1[k] * g; });
   });
 }
 

@@ -153,7 +153,9 @@ void DiscreteTurbulence::reset(Rng& rng) {
 
 double DiscreteTurbulence::output() const {
   double y = 0.0;
-  for (int i = 0; i < n_; ++i) y += c_(i) * z_(i);
+  with_state_count(n_, [&](auto size) {
+    for_each_state<decltype(size)::value>(n_, [&](int i) { y += c_(i) * z_(i); });
+  });
   return y;
 }
 
@@ -163,7 +165,7 @@ void DiscreteTurbulence::advance(Rng& rng) {
     constexpr int N = decltype(size)::value;
     const int n = N > 0 ? N : n_;
     double w[N > 0 ? N : kMaxStates], a[N > 0 ? N : kMaxStates], b[N > 0 ? N : kMaxStates];
-    for (int i = 0; i < n; ++i) w[i] = rng.normal();
+    for_each_state<N>(n, [&](int i) { w[i] = rng.normal(); });
     if constexpr (N > 0) {
       small_matvec_fixed<N>(Ad_.data(), z_.data(), a);
       small_matvec_fixed<N>(Lq_.data(), w, b);
@@ -172,7 +174,7 @@ void DiscreteTurbulence::advance(Rng& rng) {
       small_matvec_any(Lq_.data(), n, w, b);
     }
     double* z = z_.data();
-    for (int i = 0; i < n; ++i) z[i] = a[i] + b[i];
+    for_each_state<N>(n, [&](int i) { z[i] = a[i] + b[i]; });
   });
 }
 

@@ -61,6 +61,17 @@ template <class F>
   }
 }
 
+// f(i) for i = 0..n-1: written out for N > 0 (n == N), a loop for N = 0.
+// GCC 12 at -O2 leaves even a 3-iteration constant loop rolled.
+template <int N, class F>
+[[gnu::always_inline]] inline void for_each_state(int n, F&& f) {
+  if constexpr (N > 0) {
+    [&]<std::size_t... I>(std::index_sequence<I...>) { (f(static_cast<int>(I)), ...); }(std::make_index_sequence<N>{});
+  } else {
+    for (int i = 0; i < n; ++i) f(i);
+  }
+}
+
 // y = A x for a column-major n x n A of any size (y must not alias x).
 inline void small_matvec_any(const double* A, int n, const double* x, double* y) {
   for (int i = 0; i < n; ++i) y[i] = 0.0;
