@@ -49,23 +49,34 @@ class DelayLine {
   DelayInterpolation mode_ = DelayInterpolation::linear;
 };
 
-inline double DelayLine::value_at(double t_s) const {
-  if (count_ == 0) return initial_;
-  const double x = (t_s - t0_) / dt_;
+// The read of DelayLine::value_at on a grid position x = (t - t0) / dt, for
+// samples 0..count-1 of which the last `capacity` are held; at(k) returns
+// sample k. Shared with reads of a plain array (the engine's after-run
+// RMSTE pass), so that both give the same numbers.
+template <class At>
+[[gnu::always_inline]] inline double read_grid(double x, long long count, long long capacity, double initial, bool hold,
+                                               const At& at) {
+  if (count == 0) return initial;
   // A hair below an integer through rounding counts as that integer.
-  if (x < -1e-9) return initial_;
+  if (x < -1e-9) return initial;
   const auto k = static_cast<long long>(x + 1e-9);  // >= 0 here
-  if (k >= count_ - 1) return buf_[static_cast<std::size_t>((count_ - 1) & mask_)];
+  if (k >= count - 1) return at(count - 1);
   double f = x - static_cast<double>(k);
   if (f < 0) f = 0;
   // Older than the ring holds: the oldest retained sample (k + 1 clamped
   // the same way).
-  const long long oldest = count_ - static_cast<long long>(buf_.size());
+  const long long oldest = count - capacity;
   const long long k0 = k < oldest ? oldest : k;
-  const double a = buf_[static_cast<std::size_t>(k0 & mask_)];
-  if (mode_ == DelayInterpolation::hold || f < 1e-9) return a;
+  const double a = at(k0);
+  if (hold || f < 1e-9) return a;
   const long long k1 = k + 1 < oldest ? oldest : k + 1;
-  return a + f * (buf_[static_cast<std::size_t>(k1 & mask_)] - a);
+  return a + f * (at(k1) - a);
+}
+
+inline double DelayLine::value_at(double t_s) const {
+  return read_grid((t_s - t0_) / dt_, count_, static_cast<long long>(buf_.size()), initial_,
+                   mode_ == DelayInterpolation::hold,
+                   [this](long long k) { return buf_[static_cast<std::size_t>(k & mask_)]; });
 }
 
 class FrameDelay {

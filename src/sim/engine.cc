@@ -328,13 +328,14 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       stick_hold = stick;
       uplink_.push(stick);
       const double theta = plant_.theta();
-      theta_hist_.push(theta);
       const auto k = static_cast<std::size_t>(i);
-      double lag_now = lag, age = 0;
+      double age = 0;
       if (link_) {
+        theta_hist_.push(theta);
         // The delay left between the aircraft and the display now.
         age = got_sample ? t - newest_s : first_age;
-        lag_now = std::clamp(d.uplink_s + age - horizon, 0.0, hist_max_s_);
+        const double lag_now = std::clamp(d.uplink_s + age - horizon, 0.0, hist_max_s_);
+        eT_[k] = thT - theta_hist_.value_at(t - lag_now);
         if (t >= config_.metrics.start_s) {
           const double e = thT - theta_hist_.value_at(t - base_lag);
           base_err2 += e * e;
@@ -343,7 +344,6 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       }
       t_[k] = t;
       thT_[k] = thT;
-      eT_[k] = thT - theta_hist_.value_at(t - lag_now);
       eD_[k] = thT - shown_hold;
       th_[k] = theta;
       if (h) {
@@ -371,6 +371,21 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
     if (++ei == n_events) {
       ei = 0;
       ++second;
+    }
+  }
+  if (!link_) {
+    // RMSTE's error against theta a fixed `lag` earlier, read from the run's
+    // theta samples after the run (the same reads a theta delay line would
+    // have given in the loop, without pushing and reading one per sample).
+    const double dt = theta_hist_.dt_s();  // its grid t_k = k dt is the stick grid
+    const long long cap = static_cast<long long>(theta_hist_.capacity());
+    const double* th = th_.data();
+    for (int k = 0; k < n_samples_; ++k) {
+      const auto K = static_cast<std::size_t>(k);
+      // Sample k is the newest when it is read (count k + 1).
+      const double theta_lag =
+          read_grid((t_[K] - lag) / dt, k + 1, cap, 0.0, false, [th](long long j) { return th[j]; });
+      eT_[K] = thT_[K] - theta_lag;
     }
   }
   r.metrics = compute_metrics(t_, thT_, eT_, eD_, th_, steps_, config_.metrics, n_samples_);
