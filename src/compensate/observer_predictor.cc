@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/small_matvec.h"
 #include "lti/connect.h"
 #include "lti/transfer_function.h"
 
@@ -136,9 +137,20 @@ double DiscreteObserverPredictor::step(const lti::Vector& y, double stick, bool 
   head_ = (head_ + 1) % cap;
   // The prediction uses the estimate of the current (delayed) frame.
   const double z = K_phi_.row(0).dot(xhat_) + K_gamma_ * u;
-  next_.noalias() = (fresh ? Ad_ : Aopen_) * xhat_;
-  next_.noalias() += Bu_ * u_delayed;
-  if (fresh) next_.noalias() += By_ * y;
+  // next = (Ad or Aopen) xhat + Bu u_delayed [+ By y], by the small kernels
+  // (Eigen's dynamic GEMV was most of this step's cost at n = 3..10).
+  const int n = static_cast<int>(xhat_.size());
+  double* next = next_.data();
+  small_matvec((fresh ? Ad_ : Aopen_).data(), n, xhat_.data(), next);
+  const double* bu = Bu_.data();
+  for (int i = 0; i < n; ++i) next[i] += bu[i] * u_delayed;
+  if (fresh) {
+    for (Eigen::Index j = 0; j < By_.cols(); ++j) {
+      const double yj = y(j);
+      const double* col = By_.data() + j * n;
+      for (int i = 0; i < n; ++i) next[i] += col[i] * yj;
+    }
+  }
   xhat_.swap(next_);
   if (!integrate_) return z;
   theta_ += dt_s_ * z;

@@ -109,16 +109,23 @@ std::string delay_text(const std::optional<double>& d) { return d ? fmt(*d) : "a
 
 // ---------------------------------------------------------------- discrete faces
 
-double frame_state(const StationFrame& f, const std::string& name) {
-  if (name == "alpha") return f.alpha_delayed_rad;
-  if (name == "q") return f.q_delayed_rad_s;
-  return f.theta_delayed_rad;
-}
-
-void require_station_states(const std::vector<std::string>& names) {
-  for (const auto& n : names)
-    if (n != "alpha" && n != "q" && n != "theta")
+// The StationFrame field each named state is read from, resolved once at
+// construction (a string compare per state per frame was a tenth of the
+// observer stage's cost).
+using FrameField = double StationFrame::*;
+std::vector<FrameField> station_fields(const std::vector<std::string>& names) {
+  std::vector<FrameField> fields;
+  for (const auto& n : names) {
+    if (n == "alpha")
+      fields.push_back(&StationFrame::alpha_delayed_rad);
+    else if (n == "q")
+      fields.push_back(&StationFrame::q_delayed_rad_s);
+    else if (n == "theta")
+      fields.push_back(&StationFrame::theta_delayed_rad);
+    else
       throw InputError("compensator model state", n, "the station receives only alpha, q and theta; use observer or kalman");
+  }
+  return fields;
 }
 
 class PassThrough : public DiscreteCompensator {
@@ -150,13 +157,14 @@ class DiscreteVelocityStage : public DiscreteCompensator {
 class DiscreteStateStage : public DiscreteCompensator {
  public:
   DiscreteStateStage(const StatePredictor& p, double dt) : f_(p, dt), x_(lti::Vector::Zero(p.model().n_states())) {
-    for (const auto& s : p.model().states) names_.push_back(s.name);
-    require_station_states(names_);
+    std::vector<std::string> names;
+    for (const auto& s : p.model().states) names.push_back(s.name);
+    fields_ = station_fields(names);
   }
   double step(const StationFrame& f) override {
     // A stale frame: predict from the last good state (x_ keeps it).
     if (f.fresh)
-      for (std::size_t i = 0; i < names_.size(); ++i) x_(static_cast<Eigen::Index>(i)) = frame_state(f, names_[i]);
+      for (std::size_t i = 0; i < fields_.size(); ++i) x_(static_cast<Eigen::Index>(i)) = f.*fields_[i];
     return f_.step(x_, f.stick);
   }
   void reset() override {
@@ -169,19 +177,19 @@ class DiscreteStateStage : public DiscreteCompensator {
 
  private:
   DiscreteStatePredictor f_;
-  std::vector<std::string> names_;
+  std::vector<FrameField> fields_;
   lti::Vector x_;
 };
 
 class DiscreteObserverStage : public DiscreteCompensator {
  public:
   DiscreteObserverStage(const ObserverPredictor& p, double dt)
-      : f_(p, dt), names_(p.options().measured), y_(lti::Vector::Zero(static_cast<Eigen::Index>(names_.size()))) {
-    require_station_states(names_);
-  }
+      : f_(p, dt),
+        fields_(station_fields(p.options().measured)),
+        y_(lti::Vector::Zero(static_cast<Eigen::Index>(fields_.size()))) {}
   double step(const StationFrame& f) override {
     if (f.fresh)
-      for (std::size_t i = 0; i < names_.size(); ++i) y_(static_cast<Eigen::Index>(i)) = frame_state(f, names_[i]);
+      for (std::size_t i = 0; i < fields_.size(); ++i) y_(static_cast<Eigen::Index>(i)) = f.*fields_[i];
     return f_.step(y_, f.stick, f.fresh);
   }
   void reset() override { f_.reset(0.0); }
@@ -191,7 +199,7 @@ class DiscreteObserverStage : public DiscreteCompensator {
 
  private:
   DiscreteObserverPredictor f_;
-  std::vector<std::string> names_;
+  std::vector<FrameField> fields_;
   lti::Vector y_;
 };
 
