@@ -18,6 +18,7 @@
 namespace reckon::sim {
 
 enum class DelayInterpolation { linear, hold };
+struct GridPoint;
 
 class DelayLine {
  public:
@@ -36,6 +37,10 @@ class DelayLine {
   // oldest retained sample return that sample (the capacity covers
   // max_delay_s behind the newest sample).
   double value_at(double t_s) const;  // inline below: it is on the step loop's path
+  // value_at in two halves, for lines that share one grid (same dt, t0,
+  // capacity and number of samples pushed): locate once, read each line.
+  GridPoint locate(double t_s) const;
+  double value(const GridPoint& g) const;
   // Time of the newest sample (t0 - dt before any push).
   double last_time_s() const { return t0_ + (static_cast<double>(count_) - 1.0) * dt_; }
   double dt_s() const { return dt_; }
@@ -49,35 +54,61 @@ class DelayLine {
   DelayInterpolation mode_ = DelayInterpolation::linear;
 };
 
-// The read of DelayLine::value_at on a grid position x = (t - t0) / dt, for
-// samples 0..count-1 of which the last `capacity` are held; at(k) returns
-// sample k. Shared with reads of a plain array (the engine's after-run
-// RMSTE pass), so that both give the same numbers.
-template <class At>
-[[gnu::always_inline]] inline double read_grid(double x, long long count, long long capacity, double initial, bool hold,
-                                               const At& at) {
-  if (count == 0) return initial;
+// Where a read falls on a sample grid: before the first sample (the
+// initial value), on sample k0, or between k0 and k1 with weight f.
+struct GridPoint {
+  enum Kind { initial, sample, between } kind = initial;
+  long long k0 = 0, k1 = 0;
+  double f = 0.0;
+};
+
+// The read of DelayLine::value_at at grid position x = (t - t0) / dt, for
+// samples 0..count-1 of which the last `capacity` are held. Shared with
+// reads of a plain array (the engine's after-run RMSTE pass) and with
+// several lines on one grid (the three downlink channels), so that all give
+// the same numbers.
+[[gnu::always_inline]] inline GridPoint locate_on_grid(double x, long long count, long long capacity, bool hold) {
+  GridPoint g;
+  if (count == 0) return g;
   // A hair below an integer through rounding counts as that integer.
-  if (x < -1e-9) return initial;
+  if (x < -1e-9) return g;
   const auto k = static_cast<long long>(x + 1e-9);  // >= 0 here
-  if (k >= count - 1) return at(count - 1);
+  g.kind = GridPoint::sample;
+  if (k >= count - 1) {
+    g.k0 = count - 1;
+    return g;
+  }
   double f = x - static_cast<double>(k);
   if (f < 0) f = 0;
   // Older than the ring holds: the oldest retained sample (k + 1 clamped
   // the same way).
   const long long oldest = count - capacity;
-  const long long k0 = k < oldest ? oldest : k;
-  const double a = at(k0);
-  if (hold || f < 1e-9) return a;
-  const long long k1 = k + 1 < oldest ? oldest : k + 1;
-  return a + f * (at(k1) - a);
+  g.k0 = k < oldest ? oldest : k;
+  if (hold || f < 1e-9) return g;
+  g.kind = GridPoint::between;
+  g.k1 = k + 1 < oldest ? oldest : k + 1;
+  g.f = f;
+  return g;
 }
 
-inline double DelayLine::value_at(double t_s) const {
-  return read_grid((t_s - t0_) / dt_, count_, static_cast<long long>(buf_.size()), initial_,
-                   mode_ == DelayInterpolation::hold,
-                   [this](long long k) { return buf_[static_cast<std::size_t>(k & mask_)]; });
+// The value at a located point; at(k) returns sample k.
+template <class At>
+[[gnu::always_inline]] inline double value_on_grid(const GridPoint& g, double initial, const At& at) {
+  if (g.kind == GridPoint::initial) return initial;
+  const double a = at(g.k0);
+  if (g.kind == GridPoint::sample) return a;
+  return a + g.f * (at(g.k1) - a);
 }
+
+inline GridPoint DelayLine::locate(double t_s) const {
+  return locate_on_grid((t_s - t0_) / dt_, count_, static_cast<long long>(buf_.size()), mode_ == DelayInterpolation::hold);
+}
+
+inline double DelayLine::value(const GridPoint& g) const {
+  return value_on_grid(g, initial_, [this](long long k) { return buf_[static_cast<std::size_t>(k & mask_)]; });
+}
+
+inline double DelayLine::value_at(double t_s) const { return value(locate(t_s)); }
 
 class FrameDelay {
  public:

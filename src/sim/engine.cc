@@ -250,7 +250,8 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
     if (flags & 2u) {
       if (!link_) {
         const double td = t - down_read;
-        double a = down_alpha_.value_at(td), q = down_q_.value_at(td), th = down_theta_.value_at(td);
+        const GridPoint at = down_alpha_.locate(td);  // the three lines share one grid
+        double a = down_alpha_.value(at), q = down_q_.value(at), th = down_theta_.value(at);
         if (frames_ > 0) {
           a = frame_alpha_.step(a);
           q = frame_q_.step(q);
@@ -280,9 +281,10 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
           newest_s = best;
           newest_rx_s = best_rx;
           got_sample = true;
-          held_a = down_alpha_.value_at(newest_s);
-          held_q = down_q_.value_at(newest_s);
-          held_th = down_theta_.value_at(newest_s);
+          const GridPoint at = down_alpha_.locate(newest_s);
+          held_a = down_alpha_.value(at);
+          held_q = down_q_.value(at);
+          held_th = down_theta_.value(at);
         }
         ++ls.frames;
         if (!fresh) ++ls.stale_frames;
@@ -383,8 +385,8 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
     for (int k = 0; k < n_samples_; ++k) {
       const auto K = static_cast<std::size_t>(k);
       // Sample k is the newest when it is read (count k + 1).
-      const double theta_lag =
-          read_grid((t_[K] - lag) / dt, k + 1, cap, 0.0, false, [th](long long j) { return th[j]; });
+      const double theta_lag = value_on_grid(locate_on_grid((t_[K] - lag) / dt, k + 1, cap, false), 0.0,
+                                             [th](long long j) { return th[j]; });
       eT_[K] = thT_[K] - theta_lag;
     }
   }
