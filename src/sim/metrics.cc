@@ -85,8 +85,9 @@ RunMetrics compute_metrics(const std::vector<double>& t, const std::vector<doubl
     if (size == 0) continue;
     const double t_end = k + 1 < steps.size() ? steps[k + 1].t_s : (n > 0 ? t[n - 1] : 0.0);
     double worst = 0;
-    for (int i = 0; i < n; ++i) {
-      if (t[i] < steps[k].t_s) continue;
+    // t is increasing: the step's first sample by bisection, not a scan from 0.
+    const auto i0 = static_cast<int>(std::lower_bound(t.begin(), t.begin() + n, steps[k].t_s) - t.begin());
+    for (int i = i0; i < n; ++i) {
       if (t[i] >= t_end || std::abs(theta_T[i] - steps[k].to_rad) > 1e-9) break;
       const double pitch = theta_T[i] - e_track[i];
       worst = std::max(worst, (pitch - steps[k].to_rad) / size);
