@@ -153,9 +153,19 @@ double Pilot::step(double e) {
     ++k_;
     y = Dd_ * ed;
     if (n_ > 0) {
-      for (int k = 0; k < n_; ++k) y += Cd_(k) * x_(k);
-      small_matvec(Ad_.data(), n_, x_.data(), tmp_.data());
-      for (int k = 0; k < n_; ++k) x_(k) = tmp_(k) + Bd_(k) * ed;
+      with_state_count(n_, [&](auto size) {
+        constexpr int N = decltype(size)::value;
+        double* x = x_.data();
+        double* t = tmp_.data();
+        const double* c = Cd_.data();
+        const double* b = Bd_.data();
+        for_each_state<N>(n_, [&](int k) { y += c[k] * x[k]; });
+        if constexpr (N > 0)
+          small_matvec_fixed<N>(Ad_.data(), x, t);
+        else
+          small_matvec_any(Ad_.data(), n_, x, t);
+        for_each_state<N>(n_, [&](int k) { x[k] = t[k] + b[k] * ed; });
+      });
     }
   }
   if (y > spec_.stick_limit || y < -spec_.stick_limit) {
