@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "airframe/catalogue.h"
+#include "lti/blas_threads.h"
 #include "lti/connect.h"
 #include "lti/discretise.h"
 #include "lti/pade.h"
@@ -208,6 +209,9 @@ void octave_side_by_side() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Without this, OpenBLAS's spinning pool takes the second core from
+  // BM_FullLoopThreads (lti/blas_threads.h).
+  reckon::lti::use_single_threaded_blas();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

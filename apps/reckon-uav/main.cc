@@ -18,6 +18,7 @@
 #include "link/link_monitor.h"
 #include "link/typed_messages.h"
 #include "link/udp.h"
+#include "lti/blas_threads.h"
 #include "uav_plant.h"
 
 namespace {
@@ -145,6 +146,7 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  reckon::lti::use_single_threaded_blas();
   CLI::App app{"reckon-uav: a simulated aircraft speaking MAVLink v2 over UDP"};
   Args a;
   app.add_option("--aircraft", a.aircraft, "catalogue aircraft (default utility-uav; `reckon model list`)");

@@ -6,8 +6,10 @@
 
 #include "commands.h"
 #include "common/error.h"
+#include "lti/blas_threads.h"
 
 int main(int argc, char** argv) {
+  reckon::lti::use_single_threaded_blas();  // parallelism is over runs and points
   CLI::App app{"reckon: predict, compensate and measure the effect of time delay on piloted aircraft"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "reckon 0.1.0");
