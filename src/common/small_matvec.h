@@ -75,17 +75,21 @@ inline void small_matvec_any(const double* A, int n, const double* x, double* y)
   }
 }
 
+// y = A x inside a with_state_count() kernel: the written-out product for
+// N > 0 (n == N), the loop for N = 0. y must not alias x.
+template <int N>
+[[gnu::always_inline]] inline void small_matvec_sized(const double* A, int n, const double* x, double* y) {
+  if constexpr (N > 0)
+    small_matvec_fixed<N>(A, x, y);
+  else
+    small_matvec_any(A, n, x, y);
+}
+
 // y = A x for a small column-major n x n A (explicit loops: Eigen's dynamic
 // GEMV path costs more than the arithmetic at n = 3). The common sizes go
 // to the unrolled kernels (plant, pilot, turbulence filter are 2..8 states).
 [[gnu::always_inline]] inline void small_matvec(const double* A, int n, const double* x, double* y) {
-  with_state_count(n, [&](auto size) {
-    constexpr int N = decltype(size)::value;
-    if constexpr (N > 0)
-      small_matvec_fixed<N>(A, x, y);
-    else
-      small_matvec_any(A, n, x, y);
-  });
+  with_state_count(n, [&](auto size) { small_matvec_sized<decltype(size)::value>(A, n, x, y); });
 }
 
 }  // namespace reckon

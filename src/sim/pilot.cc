@@ -160,10 +160,7 @@ double Pilot::step(double e) {
         const double* c = Cd_.data();
         const double* b = Bd_.data();
         for_each_state<N>(n_, [&](int k) { y += c[k] * x[k]; });
-        if constexpr (N > 0)
-          small_matvec_fixed<N>(Ad_.data(), x, t);
-        else
-          small_matvec_any(Ad_.data(), n_, x, t);
+        small_matvec_sized<N>(Ad_.data(), n_, x, t);
         for_each_state<N>(n_, [&](int k) { x[k] = t[k] + b[k] * ed; });
       });
     }

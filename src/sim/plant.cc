@@ -95,10 +95,7 @@ void Plant::advance(int ticks) {
     const int n = N > 0 ? N : n_;
     double t[N > 0 ? N : kMaxStates];
     double* x = x_.data();
-    if constexpr (N > 0)
-      small_matvec_fixed<N>(s.Ad.data(), x, t);
-    else
-      small_matvec_any(s.Ad.data(), n, x, t);
+    small_matvec_sized<N>(s.Ad.data(), n, x, t);
     const double* b0 = s.Bd.data();
     const double* b1 = b0 + n;
     const double e = elevator_, g = gust_alpha_;

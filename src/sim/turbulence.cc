@@ -166,13 +166,8 @@ void DiscreteTurbulence::advance(Rng& rng) {
     const int n = N > 0 ? N : n_;
     double w[N > 0 ? N : kMaxStates], a[N > 0 ? N : kMaxStates], b[N > 0 ? N : kMaxStates];
     for_each_state<N>(n, [&](int i) { w[i] = rng.normal(); });
-    if constexpr (N > 0) {
-      small_matvec_fixed<N>(Ad_.data(), z_.data(), a);
-      small_matvec_fixed<N>(Lq_.data(), w, b);
-    } else {
-      small_matvec_any(Ad_.data(), n, z_.data(), a);
-      small_matvec_any(Lq_.data(), n, w, b);
-    }
+    small_matvec_sized<N>(Ad_.data(), n, z_.data(), a);
+    small_matvec_sized<N>(Lq_.data(), n, w, b);
     double* z = z_.data();
     for_each_state<N>(n, [&](int i) { z[i] = a[i] + b[i]; });
   });
