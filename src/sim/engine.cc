@@ -96,6 +96,7 @@ Simulation::Simulation(const LoopConfig& config)
         std::vector<int> distinct(gaps_.begin(), gaps_.end());
         return Plant(config.aircraft, config.plant, 1.0 / tick_hz_, distinct);
       }()) {
+  for (int g : gaps_) gap_steps_.push_back(plant_.prepared_index(g));
   const Rates& r = config_.rates;
   const double dt_stick = 1.0 / r.stick_hz, dt_tel = 1.0 / r.telemetry_hz, frame = 1.0 / r.display_hz;
   if (!config_.open_loop) pilot_ = Pilot(config_.pilot, dt_stick);
@@ -369,7 +370,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       turbulence_.advance(turb_rng);
       plant_.set_gust(gust_now);
     }
-    plant_.advance(gaps_[ei]);
+    plant_.advance_prepared(gap_steps_[ei]);
     if (++ei == n_events) {
       ei = 0;
       ++second;

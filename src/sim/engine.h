@@ -149,6 +149,7 @@ class Simulation {
   long long end_tick_ = 0;
   int div_stick_ = 0, div_tel_ = 0, div_disp_ = 0, div_plant_ = 0;
   std::vector<int> gaps_;  // gap after each event tick of one second's pattern
+  std::vector<int> gap_steps_;  // the plant's prepared step for each gap
   std::vector<int> event_ticks_;
   std::vector<unsigned char> event_flags_;  // bit 0 telemetry, 1 display, 2 stick, 3 plant input
   double shift_s_ = 0.0, total_delay_s_ = 0.0, additional_eff_s_ = 0.0;

@@ -86,21 +86,10 @@ void Plant::set_elevator_command(double u) {
   elevator_ = dead_zone(u, deadband_);
 }
 
-void Plant::advance(int ticks) {
+int Plant::prepared_index(int ticks) const {
   const int i = (ticks >= 0 && ticks < static_cast<int>(index_.size())) ? index_[static_cast<std::size_t>(ticks)] : -1;
   if (i < 0) throw InputError("plant interval ticks", std::to_string(ticks), "was not prepared");
-  const Step& s = steps_[static_cast<std::size_t>(i)];
-  with_state_count(n_, [&](auto size) {
-    constexpr int N = decltype(size)::value;
-    const int n = N > 0 ? N : n_;
-    double t[N > 0 ? N : kMaxStates];
-    double* x = x_.data();
-    small_matvec_sized<N>(s.Ad.data(), n, x, t);
-    const double* b0 = s.Bd.data();
-    const double* b1 = b0 + n;
-    const double e = elevator_, g = gust_alpha_;
-    for_each_state<N>(n, [&](int k) { x[k] = t[k] + b0[k] * e + b1[k] * g; });
-  });
+  return i;
 }
 
 void Plant::measure(Rng& rng, double out[3]) const {

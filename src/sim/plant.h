@@ -52,7 +52,12 @@ class Plant {
   void set_elevator_command(double delta_e_cmd_rad);
   void set_gust(double w_g_m_s) { gust_alpha_ = w_g_m_s / V_; }
   // Advances by `ticks` ticks with the held inputs (must be one of dt_ticks).
-  void advance(int ticks);
+  void advance(int ticks) { advance_prepared(prepared_index(ticks)); }
+  // The same in two halves, for a caller that steps by a fixed pattern of
+  // intervals: the index of an interval (InputError when it was not
+  // prepared), looked up once, and the step by it (inline: 10 800 steps a run).
+  int prepared_index(int ticks) const;
+  void advance_prepared(int index);
 
   double alpha() const { return x_(0); }
   double q() const { return x_(1); }
@@ -79,5 +84,20 @@ class Plant {
   VecX x_;
   double elevator_ = 0, gust_alpha_ = 0;
 };
+
+inline void Plant::advance_prepared(int index) {
+  const Step& s = steps_[static_cast<std::size_t>(index)];
+  with_state_count(n_, [&](auto size) {
+    constexpr int N = decltype(size)::value;
+    const int n = N > 0 ? N : n_;
+    double t[N > 0 ? N : kMaxStates];
+    double* x = x_.data();
+    small_matvec_sized<N>(s.Ad.data(), n, x, t);
+    const double* b0 = s.Bd.data();
+    const double* b1 = b0 + n;
+    const double e = elevator_, g = gust_alpha_;
+    for_each_state<N>(n, [&](int k) { x[k] = t[k] + b0[k] * e + b1[k] * g; });
+  });
+}
 
 }  // namespace reckon::sim
