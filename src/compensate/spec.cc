@@ -110,8 +110,8 @@ std::string delay_text(const std::optional<double>& d) { return d ? fmt(*d) : "a
 // ---------------------------------------------------------------- discrete faces
 
 // The StationFrame field each named state is read from, resolved once at
-// construction (a string compare per state per frame was a tenth of the
-// observer stage's cost).
+// construction (comparing the names every frame was about 15 % of the
+// observer stage's instructions).
 using FrameField = double StationFrame::*;
 std::vector<FrameField> station_fields(const std::vector<std::string>& names) {
   std::vector<FrameField> fields;
