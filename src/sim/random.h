@@ -26,7 +26,7 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed = 0) { reseed(seed); }
   void reseed(std::uint64_t seed);
-  std::uint64_t next_u64();  // inline below, as is normal()'s fast path:
+  std::uint64_t next_u64();  // inline below, as is normal()'s fast path
   double uniform();          // (0, 1), never exactly 0
   double normal();           // N(0, 1); the step loop draws about 34 000 per run
 
