@@ -192,7 +192,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
   down_alpha_.reset(0.0);
   down_q_.reset(0.0);
   down_theta_.reset(0.0);
-  theta_hist_.reset(0.0);
+  if (link_) theta_hist_.reset(0.0);  // without a link RMSTE reads th_ after the run
   frame_alpha_.reset(0.0);
   frame_q_.reset(0.0);
   frame_theta_.reset(0.0);

@@ -12,12 +12,11 @@ TEST(BlasThreads, OpenBlasIsLeftAtOneThread) {
   const bool set = reckon::lti::use_single_threaded_blas();
   using GetThreads = int (*)();
   auto* get = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-  if (!get) {
-    EXPECT_FALSE(set) << "reported OpenBLAS set although it is not in the process";
-    GTEST_SKIP() << "this process's BLAS is not OpenBLAS";
+  // Whatever the BLAS, the report must say whether OpenBLAS is there.
+  EXPECT_EQ(set, get != nullptr);
+  if (get) {
+    EXPECT_EQ(get(), 1);
   }
-  EXPECT_TRUE(set);
-  EXPECT_EQ(get(), 1);
 }
 
 }  // namespace
