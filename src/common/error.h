@@ -27,4 +27,15 @@ class NumericalError : public std::runtime_error {
 
 std::string format_number(double v);
 
+// Two tiers of failure. InputError and NumericalError are for what a user's
+// input can cause. An invariant that only a bug in reckon can break is a
+// RECKON_DEMAND: it prints the condition, the place and the message on
+// stderr and aborts, so a bug is never reported as a property of the input.
+[[noreturn]] void demand_failed(const char* condition, const char* file, int line, const std::string& message);
+
 }  // namespace reckon
+
+#define RECKON_DEMAND(condition, message)                                          \
+  do {                                                                             \
+    if (!(condition)) ::reckon::demand_failed(#condition, __FILE__, __LINE__, (message)); \
+  } while (false)
