@@ -62,7 +62,7 @@ void BM_RecordSample(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * 4096);
 }
-BENCHMARK(BM_RecordSample)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RecordSample)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // Writer throughput: commit a backlog of N frames in one transaction.
 void BM_WriterCommit(benchmark::State& state) {
@@ -86,7 +86,7 @@ void BM_WriterCommit(benchmark::State& state) {
 }
 // 8 frames: one 0.25 s commit at 30 Hz; 15: at 60 Hz; 16384: a backlog.
 BENCHMARK(BM_WriterCommit)->Args({8, 1})->Args({8, 0})->Args({15, 1})->Args({16384, 1})->Args({16384, 0})
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace
 

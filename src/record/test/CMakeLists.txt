@@ -2,10 +2,10 @@ reckon_test(record_test
   SOURCES rows_test.cc recorder_test.cc errors_test.cc crash_test.cc
   DEPS reckon_record)
 # The program the crash test kills with SIGKILL.
-add_executable(record_crash_child crash_child.cc)
-target_link_libraries(record_crash_child PRIVATE reckon_record)
-reckon_warnings(record_crash_child)
-if(TARGET record_test)
+if(RECKON_BUILD_TESTS)
+  add_executable(record_crash_child crash_child.cc)
+  target_link_libraries(record_crash_child PRIVATE reckon_record)
+  reckon_warnings(record_crash_child)
   add_dependencies(record_test record_crash_child)
   target_compile_definitions(record_test PRIVATE RECKON_CRASH_CHILD="$<TARGET_FILE:record_crash_child>")
 endif()
