@@ -85,8 +85,14 @@ void BM_WriterCommit(benchmark::State& state) {
   state.SetLabel(state.range(1) ? "synchronous=FULL" : "synchronous=NORMAL");
 }
 // 8 frames: one 0.25 s commit at 30 Hz; 15: at 60 Hz; 16384: a backlog.
-BENCHMARK(BM_WriterCommit)->Args({8, 1})->Args({8, 0})->Args({15, 1})->Args({16384, 1})->Args({16384, 0})
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_WriterCommit)
+    ->Args({8, 1})
+    ->Args({8, 0})
+    ->Args({15, 1})
+    ->Args({16384, 1})
+    ->Args({16384, 0})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -35,7 +35,8 @@ void non_negative(const char* field, double v) {
 }
 void json_object(const char* field, const std::string& text) {
   const auto j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw InputError(field, "'" + text.substr(0, 80) + "'", "must be a JSON object");
+  if (j.is_discarded() || !j.is_object())
+    throw InputError(field, "'" + text.substr(0, 80) + "'", "must be a JSON object");
 }
 void wall_time(const char* field, double v) {
   // 0 means "stamp it now"; otherwise a plausible Unix time (after 1970).
@@ -78,12 +79,16 @@ std::string_view to_string(PointKind k) {
   return "?";
 }
 
-PilotRole parse_pilot_role(const std::string& field, const std::string& text) { return parse_word(field, text, kRoles); }
+PilotRole parse_pilot_role(const std::string& field, const std::string& text) {
+  return parse_word(field, text, kRoles);
+}
 Task parse_task(const std::string& field, const std::string& text) { return parse_word(field, text, kTasks); }
 PassStatus parse_pass_status(const std::string& field, const std::string& text) {
   return parse_word(field, text, kStatuses);
 }
-PointKind parse_point_kind(const std::string& field, const std::string& text) { return parse_word(field, text, kKinds); }
+PointKind parse_point_kind(const std::string& field, const std::string& text) {
+  return parse_word(field, text, kKinds);
+}
 
 void Session::validate() const {
   wall_time("session.started_unix_s", started_unix_s);

@@ -42,12 +42,12 @@ PassStatus parse_pass_status(const std::string& field, const std::string& text);
 PointKind parse_point_kind(const std::string& field, const std::string& text);
 
 struct Session {
-  SessionId id = 0;             // assigned by the database
-  double started_unix_s = 0;    // 0: the recorder stamps the current time
-  std::uint64_t seed = 0;       // the test-matrix randomisation seed, < 2^63
-  std::string station_version;  // the station build that recorded it
+  SessionId id = 0;                  // assigned by the database
+  double started_unix_s = 0;         // 0: the recorder stamps the current time
+  std::uint64_t seed = 0;            // the test-matrix randomisation seed, < 2^63
+  std::string station_version;       // the station build that recorded it
   std::string settings_json = "{}";  // the station's settings, a JSON object
-  std::string label;            // free text, e.g. the session file's name
+  std::string label;                 // free text, e.g. the session file's name
   void validate() const;
 };
 
@@ -63,13 +63,13 @@ struct TestPoint {
   // WXYZ (Section 5.5): W objective, X measure of performance, Y research
   // pilot, Z order; 1000-9999 with W, X, Y non-zero.
   int number = 0;
-  double added_delay_s = 0;          // tau_d, on top of the baseline delay
-  std::string compensation = "none"; // the compensator spec, "none" when off
+  double added_delay_s = 0;           // tau_d, on top of the baseline delay
+  std::string compensation = "none";  // the compensator spec, "none" when off
   // Table D.5's tau_comp when the predictor compensates a delay other than
   // the added one; empty: the added delay.
   std::optional<double> compensated_delay_s;
   Task task = Task::t1A;
-  int planned_order = 0;             // position in the pilot's planned order, >= 1
+  int planned_order = 0;  // position in the pilot's planned order, >= 1
   PointKind kind = PointKind::matrix;
   std::string perturbation_json = "{}";  // e.g. Table D.4 {"Cm_alpha": -0.2}, a JSON object
   void validate() const;
@@ -92,8 +92,8 @@ struct Pass {
   double start_unix_s = 0;
   std::optional<double> end_unix_s;
   PassStatus status = PassStatus::open;
-  double planned_delay_s = 0;             // tau_d, copied from the test point
-  std::optional<PassMetrics> metrics;     // set by end_pass
+  double planned_delay_s = 0;          // tau_d, copied from the test point
+  std::optional<PassMetrics> metrics;  // set by end_pass
   std::string void_reason;
 };
 
@@ -108,9 +108,9 @@ struct Sample {
   double elevator_deg = 0;
   double q_deg_s = 0;
   double alpha_deg = 0;
-  double measured_latency_s = 0;      // the link latency in use this frame, >= 0
-  double estimator_us = 0;            // predictor-and-estimator time this frame, >= 0
-  double render_us = 0;               // render time this frame, >= 0
+  double measured_latency_s = 0;  // the link latency in use this frame, >= 0
+  double estimator_us = 0;        // predictor-and-estimator time this frame, >= 0
+  double render_us = 0;           // render time this frame, >= 0
   bool missed_deadline = false;
   void validate() const;  // everything finite; t_s, latency and timings >= 0
 };
@@ -138,9 +138,9 @@ struct Rating {
 struct Event {
   std::int64_t id = 0;
   std::optional<PassId> pass;
-  double time_unix_s = 0;      // 0: the recorder stamps the current time
-  std::optional<double> t_s;   // pass clock, when the event belongs to a pass
-  std::string kind = "note";   // a short word: note, resume, dropped_samples, ...
+  double time_unix_s = 0;     // 0: the recorder stamps the current time
+  std::optional<double> t_s;  // pass clock, when the event belongs to a pass
+  std::string kind = "note";  // a short word: note, resume, dropped_samples, ...
   std::string text;
   void validate() const;
 };

@@ -126,7 +126,8 @@ bool is_empty(sql::Connection& db) { return db.query_int("SELECT count(*) FROM s
 void check_identity(sql::Connection& db) {
   const auto app = db.query_int("PRAGMA application_id");
   if (app != kApplicationId)
-    throw RecordError(db.path(), 0, "not a reckon session database (PRAGMA application_id = " + std::to_string(app) + ")");
+    throw RecordError(db.path(), 0,
+                      "not a reckon session database (PRAGMA application_id = " + std::to_string(app) + ")");
 }
 
 }  // namespace

@@ -8,7 +8,8 @@ namespace reckon::record {
 
 namespace detail {
 std::vector<Session> load_sessions(sql::Connection& db) {
-  sql::Statement q(db, "SELECT id, started_unix_s, seed, station_version, settings_json, label FROM session ORDER BY id");
+  sql::Statement q(db,
+                   "SELECT id, started_unix_s, seed, station_version, settings_json, label FROM session ORDER BY id");
   std::vector<Session> out;
   while (q.step()) {
     Session s;

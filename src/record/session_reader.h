@@ -26,12 +26,12 @@ class SessionReader {
   SessionReader& operator=(const SessionReader&) = delete;
 
   int schema_version() const;
-  std::vector<Session> sessions() const;   // one per file, by design
-  std::vector<Pilot> pilots() const;       // by number
-  std::vector<TestPoint> test_points() const;  // by number
-  std::vector<Pass> passes() const;        // in the order flown
-  std::vector<Rating> ratings() const;     // by pass
-  std::vector<Event> events() const;       // in the order written
+  std::vector<Session> sessions() const;           // one per file, by design
+  std::vector<Pilot> pilots() const;               // by number
+  std::vector<TestPoint> test_points() const;      // by number
+  std::vector<Pass> passes() const;                // in the order flown
+  std::vector<Rating> ratings() const;             // by pass
+  std::vector<Event> events() const;               // in the order written
   std::vector<Sample> samples(PassId pass) const;  // in the order recorded
   std::vector<TelemetryArrival> telemetry(PassId pass) const;
 

@@ -65,7 +65,8 @@ SessionRecorder::SessionRecorder(const std::string& path, RecorderOptions option
   db_->exec("PRAGMA foreign_keys = ON");
   if (options_.max_database_bytes > 0) {
     const auto page = db_->query_int("PRAGMA page_size");
-    db_->exec("PRAGMA max_page_count = " + std::to_string(std::max<std::int64_t>(1, options_.max_database_bytes / page)));
+    db_->exec("PRAGMA max_page_count = " +
+              std::to_string(std::max<std::int64_t>(1, options_.max_database_bytes / page)));
   }
   create_or_check_schema(*db_, options_.station_version);
   insert_sample_ = std::make_unique<sql::Statement>(
@@ -89,8 +90,7 @@ SessionRecorder::~SessionRecorder() {
   if (writer_.joinable()) writer_.join();
   try {
     flush();  // the last try; a failure here is what status() would have said
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   std::lock_guard g(db_mutex_);
   insert_sample_.reset();
   insert_telemetry_.reset();
@@ -131,8 +131,8 @@ void SessionRecorder::transact(F&& fn) {
   } catch (const RecordError& e) {
     db_->rollback_quietly();
     ++failed_commits_;
-    last_error_ = std::string(e.what()) + "; " + std::to_string(samples_.size()) +
-                  " samples wait in memory and are retried";
+    last_error_ =
+        std::string(e.what()) + "; " + std::to_string(samples_.size()) + " samples wait in memory and are retried";
     throw;
   } catch (...) {
     db_->rollback_quietly();
@@ -211,7 +211,8 @@ SessionId SessionRecorder::begin_session(Session s) {
 
 ResumeReport SessionRecorder::resume() {
   std::lock_guard g(db_mutex_);
-  if (session_id_ != 0) throw InputError("session", path_, "already attached to session " + std::to_string(session_id_));
+  if (session_id_ != 0)
+    throw InputError("session", path_, "already attached to session " + std::to_string(session_id_));
   const auto sessions = detail::load_sessions(*db_);
   if (sessions.empty()) throw InputError("session", path_, "the database holds no session to resume: begin_session");
   if (sessions.size() > 1)
@@ -220,31 +221,32 @@ ResumeReport SessionRecorder::resume() {
   report.session = sessions.front();
   session_id_ = report.session.id;  // the events below belong to it
   try {
-  transact([&] {
-    sql::Statement open(*db_,
-                        "SELECT p.id, p.start_unix_s, (SELECT max(t_s) FROM sample WHERE pass_id = p.id) "
-                        "FROM pass p WHERE p.session_id = ? AND p.status = 'open' ORDER BY p.id");
-    open.bind(1, session_id_.load());
-    std::vector<std::tuple<PassId, double, std::optional<double>>> left_open;
-    while (open.step()) left_open.emplace_back(open.integer(0), open.real(1), open.optional_real(2));
-    sql::Statement mark(*db_, "UPDATE pass SET status = 'incomplete', end_unix_s = ? WHERE id = ?");
-    for (const auto& [id, start, last_t] : left_open) {
-      mark.bind(1, start + last_t.value_or(0.0)).bind(2, id).run();
+    transact([&] {
+      sql::Statement open(*db_,
+                          "SELECT p.id, p.start_unix_s, (SELECT max(t_s) FROM sample WHERE pass_id = p.id) "
+                          "FROM pass p WHERE p.session_id = ? AND p.status = 'open' ORDER BY p.id");
+      open.bind(1, session_id_.load());
+      std::vector<std::tuple<PassId, double, std::optional<double>>> left_open;
+      while (open.step()) left_open.emplace_back(open.integer(0), open.real(1), open.optional_real(2));
+      sql::Statement mark(*db_, "UPDATE pass SET status = 'incomplete', end_unix_s = ? WHERE id = ?");
+      for (const auto& [id, start, last_t] : left_open) {
+        mark.bind(1, start + last_t.value_or(0.0)).bind(2, id).run();
+        Event e;
+        e.pass = id;
+        e.t_s = last_t;
+        e.kind = "resume";
+        e.text = "pass left open by a stopped recorder, marked incomplete at its last sample";
+        insert_event(e);
+        report.marked_incomplete.push_back(id);
+      }
       Event e;
-      e.pass = id;
-      e.t_s = last_t;
       e.kind = "resume";
-      e.text = "pass left open by a stopped recorder, marked incomplete at its last sample";
+      e.text = "recorder resumed the session";
       insert_event(e);
-      report.marked_incomplete.push_back(id);
-    }
-    Event e;
-    e.kind = "resume";
-    e.text = "recorder resumed the session";
-    insert_event(e);
-    report.complete_passes = static_cast<int>(
-        db_->query_int("SELECT count(*) FROM pass WHERE status = 'complete' AND session_id = " + std::to_string(session_id_.load())));
-  });
+      report.complete_passes =
+          static_cast<int>(db_->query_int("SELECT count(*) FROM pass WHERE status = 'complete' AND session_id = " +
+                                          std::to_string(session_id_.load())));
+    });
   } catch (...) {
     session_id_ = 0;
     throw;
@@ -296,7 +298,8 @@ PassId SessionRecorder::begin_pass(int test_point_number, int pilot_number, doub
   sql::Statement tp(*db_, "SELECT id, added_delay_s FROM test_point WHERE session_id = ? AND number = ?");
   tp.bind(1, session_id_.load()).bind(2, test_point_number);
   if (!tp.step())
-    throw InputError("pass.test_point_number", std::to_string(test_point_number), "is not a test point of this session");
+    throw InputError("pass.test_point_number", std::to_string(test_point_number),
+                     "is not a test point of this session");
   const auto tp_id = tp.integer(0);
   const double delay_s = tp.real(1);
   sql::Statement pl(*db_, "SELECT id FROM pilot WHERE session_id = ? AND number = ?");
@@ -417,8 +420,12 @@ void SessionRecorder::add_event(Event e) {
 }
 
 void SessionRecorder::insert_event(const Event& e) {
-  sql::Statement q(*db_, "INSERT INTO event (session_id, pass_id, time_unix_s, t_s, kind, text) VALUES (?, ?, ?, ?, ?, ?)");
-  q.bind(1, session_id_.load()).bind(2, e.pass).bind(3, e.time_unix_s == 0 ? now_unix_s() : e.time_unix_s).bind(4, e.t_s);
+  sql::Statement q(*db_,
+                   "INSERT INTO event (session_id, pass_id, time_unix_s, t_s, kind, text) VALUES (?, ?, ?, ?, ?, ?)");
+  q.bind(1, session_id_.load())
+      .bind(2, e.pass)
+      .bind(3, e.time_unix_s == 0 ? now_unix_s() : e.time_unix_s)
+      .bind(4, e.t_s);
   q.bind(5, e.kind).bind(6, e.text).run();
 }
 

@@ -50,7 +50,7 @@ class Statement;
 enum class Durability { normal, full };  // PRAGMA synchronous
 
 struct RecorderOptions {
-  double commit_interval_s = 0.25;      // writer period; 0.01-1 s
+  double commit_interval_s = 0.25;           // writer period; 0.01-1 s
   std::size_t sample_capacity = 1 << 15;     // frames held in memory (18 min at 30 Hz)
   std::size_t telemetry_capacity = 1 << 16;  // arrivals held (8 min at 130 Hz)
   Durability durability = Durability::full;
@@ -66,8 +66,8 @@ struct RecorderStatus {
   std::size_t queued_samples = 0, queued_telemetry = 0;
   std::int64_t dropped_samples = 0, dropped_telemetry = 0;  // refused: ring full
   std::int64_t commits = 0, failed_commits = 0;
-  bool writing = true;        // false while commits fail
-  std::string last_error;     // the last failed commit's message, "" if none
+  bool writing = true;     // false while commits fail
+  std::string last_error;  // the last failed commit's message, "" if none
 };
 
 struct ResumeReport {
@@ -94,10 +94,10 @@ class SessionRecorder {
   // as incomplete (end time = its last sample). InputError if it has none.
   ResumeReport resume();
   bool has_session() const { return session_id_ != 0; }  // begun or resumed here
-  bool holds_session() const;  // the file holds one (begun here or before)
+  bool holds_session() const;                            // the file holds one (begun here or before)
 
-  void add_pilot(const Pilot& p);          // InputError: duplicate number
-  void add_test_point(const TestPoint& p); // InputError: duplicate number
+  void add_pilot(const Pilot& p);           // InputError: duplicate number
+  void add_test_point(const TestPoint& p);  // InputError: duplicate number
 
   // Opens a pass of a known test point and pilot; at most one is open.
   // start_unix_s: 0 stamps now. planned_delay_s is the point's added delay.

@@ -84,8 +84,7 @@ bool Statement::step() {
 }
 
 void Statement::run() {
-  while (step()) {
-  }
+  while (step()) {}
   sqlite3_reset(st_);  // bindings stay: the next row rebinds every one
 }
 

@@ -55,9 +55,9 @@ class Statement {
   Statement& bind(int i, const std::optional<double>& v);
   Statement& bind(int i, const std::optional<std::int64_t>& v);
 
-  bool step();        // true: a row is ready; false: done
-  void run();         // step to completion, then reset
-  void reset();       // ready to bind and step again
+  bool step();   // true: a row is ready; false: done
+  void run();    // step to completion, then reset
+  void reset();  // ready to bind and step again
 
   // Columns are 0-based, as in SQLite.
   bool is_null(int i) const { return sqlite3_column_type(st_, i) == SQLITE_NULL; }

@@ -97,7 +97,8 @@ Killed run_and_kill(const std::string& db, double after_s) {
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child exited by itself: status " << status;
   // What it wrote before dying is still in the pipe.
-  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) take(reinterpret_cast<unsigned char*>(buf), static_cast<std::size_t>(n));
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;)
+    take(reinterpret_cast<unsigned char*>(buf), static_cast<std::size_t>(n));
   ::close(fds[0]);
   k.ran_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return k;

@@ -33,9 +33,7 @@ class Tmpfs {
     if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
   }
   bool mounted() const { return mounted_; }
-  bool remount_read_only() {
-    return ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0;
-  }
+  bool remount_read_only() { return ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0; }
 
  private:
   std::string dir_;
@@ -188,8 +186,7 @@ TEST(RecordErrors, FullDiskThenRoomAgainLosesNothing) {
   {
     std::ofstream f(filler, std::ios::binary);
     std::vector<char> block(4096, 'x');
-    while (f.write(block.data(), static_cast<std::streamsize>(block.size()))) {
-    }
+    while (f.write(block.data(), static_cast<std::streamsize>(block.size()))) {}
   }
   int i = 200;
   bool failed = false;

@@ -320,7 +320,7 @@ TEST(Recorder, SessionRulesAreInputErrors) {
   bad.theta_D_deg = std::nan("");
   EXPECT_THROW((void)rec.record_sample(pass, bad), InputError);
   EXPECT_THROW((void)rec.record_sample(pass + 1, sample_at(12)), InputError);  // not the open pass
-  EXPECT_THROW(rec.add_rating({pass, 5, 3, "", 0}), InputError);  // still open: not rated yet
+  EXPECT_THROW(rec.add_rating({pass, 5, 3, "", 0}), InputError);               // still open: not rated yet
   rec.end_pass(pass, {0.02, 1, 1, 10, 20});
   EXPECT_THROW((void)rec.record_sample(pass, sample_at(13)), InputError);  // ended
   EXPECT_THROW(rec.add_rating({pass, 11, 3, "", 0}), InputError);
@@ -387,7 +387,7 @@ TEST(Recorder, ResumeMarksTheOpenPassIncompleteAndAppends) {
   EXPECT_EQ(report.marked_incomplete[0], first);
   EXPECT_EQ(report.complete_passes, 0);
   EXPECT_THROW(rec.add_test_point(point(1111, 0.033, Task::t1A, 1)), InputError);  // still there
-  const auto second = rec.begin_pass(1111, 1);  // flown again
+  const auto second = rec.begin_pass(1111, 1);                                     // flown again
   EXPECT_GT(second, first);
   ASSERT_TRUE(rec.record_sample(second, sample_at(0)));
   rec.end_pass(second, {0.02, 1, 1, 10, 20});
