@@ -18,9 +18,9 @@
 // consistent at any instant. With synchronous = FULL (the default) each
 // commit is also on the disk before it counts, so a power cut or kernel crash
 // loses no more than a kill does; NORMAL would leave the last commits in the
-// operating system's cache (safe against kill -9, not against power loss)
-// for a cost that, at four commits a second on the writer thread, does not
-// matter (docs/record.md, Benchmarks).
+// operating system's cache (safe against kill -9, not against power loss).
+// FULL costs one fsync per commit on the writer thread, which at four
+// commits a second does not matter (docs/record.md, Benchmarks).
 //
 // Failures. A commit that fails (disk full, I/O error) is rolled back and
 // its rows stay queued and are retried at the next interval; status() says
