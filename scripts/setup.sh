@@ -11,6 +11,10 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   octave octave-control
   clang libclang-rt-14-dev
+  # The station (docs/station.md): SDL2 window and stick, Dear ImGui with its
+  # SDL2/OpenGL3 backends, Mesa's software OpenGL, stb's PNG writer, and an
+  # X server without a screen for the rendering tests (.ci/run starts it).
+  libsdl2-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth fonts-dejavu-core
 )
 
 missing=()

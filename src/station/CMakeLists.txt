@@ -1,0 +1,14 @@
+# The ground station (issue 13). So far: the pilot's HUD (SDL2 window,
+# OpenGL 3.3, Dear ImGui from Debian's libimgui-dev, PNG through stb) and the
+# stick (SDL's game-controller and joystick APIs). Free of the simulation:
+# it draws a HudState and reads a stick; the real-time loop feeds it.
+find_package(PkgConfig REQUIRED)
+# imgui's .pc requires stb (stb_rectpack/stb_truetype); stb also writes PNGs.
+pkg_check_modules(RECKON_STATION_UI REQUIRED IMPORTED_TARGET imgui sdl2 stb)
+find_package(OpenGL REQUIRED)
+
+reckon_module(station
+  SOURCES hud_state.cc hud_geometry.cc hud_draw.cc hud_renderer.cc image.cc
+          stick_calibration.cc fallback_stick.cc stick_input.cc
+  DEPS reckon_common PkgConfig::RECKON_STATION_UI OpenGL::GL nlohmann_json::nlohmann_json)
+add_subdirectory(test)

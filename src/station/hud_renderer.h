@@ -1,0 +1,72 @@
+#pragma once
+// The pilot's display: an SDL2 window with an OpenGL 3.3 core context, drawn
+// with Dear ImGui's draw lists (Debian's libimgui-dev and its SDL2/OpenGL3
+// backends). Each frame is drawn into an offscreen framebuffer object and,
+// when the window is visible, copied to the window; so a hidden window
+// (--headless, the tests under Xvfb) renders exactly the same pixels, and
+// the last frame can be read back or written as a PNG at any time.
+//
+// It draws a HudState and nothing else: the synthetic out-front scene (sky,
+// ground, horizon) moved by theta_D, the boresight, the task bars and their
+// desired/adequate bands, the predicted-pitch steering bar, LINK LOST and a
+// message, at the places layout_hud() gives, in hud_palette.h's colours.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "station/hud_geometry.h"
+#include "station/hud_state.h"
+#include "station/image.h"
+
+namespace reckon::station {
+
+// No window or OpenGL context could be made here (no X display, no GL
+// driver). The message carries SDL's reason.
+class DisplayUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct HudWindowOptions {
+  int width_px = 1024;
+  int height_px = 768;
+  double vertical_fov_rad = kThesisVerticalFov_rad;
+  bool visible = false;  // false: a hidden window, frames only offscreen
+  bool vsync = false;    // a visible window may wait for the monitor's refresh
+  std::string title = "reckon station";
+  void validate() const;  // InputError naming the field
+};
+
+class HudRenderer {
+ public:
+  // DisplayUnavailable when there is no display or GL; InputError for options.
+  explicit HudRenderer(const HudWindowOptions& options = {});
+  ~HudRenderer();
+  HudRenderer(const HudRenderer&) = delete;
+  HudRenderer& operator=(const HudRenderer&) = delete;
+
+  // Draws one frame of `state` (validated: InputError naming the field) and
+  // shows it when the window is visible.
+  void draw(const HudState& state);
+  int frames_drawn() const;
+
+  // The last frame drawn, read back from the GPU; InputError before the
+  // first draw().
+  RgbImage read_frame() const;
+  // read_frame() as a PNG; InputError when the path cannot be written.
+  void screenshot(const std::string& path) const;
+
+  // Handles the window's events (close, resize); false once the window has
+  // been closed. The stick does not need it: StickInput polls its device.
+  bool poll_events();
+
+  const HudGeometry& geometry() const;
+  std::string gl_renderer() const;   // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string video_driver() const;  // SDL's: "x11" under Xvfb, "offscreen" without X
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace reckon::station

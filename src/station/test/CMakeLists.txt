@@ -1,0 +1,7 @@
+# hud_render_test draws under an X display (.ci/run starts Xvfb); without
+# one it skips, unless RECKON_REQUIRE_DISPLAY=1 (CI) makes that a failure.
+reckon_test(station_test
+  SOURCES hud_geometry_test.cc hud_render_test.cc stick_test.cc
+  DEPS reckon_station)
+# Where the render tests leave their PNGs (docs/station.md shows them).
+target_compile_definitions(station_test PRIVATE RECKON_STATION_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
