@@ -22,17 +22,21 @@ void fill(ImDrawList& list, Span cols, Span rows, Rgb c) {
 }
 
 // Sky above the horizon; below it ground in bands between depression angles
-// that double (0.5, 1, 2, ... 64 deg), so the ground streams past faster near
-// the bottom of the picture, as a real out-front view does.
+// that double (0.5, 1, 2, ... 64 deg), alternately lighter and darker, so the
+// ground streams past faster near the bottom of the picture, as a real
+// out-front view does. Each pixel is filled once: a software rasteriser
+// (Mesa's llvmpipe) pays for every layer.
 void draw_scene(ImDrawList& list, const HudGeometry& g, const HudState& s, double horizon_row) {
   const double h = g.height_px;
   const Span all_cols{0.0, static_cast<double>(g.width_px)};
-  fill(list, all_cols, {0.0, pin(horizon_row, h)}, palette::kSky);
-  fill(list, all_cols, {pin(horizon_row, h), h}, palette::kGroundNear);
+  double upper = pin(horizon_row, h);
+  fill(list, all_cols, {0.0, upper}, palette::kSky);
   const double deg = 3.14159265358979323846 / 180.0;
-  for (double d = 0.5; d < 64.0; d *= 4.0) {
-    const double upper = g.row_of_pitch(-d * deg, s.theta_D_rad), lower = g.row_of_pitch(-2.0 * d * deg, s.theta_D_rad);
-    fill(list, all_cols, {pin(upper, h), pin(lower, h)}, palette::kGroundFar);
+  bool near = true;
+  for (double d = 0.5; upper < h; d *= 2.0, near = !near) {
+    const double lower = d > 90.0 ? h : pin(g.row_of_pitch(-d * deg, s.theta_D_rad), h);
+    fill(list, all_cols, {upper, lower}, near ? palette::kGroundNear : palette::kGroundFar);
+    upper = lower;
   }
 }
 

@@ -200,6 +200,9 @@ void HudRenderer::draw(const HudState& state) {
     SDL_GL_SwapWindow(m.window);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // Done when it returns: the frame time is the render time, and frames of
+  // a hidden window cannot pile up in the driver's queue.
+  glFinish();
   ++m.frames;
 }
 

@@ -178,6 +178,20 @@ TEST_F(HudRender, ScreenshotIsThePngOfTheLastFrame) {
   EXPECT_THROW(hud_->screenshot("/nonexistent-folder/hud.png"), InputError);
 }
 
+TEST_F(HudRender, AVisibleWindowDrawsTheSameFrameAsAHiddenOne) {
+  HudWindowOptions shown{kW, kH};
+  shown.visible = true;
+  shown.title = "reckon station test";
+  HudRenderer visible(shown);  // a second window and GL context beside the fixture's
+  const HudState s = state(-1.5, 2.25, 0.5);
+  visible.draw(s);
+  EXPECT_TRUE(visible.poll_events());  // nobody closed it
+  hud_->draw(s);
+  const RgbImage a = visible.read_frame(), b = hud_->read_frame();
+  EXPECT_TRUE(a.rgb == b.rgb);
+  EXPECT_NEAR(centre_of_run(a, kW / 2 + 266, palette::kTaskBars), expected_row(2.25, -1.5), 1.0);
+}
+
 TEST_F(HudRender, RefusesAStateWithANonFiniteAngle) {
   HudState s = state(0, 0, 0);
   s.theta_pred_display_rad = std::nan("");
