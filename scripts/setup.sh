@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   octave octave-control
   clang libclang-rt-14-dev
+  libmatio-dev
 )
 
 missing=()

@@ -9,6 +9,9 @@ if(RECKON_BUILD_TESTS)
   add_dependencies(record_test record_crash_child)
   target_compile_definitions(record_test PRIVATE RECKON_CRASH_CHILD="$<TARGET_FILE:record_crash_child>")
 endif()
+reckon_test(record_export_test
+  SOURCES export_test.cc
+  DEPS reckon_record)
 reckon_test(record_alloc_test
   SOURCES alloc_test.cc
   DEPS reckon_record)

@@ -1,0 +1,97 @@
+#include "record/export.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "common/error.h"
+#include "record/export_table.h"
+#include "record/record_error.h"
+
+namespace reckon::record {
+
+std::string_view to_string(ExportFormat f) {
+  switch (f) {
+    case ExportFormat::csv: return "csv";
+    case ExportFormat::mat: return "mat";
+    case ExportFormat::json: return "json";
+  }
+  return "?";
+}
+
+std::string_view to_string(ExportWhat w) {
+  switch (w) {
+    case ExportWhat::samples: return "samples";
+    case ExportWhat::passes: return "passes";
+    case ExportWhat::ratings: return "ratings";
+  }
+  return "?";
+}
+
+ExportFormat parse_export_format(const std::string& field, const std::string& text) {
+  for (auto f : {ExportFormat::csv, ExportFormat::mat, ExportFormat::json})
+    if (text == to_string(f)) return f;
+  throw InputError(field, "'" + text + "'", "must be csv, mat or json");
+}
+
+ExportWhat parse_export_what(const std::string& field, const std::string& text) {
+  for (auto w : {ExportWhat::samples, ExportWhat::passes, ExportWhat::ratings})
+    if (text == to_string(w)) return w;
+  throw InputError(field, "'" + text + "'", "must be samples, passes or ratings");
+}
+
+namespace exporting {
+
+std::ofstream open_for_writing(const std::string& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    const int err = errno;
+    const std::filesystem::path p(path);
+    std::error_code ec;
+    std::string why = std::strerror(err);
+    if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path(), ec))
+      why = "the folder " + p.parent_path().string() + " does not exist";
+    else if (std::filesystem::is_directory(p, ec)) why = "is a folder";
+    throw InputError("out", path, "cannot be written: " + why);
+  }
+  return out;
+}
+
+void finish_writing(std::ofstream& out, const std::string& path) {
+  out.close();
+  if (!out) throw InputError("out", path, std::string("cannot be written: ") + std::strerror(errno));
+}
+
+}  // namespace exporting
+
+std::vector<std::string> export_session(const SessionReader& reader, ExportFormat format, ExportWhat what,
+                                        const std::string& out_path) {
+  if (out_path.empty()) throw InputError("out", "''", "an output path is needed");
+  switch (format) {
+    case ExportFormat::csv: return exporting::write_csv(reader, what, out_path);
+    case ExportFormat::json:
+      exporting::write_json(exporting::build_tables(reader, what), what, reader.schema_version(), out_path);
+      return {out_path};
+    case ExportFormat::mat: exporting::write_mat(exporting::build_tables(reader, what), out_path); return {out_path};
+  }
+  RECKON_DEMAND(false, "export: every ExportFormat is handled");
+  return {};
+}
+
+std::vector<std::string> export_session(const std::string& db_path, ExportFormat format, ExportWhat what,
+                                        const std::string& out_path) {
+  std::unique_ptr<SessionReader> reader;
+  try {
+    reader = std::make_unique<SessionReader>(db_path);
+    if (reader->sessions().empty())
+      throw InputError("db", db_path, "not a reckon session database: it holds no session");
+  } catch (const RecordError& e) {
+    // SessionReader's own words when it recognised the file ("not a reckon
+    // session database (PRAGMA application_id = 0)"), SQLite's otherwise.
+    const std::string& d = e.detail();
+    throw InputError("db", db_path, d.rfind("not a reckon", 0) == 0 ? d : "not a reckon session database: " + d);
+  }
+  return export_session(*reader, format, what, out_path);
+}
+
+}  // namespace reckon::record
