@@ -493,6 +493,10 @@ TEST_F(Export, ADatabaseThatIsNotASessionIsRefusedNamingIt) {
   expect_input_error(
       [&] { (void)export_session(dir.file("absent.db"), ExportFormat::mat, ExportWhat::passes, dir.file("m.mat")); },
       "db", "db = " + dir.file("absent.db"));
+  const std::string empty = dir.file("empty.db");
+  { SessionRecorder rec(empty); }  // the schema, but no begin_session
+  expect_input_error([&] { (void)export_session(empty, ExportFormat::json, ExportWhat::passes, dir.file("a.json")); },
+                     "db", "db = " + empty + ": not a reckon session database: it holds no session");
   EXPECT_FALSE(std::filesystem::exists(dir.file("a.json")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("c")));
 }
