@@ -15,6 +15,8 @@ PACKAGES=(
   # SDL2/OpenGL3 backends, Mesa's software OpenGL, stb's PNG writer, and an
   # X server without a screen for the rendering tests (.ci/run starts it).
   libsdl2-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth fonts-dejavu-core
+  # The session database export (src/record): MATLAB .mat files.
+  libmatio-dev
 )
 
 missing=()
