@@ -6,7 +6,7 @@
 // Why here: the test links hq and compensate, which may not include each
 // other (DESIGN.md), so it is neither module's unit test. The loop is built
 // as `reckon hq ... --compensator predictor:delay=T` builds it
-// (apps/reckon/hq_input.cc): parse_compensator_spec(...)->pilot_view(plant, T).
+// (studies/hq_loop.cc): parse_compensator_spec(...)->pilot_view(plant, T).
 //
 // Why "near" and not "equal": eq. 4.10 holds the stick constant over the
 // horizon, so the prediction is exact only at DC. The seen pitch is

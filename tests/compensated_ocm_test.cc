@@ -2,7 +2,7 @@
 // sees: every compensate pilot view (the Section 5.5 Kalman predictor
 // variants, the state, observer and velocity predictors, lead/lag), built as
 // `reckon hq ocm --compensator SPEC --delay T` builds them
-// (apps/reckon/hq_input.cc: parse_compensator_spec(...)->pilot_view(plant, T)).
+// (studies/hq_loop.cc: parse_compensator_spec(...)->pilot_view(plant, T)).
 // Links hq and compensate, which may not include each other (DESIGN.md), so
 // it lives here.
 //
@@ -102,7 +102,7 @@ TEST(CompensatedOcm, KalmanVariantsMatchTheStatePredictor) {
   }
 }
 
-// The simulation's pilot (sim's `ocm`, apps/reckon/sim_pilots.cc) on the
+// The simulation's pilot (sim's `ocm`, studies/sim_pilots.cc) on the
 // view that failed: consistent matrices, a stable filter and loop.
 TEST(CompensatedOcm, PilotMatricesOnTheKalmanView) {
   const af::Aircraft ac = af::load_catalogue_aircraft("utility-uav");

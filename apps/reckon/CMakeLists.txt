@@ -1,10 +1,8 @@
 # The command line. Each command family is one file with a register_*()
-# function called from main.cc.
-add_executable(reckon main.cc cli_common.cc model_input.cc cmd_model.cc cmd_lti.cc cmd_link.cc cmd_stats.cc cmd_reproduce_stats.cc stats_json.cc cmd_design.cc
-  cmd_hq.cc cmd_reproduce_hq.cc hq_input.cc hq_json.cc)
-target_sources(reckon PRIVATE cmd_sim.cc sim_pilots.cc)
-target_sources(reckon PRIVATE design_sensitivity.cc)
-target_sources(reckon PRIVATE cmd_reproduce_link.cc)
-target_link_libraries(reckon PRIVATE reckon_sim)
-target_link_libraries(reckon PRIVATE reckon_lti reckon_airframe reckon_link reckon_stats reckon_compensate reckon_hq CLI11::CLI11 nlohmann_json::nlohmann_json)
+# function called from main.cc; the files parse flags, call the library
+# (the studies module and below) and print.
+add_executable(reckon main.cc cli_common.cc model_input.cc hq_input.cc cmd_model.cc cmd_lti.cc cmd_link.cc cmd_stats.cc
+  cmd_reproduce_stats.cc cmd_design.cc cmd_hq.cc cmd_reproduce_hq.cc cmd_sim.cc cmd_reproduce_link.cc)
+target_link_libraries(reckon PRIVATE reckon_studies reckon_sim reckon_lti reckon_airframe reckon_link reckon_stats
+  reckon_compensate reckon_hq CLI11::CLI11 nlohmann_json::nlohmann_json)
 reckon_warnings(reckon)

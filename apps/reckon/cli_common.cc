@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <utility>
 
 #include "common/error.h"
 
@@ -18,28 +18,6 @@ void print_matrix(const char* name, const Eigen::MatrixXd& m) {
     for (Eigen::Index j = 0; j < m.cols(); ++j) std::printf(" %14.6g", m(i, j));
     std::printf("\n");
   }
-}
-
-double parse_number(const std::string& field, const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  double v = std::strtod(begin, &end);
-  while (end && *end == ' ') ++end;
-  if (text.empty() || end == begin || *end != '\0') throw InputError(field, "'" + text + "'", "not a number");
-  if (!std::isfinite(v)) throw InputError(field, text, "must be finite");
-  return v;
-}
-
-std::vector<double> parse_number_list(const std::string& field, const std::string& text) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (true) {
-    std::size_t comma = text.find(',', start);
-    out.push_back(parse_number(field, text.substr(start, comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 std::vector<double> parse_range(const std::string& field, const std::string& text) {
@@ -60,6 +38,30 @@ std::vector<double> parse_range(const std::string& field, const std::string& tex
   std::vector<double> out;
   for (int i = 0; i <= static_cast<int>(n); ++i) out.push_back(a + i * step);
   return out;
+}
+
+std::string flag_for_field(const std::string& field) {
+  // Library fields whose flag has another name. A field under one of these
+  // ("link_study.profile.ramp") keeps its tail ("--profile.ramp").
+  static const std::pair<const char*, const char*> kTable[] = {
+      {"model_source", "--aircraft/--model"},
+      {"sensitivity.model", "--model"},
+      {"sensitivity.delay_s", "--delay"},
+      {"sensitivity.delay_fraction", "--delay-fraction"},
+      {"sensitivity.literal_fraction", "--literal-fraction"},
+      {"sensitivity.derivative_fraction", "--derivative-fraction"},
+      {"time_history.path", "--csv"},
+      {"reproduce.pilot", "--pilot"},
+      {"link_study.runs", "--runs"},
+      {"link_study.profile", "--profile"},
+  };
+  for (const auto& [library, flag] : kTable) {
+    const std::string l = library;
+    if (field == l) return flag;
+    if (field.size() > l.size() && field.compare(0, l.size(), l) == 0 && (field[l.size()] == '.' || field[l.size()] == '['))
+      return flag + field.substr(l.size());
+  }
+  return field;
 }
 
 CLI::App* reproduce_parent(CLI::App& app) {

@@ -1,31 +1,25 @@
 #pragma once
-// Shared pieces of the command line: JSON printing, list/range parsing.
+// Shared pieces of the command line: JSON printing, range parsing, the
+// library-field -> flag table for error lines.
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
-#include <cmath>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <type_traits>
 #include <string>
 #include <vector>
+
+#include "common/number.h"
+#include "studies/json.h"
 
 namespace reckon::cli {
 
 // Prints one JSON document on stdout (NaN/Inf become null, never a number).
 void print_json(const nlohmann::json& doc);
 
-// An optional result as JSON: null when absent (and, for a floating-point
-// value, when not finite, as print_json prints it).
-template <class T>
-nlohmann::json opt(const std::optional<T>& v) {
-  if constexpr (std::is_floating_point_v<T>) {
-    if (v && !std::isfinite(*v)) return nlohmann::json(nullptr);
-  }
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
+// Numbers from flags: common/number.h (reckon::parse_number,
+// reckon::parse_number_list), the one parser; JSON conventions:
+// studies/json.h.
+using studies::opt;
 
-// "1,2.5,3" -> {1, 2.5, 3}; throws InputError naming `field` on a bad item.
-std::vector<double> parse_number_list(const std::string& field, const std::string& text);
 // "START:STOP:STEP" inclusive of STOP (within STEP/1e6); throws InputError.
 std::vector<double> parse_range(const std::string& field, const std::string& text);
 // Prints "  NAME =" and the rows of m, for the human-readable output.
@@ -35,7 +29,9 @@ void print_matrix(const char* name, const Eigen::MatrixXd& m);
 // registers a reproduction first.
 CLI::App* reproduce_parent(CLI::App& app);
 
-// A finite double; throws InputError naming `field`.
-double parse_number(const std::string& field, const std::string& text);
+// The flag a library field stands for on this command line (a small table,
+// apps/reckon/cli_common.cc): "sensitivity.delay_s" -> "--delay"; the field
+// itself when the CLI shows it as it is ("compensator.delay").
+std::string flag_for_field(const std::string& field);
 
 }  // namespace reckon::cli

@@ -9,13 +9,16 @@
 #include "common/error.h"
 #include "hq/bandwidth.h"
 #include "hq_input.h"
-#include "hq_json.h"
+#include "studies/hq_json.h"
 
 namespace reckon::cli {
 
 void register_reproduce_hq_command(CLI::App& app);  // cmd_reproduce_hq.cc
 
 using nlohmann::json;
+using studies::bandwidth_json;
+using studies::neal_smith_json;
+using studies::ocm_json;
 
 namespace {
 

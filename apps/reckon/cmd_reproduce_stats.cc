@@ -11,12 +11,14 @@
 #include "common/error.h"
 #include "stats/figures.h"
 #include "stats/reproduce.h"
-#include "stats_json.h"
+#include "studies/stats_json.h"
 
 namespace reckon::cli {
 
 using nlohmann::json;
 namespace st = reckon::stats;
+using studies::fit_json;
+using studies::key_value;
 
 namespace {
 

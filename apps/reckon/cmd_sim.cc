@@ -1,79 +1,33 @@
-// reckon simulate | sweep | sweep merge | reproduce sim (issue 5).
+// reckon simulate | sweep | sweep merge | reproduce sim (issue 5): flags and
+// printing; the runs are sim's, the pilots, JSON and plots studies'.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <numbers>
 #include <thread>
 #include <unistd.h>
 
 #include "cli_common.h"
 #include "commands.h"
-#include "airframe/catalogue.h"
-#include "common/data_dir.h"
 #include "common/error.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
 #include "sim/reproduce.h"
-#include "sim_pilots.h"
+#include "studies/reproduce_sim.h"
+#include "studies/sim_json.h"
+#include "studies/sim_pilots.h"
+#include "studies/time_histories.h"
 
 namespace reckon::cli {
 
 using nlohmann::json;
 namespace sm = reckon::sim;
+using studies::experiment_header;
+using studies::pilot_json;
+using studies::point_json;
 
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
-
-json summary_json(const sm::Summary& s) { return json{{"mean", s.mean}, {"std", s.std}, {"ci90", s.ci90}, {"n", s.n}}; }
-
-json pilot_json(const sm::LoopConfig& c) {
-  if (c.open_loop) return json{{"model", "open_loop"}, {"gain", c.pilot.gain}};
-  const sm::PilotSpec& p = c.pilot;
-  json j{{"model", sm::to_string(p.kind)}, {"gain", p.gain}, {"lead_s", p.lead_s}, {"lag_s", p.lag_s},
-         {"delay_s", p.delay_s}, {"stick_limit", p.stick_limit}};
-  if (p.kind == sm::PilotKind::neal_smith) {
-    j["fast_pole_rad_s"] = p.fast_pole_rad_s;
-    j["integrator"] = p.integrator;
-  } else if (p.kind == sm::PilotKind::crossover) {
-    j["omega_c_rad_s"] = p.omega_c_rad_s;
-    j["neuromuscular_s"] = p.neuromuscular_s;
-  } else {
-    for (const char* k : {"gain", "lead_s", "lag_s"}) j.erase(k);
-    j["remnant"] = p.remnant;
-    j["command_rms_deg"] = p.command_rms_rad * kDeg;
-    j["rate_window_s"] = p.rate_window_s;
-  }
-  if (!p.source.empty()) j["source"] = p.source;
-  for (const auto& [k, v] : p.report) j[k] = v;
-  return j;
-}
-
-json task_json(const sm::Task& t) {
-  return json{{"name", t.name}, {"label", t.label}, {"synthetic", t.synthetic}, {"source", t.source}};
-}
-
-json point_json(const sm::PointResult& r, const sm::LoopConfig& c) {
-  const sm::PointSummary s = sm::summarise(r);
-  return json{{"additional_delay_s", c.delays.additional_s},
-              {"additional_delay_ms", c.delays.additional_s * 1000},
-              {"effective_additional_delay_s", c.delays.additional_effective_s(c.rates.display_hz)},
-              {"total_delay_s", r.total_delay_s},
-              {"rmste_shift_s", r.rmste_shift_s},
-              {"runs", static_cast<int>(r.runs.size())},
-              {"rmste_deg", summary_json(s.rmste_deg)},
-              {"rmsde_deg", summary_json(s.rmsde_deg)},
-              {"pct_desired", s.pct_desired.mean},
-              {"pct_adequate", s.pct_adequate.mean},
-              {"overshoot_pct", s.overshoot_pct.mean},
-              {"pio_runs", s.pio_runs},
-              {"diverged_runs", s.diverged_runs},
-              {"stick_saturated_runs", s.saturated_runs}};
-}
 
 struct Progress {
   bool on = false;
@@ -89,28 +43,6 @@ struct Progress {
 
 int default_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-void write_csv(const std::string& path, const sm::TimeHistory& h, const sm::Task& task) {
-  std::ofstream out(path);
-  if (!out) throw InputError("--csv", path, "cannot be written");
-  out << "# task: " << task.label << (task.synthetic ? " (synthetic)" : "") << "\n";
-  out << "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg\n";
-  out.precision(10);
-  for (std::size_t k = 0; k < h.t.size(); ++k)
-    out << h.t[k] << "," << h.theta_T[k] * kDeg << "," << h.theta_D[k] * kDeg << "," << h.theta_shown[k] * kDeg << ","
-        << h.stick[k] << "," << h.elevator[k] * kDeg << "," << h.gust[k] / 0.3048 << "," << h.theta[k] * kDeg << "\n";
-}
-
-json experiment_header(const sm::Experiment& e) {
-  return json{{"experiment", e.name},
-              {"file", e.file.string()},
-              {"aircraft", e.aircraft_name},
-              {"seed", e.seed},
-              {"compensator", e.config.compensator.active() ? e.config.compensator.spec : "none"},
-              {"task", task_json(e.config.task)},
-              {"pilot", pilot_json(e.config)},
-              {"turbulence", sm::to_string(e.config.turbulence.kind)}};
-}
-
 struct SimArgs {
   std::string file, csv;
   int threads = 0, runs = 0;
@@ -119,7 +51,7 @@ struct SimArgs {
 };
 
 void simulate(const SimArgs& a) {
-  sm::Experiment e = sm::load_experiment(a.file, sim_pilot_resolver());
+  sm::Experiment e = sm::load_experiment(a.file, studies::sim_pilot_resolver());
   if (a.runs > 0) e.runs = a.runs;
   if (a.seed >= 0) e.seed = static_cast<std::uint64_t>(a.seed);
   const int threads = a.threads > 0 ? a.threads : default_threads();
@@ -127,7 +59,7 @@ void simulate(const SimArgs& a) {
     sm::Simulation sim(e.config);
     sm::TimeHistory h;
     sim.run(sm::derive_seed(e.seed, 0, 0), &h);
-    write_csv(a.csv, h, e.config.task);
+    studies::write_time_history_csv(a.csv, h, e.config.task);
   }
   std::vector<sm::PointSpec> pts{{0, e.config}};
   const Progress progress(a.json);
@@ -172,7 +104,7 @@ std::pair<int, int> parse_shard(const std::string& s) {
 void sweep(const SweepArgs& a) {
   if (a.file.empty()) throw InputError("EXPERIMENT", "(missing)", "reckon sweep EXPERIMENT.toml --delays START:STOP:STEP");
   if (a.delays.empty()) throw InputError("--delays", "(missing)", "give START:STOP:STEP in seconds");
-  sm::Experiment e = sm::load_experiment(a.file, sim_pilot_resolver());
+  sm::Experiment e = sm::load_experiment(a.file, studies::sim_pilot_resolver());
   if (a.runs > 0) e.runs = a.runs;
   const std::vector<double> grid = parse_range("--delays", a.delays);
   for (double d : grid)
@@ -271,29 +203,6 @@ struct ReproArgs {
   bool json = false, no_extras = false;
 };
 
-json repro_point_json(const sm::ReproPoint& p) {
-  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  return json{{"additional_delay_ms", p.additional_delay_ms},
-              {"effective_additional_delay_ms", p.effective_delay_ms},
-              {"rms_uncompensated", p.uncompensated.mean},
-              {"rms_compensated", p.compensated.mean},
-              {"published_uncompensated", num(p.published_uncompensated)},
-              {"published_compensated", num(p.published_compensated)},
-              {"rms_uncompensated_ci90", p.uncompensated.ci90},
-              {"rms_compensated_ci90", p.compensated.ci90},
-              {"rmsde_compensated", p.rmsde_compensated.mean},
-              {"pio_runs_uncompensated", p.pio_uncompensated},
-              {"pio_runs_compensated", p.pio_compensated}};
-}
-
-json repro_variant_json(const sm::ReproVariant& v) {
-  json pts = json::array();
-  for (const auto& p : v.points) pts.push_back(repro_point_json(p));
-  json j{{"name", v.name}, {"feedback", v.feedback}, {"table", v.table}, {"compensator", v.spec}, {"points", pts}};
-  if (!v.note.empty()) j["note"] = v.note;
-  return j;
-}
-
 void print_variant(const sm::ReproVariant& v) {
   std::printf("\nTable %s  %s\n  compensator %s\n", v.table.c_str(), v.name.c_str(), v.spec.c_str());
   if (!v.note.empty()) std::printf("  (%s)\n", v.note.c_str());
@@ -312,101 +221,13 @@ void print_variant(const sm::ReproVariant& v) {
   }
 }
 
-// Figures 3.39-3.43 / 3.73-3.83 style time histories: the VRA 105 KIAS
-// landing configuration, a 10 deg smoothed step and a 17.5 ft/s 1 - cos gust,
-// at 100-400 ms, uncompensated and with the full-state predictor; CSV per
-// case plus a gnuplot script (run when gnuplot is on the PATH).
-std::vector<std::string> write_plots(const std::string& dir, int stick_hz) {
-  std::filesystem::create_directories(dir);
-  std::vector<std::string> files;
-  const double delays[] = {0.1, 0.2, 0.3, 0.4};
-  std::ofstream gp(std::filesystem::path(dir) / "plots.gp");
-  gp << "set terminal pngcairo size 900,600\nset datafile separator ','\nset key left top\nset grid\n";
-  for (const std::string kind : {"tracking", "gust"}) {
-    for (const std::string comp : {"none", "predictor"}) {
-      const std::string png = kind + "_" + comp + ".png";
-      gp << "set output '" << png << "'\nset title 'vra-105, " << kind << ", compensator " << comp
-         << "'\nset xlabel 't (s)'\nset ylabel 'theta (deg)'\nplot ";
-      bool first = true;
-      for (double d : delays) {
-        sm::LoopConfig c;
-        c.aircraft = airframe::load_catalogue_aircraft("vra-105");
-        c.rates.stick_hz = stick_hz;
-        c.delays.uplink_s = 0;
-        c.delays.downlink_s = 0;
-        c.delays.additional_s = d;
-        c.delays.mode = sm::AdditionalDelayMode::interpolated;
-        c.pilot.kind = sm::PilotKind::crossover;
-        c.pilot.omega_c_rad_s = 2.5;
-        c.pilot.delay_s = 0.25;
-        c.pilot = sm::resolve_pilot(c.pilot, c.aircraft.pilot_model());
-        if (kind == "tracking") {
-          c.task = sm::smoothed_step_task(10 * std::numbers::pi / 180, 3.5, 1.0, 10.0);
-        } else {
-          c.task = sm::gust_rejection_task(10.0);
-          c.gust.peak_m_s = 17.5 * 0.3048;
-          c.gust.start_s = 1.0;
-          c.gust.omega_rad_s = 3.5;
-        }
-        if (comp != "none") c.compensator = sm::make_compensator_hook(comp, c.aircraft, {});
-        sm::Simulation sim(c);
-        sm::TimeHistory h;
-        sim.run(1, &h);
-        const std::string name = kind + "_" + comp + "_" + std::to_string(static_cast<int>(std::lround(d * 1000))) + "ms.csv";
-        write_csv((std::filesystem::path(dir) / name).string(), h, c.task);
-        files.push_back(name);
-        if (first && kind == "tracking") gp << "'" << name << "' using 1:2 with lines title 'theta_T', ";
-        gp << (first ? "" : ", ") << "'" << name << "' using 1:8 with lines title '" << d * 1000 << " ms'";
-        first = false;
-      }
-      gp << "\n";
-      files.push_back(png);
-    }
-  }
-  gp.close();
-  const std::string cmd = "cd '" + dir + "' && command -v gnuplot >/dev/null 2>&1 && gnuplot plots.gp >/dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0) files.push_back("(gnuplot not run: plots.gp written)");
-  return files;
-}
-
 void reproduce(ReproArgs a) {
   a.o.threads = a.threads > 0 ? a.threads : default_threads();
-  if (a.pilot == "neal-smith") a.o.pilot_request.kind = sm::PilotRequestKind::neal_smith_analysis;
-  else if (a.pilot == "ocm") a.o.pilot_request.kind = sm::PilotRequestKind::ocm;
-  else if (a.pilot != "crossover") throw InputError("--pilot", a.pilot, "must be crossover, neal-smith or ocm");
-  a.o.pilot_resolver = sim_pilot_resolver();
   a.o.extras = !a.no_extras;
-  const std::filesystem::path dir = a.data_dir.empty() ? reckon::data_dir() / "thesis" : std::filesystem::path(a.data_dir);
-  const sm::Reproduction r = sm::reproduce_section55(a.o, dir);
+  const sm::Reproduction r = studies::reproduce_sim(a.o, a.pilot, a.data_dir);
   std::vector<std::string> plot_files;
-  if (!a.plots.empty()) plot_files = write_plots(a.plots, 120);
-  if (a.json) {
-    json variants = json::array(), extras = json::array(), margins = json::array();
-    for (const auto& v : r.variants) variants.push_back(repro_variant_json(v));
-    for (const auto& v : r.extras) extras.push_back(repro_variant_json(v));
-    auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-    for (const auto& m : r.margins)
-      margins.push_back(json{{"additional_delay_ms", m.additional_delay_ms},
-                             {"gain_margin_db", num(m.gain_margin_db)},
-                             {"phase_margin_deg", num(m.phase_margin_deg)},
-                             {"crossover_rad_s", num(m.crossover_rad_s)},
-                             {"phase_crossover_rad_s", num(m.phase_crossover_rad_s)}});
-    sm::LoopConfig c;
-    c.pilot = r.pilot;
-    json pilot = pilot_json(c);
-    pilot["margins"] = margins;
-    print_json(json{{"study", "thesis Section 5.5, Tables 5.2-5.5"},
-                    {"runs", r.runs},
-                    {"seed", r.seed},
-                    {"task", json{{"label", r.task_label}, {"synthetic", r.task_synthetic}}},
-                    {"variants", variants},
-                    {"extras", extras},
-                    {"pilot", pilot},
-                    {"units", "RMS tracking error, deg"},
-                    {"assumptions", r.assumptions},
-                    {"plots", json{{"dir", a.plots}, {"files", plot_files}}}});
-    return;
-  }
+  if (!a.plots.empty()) plot_files = studies::write_vra_time_histories(a.plots, 120);
+  if (a.json) return print_json(studies::reproduction_json(r, a.plots, plot_files));
   std::printf("reckon reproduce sim: thesis Section 5.5 (Tables 5.2-5.5), %d runs per point, seed %llu\n", r.runs,
               static_cast<unsigned long long>(r.seed));
   std::printf("task: %s%s\n", r.task_label.c_str(), r.task_synthetic ? " [SYNTHETIC]" : "");

@@ -15,12 +15,15 @@
 #include "stats/rsm.h"
 #include "stats/table.h"
 #include "stats/welch.h"
-#include "stats_json.h"
+#include "studies/stats_json.h"
 
 namespace reckon::cli {
 
 using nlohmann::json;
 namespace st = reckon::stats;
+using studies::fit_json;
+using studies::key_json;
+using studies::key_value;
 
 namespace {
 

@@ -3,7 +3,9 @@
 // and a non-zero exit.
 #include <exception>
 #include <iostream>
+#include <string>
 
+#include "cli_common.h"
 #include "commands.h"
 #include "common/error.h"
 #include "lti/blas_threads.h"
@@ -29,7 +31,13 @@ int main(int argc, char** argv) {
     std::cerr << "reckon: error: " << e.what() << "\n";
     return e.get_exit_code();
   } catch (const reckon::InputError& e) {
-    std::cerr << "reckon: error: " << e.what() << "\n";
+    // The library names its own fields; the line names the flag (cli_common.h).
+    const std::string flag = reckon::cli::flag_for_field(e.field());
+    const std::string what = e.what(), head = e.field() + " = ";
+    if (flag != e.field() && what.compare(0, head.size(), head) == 0)
+      std::cerr << "reckon: error: " << flag << " = " << what.substr(head.size()) << "\n";
+    else
+      std::cerr << "reckon: error: " << what << "\n";
     return 2;
   } catch (const reckon::NumericalError& e) {
     std::cerr << "reckon: numerical error: " << e.what() << "\n";

@@ -1,11 +1,11 @@
 #include "hq/charts.h"
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "common/error.h"
 #include "hq/bandwidth_levels.h"
+#include "plot/gnuplot.h"
 
 namespace reckon::hq {
 
@@ -36,13 +36,13 @@ std::vector<fs::path> render(const fs::path& dir, const std::string& stem, const
   for (const std::string term : {"png", "svg"}) {
     const fs::path image = dir / (stem + "." + term);
     const fs::path script = dir / (stem + "." + term + ".gp");
-    std::ofstream gp(script);
+    std::ostringstream gp;
     gp << (term == "png" ? "set terminal pngcairo size 900,700 enhanced font 'Sans,10'\n"
                          : "set terminal svg size 900,700 enhanced font 'Sans,10'\n");
     gp << "set output " << quoted(image.string()) << "\n" << body;
-    gp.close();
-    const std::string cmd = "gnuplot " + quoted(script.string()) + " 2>&1";
-    if (std::system(cmd.c_str()) != 0) throw NumericalError("gnuplot failed (or is not installed) on " + script.string());
+    std::ofstream(script) << gp.str();
+    // On gnuplot's stdin through plot's runner, never through a shell.
+    if (!plot::run_gnuplot(gp.str()).ok()) throw NumericalError("gnuplot failed (or is not installed) on " + script.string());
     images.push_back(image);
   }
   return images;

@@ -67,15 +67,16 @@ double bisect_log(F f, double a, double b) {
 }
 }  // namespace
 
-Margins margins(const StateSpace& loop, double extra_delay_s, double w_min, double w_max, int output, int input) {
+Margins margins(const DelayedSystem& loop, double w_min, double w_max) {
   if (!(w_min > 0) || !(w_max > w_min)) throw InputError("w_range", format_number(w_min) + ".." + format_number(w_max), "need 0 < w_min < w_max");
   constexpr int kGrid = 4000;
   std::vector<double> w(kGrid);
   for (int k = 0; k < kGrid; ++k) w[k] = w_min * std::pow(w_max / w_min, static_cast<double>(k) / (kGrid - 1));
-  const Bode b = bode(loop, w, extra_delay_s, output, input);
-  const StateSpace siso = loop.siso(output, input);
-  auto mag_db = [&](double x) { return 20 * std::log10(std::abs(freq_response(siso, x, extra_delay_s))); };
-  auto phase_deg = [&](double x) { return bode(siso, {x}, extra_delay_s).phase_deg[0]; };
+  const Bode b = loop.bode(w);
+  auto mag_db = [&](double x) { return 20 * std::log10(std::abs(loop.response(x))); };
+  // The continued phase at one frequency (exact for one path; tracked from
+  // low frequency for several).
+  auto phase_deg = [&](double x) { return loop.bode({x}).phase_deg[0]; };
   Margins m;
   for (int k = 1; k < kGrid; ++k) {
     // Gain crossover: |L| = 1.
@@ -103,6 +104,10 @@ Margins margins(const StateSpace& loop, double extra_delay_s, double w_min, doub
     }
   }
   return m;
+}
+
+Margins margins(const StateSpace& loop, double extra_delay_s, double w_min, double w_max, int output, int input) {
+  return margins(DelayedSystem(loop.siso(output, input), extra_delay_s), w_min, w_max);
 }
 
 }  // namespace reckon::lti

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "lti/delayed_system.h"
 #include "lti/state_space.h"
 
 namespace reckon::lti {
@@ -26,8 +27,14 @@ struct Margins {
   std::optional<double> phase_margin_deg;   // at the gain crossover (0 dB)
   std::optional<double> gain_crossover_rad_s;
 };
-// Loop-transfer margins of one channel with the exact delay; the smallest
-// margins over all crossings in [w_min, w_max] (roots refined by bisection).
+// Loop-transfer margins with the exact delays, read on a logarithmic grid
+// of [w_min, w_max] (phase continued from low frequency) and refined by
+// bisection at every crossing; the smallest margins over all crossings.
+// The one margins routine: a loop with several delayed paths (a pilot in
+// front of a predictor's pilot view, lti/delayed_system.h) and one
+// delayed rational loop alike.
+Margins margins(const DelayedSystem& loop, double w_min = 1e-3, double w_max = 1e3);
+// One channel of a rational loop with its own delay plus extra_delay_s.
 Margins margins(const StateSpace& loop, double extra_delay_s = 0.0, double w_min = 1e-3,
                 double w_max = 1e3, int output = 0, int input = 0);
 

@@ -3,7 +3,7 @@
 // Neal-Smith analysis finds" and the OCM pilot. Their numbers come from hq,
 // which sim does not include (DESIGN.md), so an experiment file only asks
 // (PilotRequest) and the application injects a PilotResolver that runs the
-// analysis for the loop the pilot flies (apps/reckon/sim_pilots.h): the
+// analysis for the loop the pilot flies (studies/sim_pilots.h): the
 // aircraft with the run's total delay or, with a compensator, its
 // pilot_view. A sweep asks again at every delay (the pilot adapts to the
 // loop, as the analysis does).

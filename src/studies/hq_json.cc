@@ -1,21 +1,12 @@
-#include "hq_json.h"
+#include "studies/hq_json.h"
 
 #include <optional>
 
-#include "cli_common.h"
+#include "studies/json.h"
 
-namespace reckon::cli {
+namespace reckon::studies {
 
 using nlohmann::json;
-
-namespace {
-
-json reasons_json(const std::vector<std::pair<std::string, std::string>>& reasons) {
-  json r = json::object();
-  for (const auto& [k, v] : reasons) r[k] = v;
-  return r;
-}
-}  // namespace
 
 json bandwidth_json(const hq::BandwidthResult& r) {
   json p{{"omega_180_rad_s", opt(r.omega_180_rad_s)},
@@ -69,4 +60,4 @@ json ocm_json(const hq::OcmResult& r) {
   return p;
 }
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -1,35 +1,14 @@
-#include "hq_input.h"
+#include "studies/hq_loop.h"
 
-#include <cmath>
 #include <memory>
 
-#include "cli_common.h"
 #include "common/error.h"
+#include "common/number.h"
 #include "compensate/spec.h"
 #include "lti/model_json.h"
 #include "lti/transfer_function.h"
 
-namespace reckon::cli {
-
-void HqInput::add_to(CLI::App* cmd) {
-  model.add_to(cmd);
-  auto* d = cmd->add_option("--delay", delay_text, "additional delay on top of the model's own, s");
-  auto* ds = cmd->add_option("--delays", delays_text, "additional delays START:STOP:STEP, s");
-  d->excludes(ds);
-  ds->excludes(d);
-  cmd->add_option("--compensator", compensator, "compensator SPEC (e.g. predictor:delay=0.2, leadlag:method=crane,wc=3.5), or tf:num=..;den=.. / ss:FILE.json in series");
-  cmd->add_flag("--json", json, "print one JSON document");
-}
-
-std::vector<double> HqInput::delays() const {
-  std::vector<double> out;
-  if (!delay_text.empty()) out.push_back(parse_number("--delay", delay_text));
-  else if (!delays_text.empty()) out = parse_range("--delays", delays_text);
-  else out.push_back(0.0);
-  for (double d : out)
-    if (d < 0) throw InputError(delay_text.empty() ? "--delays" : "--delay", format_number(d), "delay must be >= 0 s");
-  return out;
-}
+namespace reckon::studies {
 
 namespace {
 
@@ -37,11 +16,11 @@ lti::StateSpace parse_tf_block(const std::string& spec) {
   // tf:num=...;den=...
   const std::string body = spec.substr(3);
   const auto semi = body.find(';');
-  if (semi == std::string::npos) throw InputError("--compensator", "'" + spec + "'", "expected tf:num=B0,B1,..;den=A0,A1,..");
+  if (semi == std::string::npos) throw InputError("compensator", "'" + spec + "'", "expected tf:num=B0,B1,..;den=A0,A1,..");
   const std::string a = body.substr(0, semi), b = body.substr(semi + 1);
   auto value_of = [&](const std::string& part, const std::string& key) {
-    if (part.rfind(key + "=", 0) != 0) throw InputError("--compensator", "'" + spec + "'", "expected " + key + "=...");
-    return parse_number_list("--compensator." + key, part.substr(key.size() + 1));
+    if (part.rfind(key + "=", 0) != 0) throw InputError("compensator", "'" + spec + "'", "expected " + key + "=...");
+    return parse_number_list("compensator." + key, part.substr(key.size() + 1));
   };
   const std::vector<double> num = value_of(a, "num"), den = value_of(b, "den");
   lti::TransferFunction tf;
@@ -67,7 +46,7 @@ HqLoop make_loop(const LoadedModel& m, const std::string& spec,
     block = parse_tf_block(spec);
   } else if (spec.rfind("ss:", 0) == 0) {
     block = lti::load_state_space_json(spec.substr(3));
-    if (block.delay_s() != 0) throw InputError("--compensator", "'" + spec + "'", "the block must be delay-free");
+    if (block.delay_s() != 0) throw InputError("compensator", "'" + spec + "'", "the block must be delay-free");
   } else {
     // Everything else is src/compensate's grammar (spec.h): the criteria read
     // the compensator's pilot_view(), what the pilot sees per unit of his output.
@@ -86,4 +65,4 @@ HqLoop make_loop(const LoadedModel& m, const std::string& spec,
   return loop;
 }
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -1,31 +1,17 @@
 #pragma once
-// Options shared by the `reckon hq` commands and `reckon reproduce hq`:
-// the model, the delays, the compensator, and the system each criterion
-// reads (what the pilot sees per unit of his output, a DelayedSystem).
-#include <CLI/CLI.hpp>
+// The system a handling-qualities criterion analyses: what the pilot sees
+// per unit of his output (a DelayedSystem), for a model and a compensator
+// spec, at any additional delay. `reckon hq ...`, `reckon reproduce hq`
+// and the robustness study (studies/sensitivity.h) all build it here.
 #include <functional>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "compensate/spec.h"
 #include "lti/delayed_system.h"
-#include "model_input.h"
+#include "studies/model_source.h"
 
-namespace reckon::cli {
-
-struct HqInput {
-  ModelOptions model;
-  std::string delay_text;   // --delay S
-  std::string delays_text;  // --delays START:STOP:STEP
-  std::string compensator;  // --compensator SPEC
-  bool json = false;
-
-  void add_to(CLI::App* cmd);
-  // The additional delays asked for (default: 0). InputError for both/none
-  // malformed or negative values.
-  std::vector<double> delays() const;
-};
+namespace reckon::studies {
 
 // The system a criterion analyses at one additional delay, plus its name.
 struct HqLoop {
@@ -44,9 +30,11 @@ struct HqLoop {
 //   ss:FILE.json                     a delay-free state-space JSON block
 // `predictor_model`: build a predictor, observer or kalman spec from this
 // model instead of m's (a perturbed model in memory, as model=FILE does from
-// a file; `reckon design sensitivity`); ignored by the other kinds.
+// a file; the robustness study); ignored by the other kinds.
+// InputError naming "compensator" (or "compensator.num", ".den") for a
+// malformed block; compensate's errors for its grammar.
 HqLoop make_loop(const LoadedModel& m, const std::string& compensator_spec,
                  const std::optional<compensate::LoadedPredictorModel>& predictor_model = std::nullopt,
                  const std::string& predictor_model_label = "in-memory");
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -1,5 +1,6 @@
-#include "model_input.h"
+#include "studies/model_source.h"
 
+#include <cctype>
 #include <fstream>
 
 #include "airframe/aircraft_toml.h"
@@ -7,19 +8,10 @@
 #include "common/error.h"
 #include "lti/model_json.h"
 
-namespace reckon::cli {
-
-void ModelOptions::add_to(CLI::App* cmd, bool required) {
-  auto* a = cmd->add_option("--aircraft", aircraft, "built-in aircraft (reckon model list), optionally NAME:MODE");
-  auto* m = cmd->add_option("--model", model_file, "aircraft TOML or state-space JSON file");
-  a->excludes(m);
-  m->excludes(a);
-  if (required) {
-    // CLI11 has no "one of" for options; load_model() reports the error.
-  }
-}
+namespace reckon::studies {
 
 namespace {
+// A file is JSON by its extension, else by its first character.
 bool looks_like_json(const std::string& path) {
   if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0) return true;
   if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".toml") == 0) return false;
@@ -31,18 +23,20 @@ bool looks_like_json(const std::string& path) {
 }
 }  // namespace
 
-LoadedModel load_model(const ModelOptions& opts) {
-  if (opts.aircraft.empty() && opts.model_file.empty())
-    throw InputError("--aircraft/--model", "none", "give one: --aircraft NAME (see 'reckon model list') or --model FILE");
+LoadedModel load_model(const ModelSource& source) {
+  if (source.aircraft.empty() && source.model_file.empty())
+    throw InputError("model_source", "none", "give one: an aircraft NAME (see 'reckon model list') or a model FILE");
+  if (!source.aircraft.empty() && !source.model_file.empty())
+    throw InputError("model_source", source.aircraft + " and " + source.model_file, "give one, not both");
   LoadedModel out;
-  if (!opts.aircraft.empty()) {
-    out.aircraft = airframe::load_catalogue_aircraft(opts.aircraft);
-  } else if (looks_like_json(opts.model_file)) {
-    out.sys = lti::load_state_space_json(opts.model_file);
+  if (!source.aircraft.empty()) {
+    out.aircraft = airframe::load_catalogue_aircraft(source.aircraft);
+  } else if (looks_like_json(source.model_file)) {
+    out.sys = lti::load_state_space_json(source.model_file);
     out.name = out.sys.name;
     return out;
   } else {
-    out.aircraft = airframe::load_aircraft_toml(opts.model_file);
+    out.aircraft = airframe::load_aircraft_toml(source.model_file);
   }
   out.sys = out.aircraft->pilot_model();
   out.name = out.aircraft->name;
@@ -51,4 +45,4 @@ LoadedModel load_model(const ModelOptions& opts) {
   return out;
 }
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

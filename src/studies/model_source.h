@@ -1,19 +1,19 @@
 #pragma once
-// --aircraft NAME | --model FILE, shared by every analysis command.
-#include <CLI/CLI.hpp>
+// The model an analysis reads: a built-in aircraft by name, or a file (an
+// aircraft TOML with stability derivatives, or a state-space JSON). Every
+// front end (the CLI's --aircraft/--model, a station, a script) loads it
+// here, so a model means the same thing everywhere.
 #include <optional>
 #include <string>
 
 #include "airframe/aircraft.h"
 #include "lti/state_space.h"
 
-namespace reckon::cli {
+namespace reckon::studies {
 
-struct ModelOptions {
+struct ModelSource {
   std::string aircraft;    // catalogue name, optionally name:mode
   std::string model_file;  // aircraft TOML or state-space JSON
-  // Registers both options, mutually exclusive. `required`: one must be given.
-  void add_to(CLI::App* cmd, bool required = true);
 };
 
 struct LoadedModel {
@@ -25,8 +25,8 @@ struct LoadedModel {
   std::optional<airframe::Aircraft> aircraft;
 };
 
-// Throws InputError when neither or both are given, for unknown aircraft and
-// for files that cannot be read or parsed.
-LoadedModel load_model(const ModelOptions& opts);
+// InputError "model_source" when neither or both are given; the loaders'
+// errors for unknown aircraft and files that cannot be read or parsed.
+LoadedModel load_model(const ModelSource& source);
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

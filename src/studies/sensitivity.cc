@@ -1,13 +1,13 @@
-#include "design_sensitivity.h"
+#include "studies/sensitivity.h"
 
 #include <cmath>
 #include <functional>
 
 #include "common/error.h"
 #include "compensate/sensitivity.h"
-#include "hq_input.h"
+#include "studies/hq_loop.h"
 
-namespace reckon::cli {
+namespace reckon::studies {
 
 namespace {
 
@@ -89,15 +89,15 @@ std::string case_label(const CriteriaCase& c) {
 }
 
 SensitivityStudy run_sensitivity(const LoadedModel& m, const SensitivityOptions& o) {
-  if (!m.aircraft) throw InputError("--model", m.name, "sensitivity needs an aircraft (TOML or --aircraft): the perturbations change its derivatives");
+  if (!m.aircraft) throw InputError("sensitivity.model", m.name, "sensitivity needs an aircraft (a catalogue name or a TOML): the perturbations change its derivatives");
   if (!std::isfinite(o.delay_s) || o.delay_s <= 0)
-    throw InputError("--delay", format_number(o.delay_s), "must be > 0 s: the study perturbs the compensation of this delay");
+    throw InputError("sensitivity.delay_s", format_number(o.delay_s), "must be > 0 s: the study perturbs the compensation of this delay");
   if (!std::isfinite(o.delay_fraction) || o.delay_fraction <= 0 || o.delay_fraction > 1)
-    throw InputError("--delay-fraction", format_number(o.delay_fraction), "must be in (0, 1]");
+    throw InputError("sensitivity.delay_fraction", format_number(o.delay_fraction), "must be in (0, 1]");
   if (!std::isfinite(o.literal_fraction) || o.literal_fraction <= 0 || o.literal_fraction >= 1)
-    throw InputError("--literal-fraction", format_number(o.literal_fraction), "must be in (0, 1)");
+    throw InputError("sensitivity.literal_fraction", format_number(o.literal_fraction), "must be in (0, 1)");
   if (!std::isfinite(o.derivative_fraction) || o.derivative_fraction <= 0 || o.derivative_fraction >= 1)
-    throw InputError("--derivative-fraction", format_number(o.derivative_fraction), "must be in (0, 1)");
+    throw InputError("sensitivity.derivative_fraction", format_number(o.derivative_fraction), "must be in (0, 1)");
 
   SensitivityStudy s;
   const HqLoop bare = make_loop(m, "");
@@ -145,4 +145,4 @@ SensitivityStudy run_sensitivity(const LoadedModel& m, const SensitivityOptions&
   return s;
 }
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -3,9 +3,9 @@
 // Sections 3.3.3.1-3.3.3.2, Tables D.4 and D.5) graded by the hq module's
 // Bandwidth and Neal-Smith.
 //
-// It sits in apps/reckon because it composes compensate and hq, which may not
+// It sits in studies because it composes compensate and hq, which may not
 // include each other (DESIGN.md). Every loop is built by make_loop()
-// (hq_input.h), the path of `reckon hq ... --compensator predictor:delay=T`;
+// (studies/hq_loop.h), the path of `reckon hq ... --compensator predictor:delay=T`;
 // a perturbed predictor model enters as SpecContext::predictor_model, exactly
 // as `predictor:delay=T,model=FILE` would read it from a file.
 #include <optional>
@@ -14,9 +14,9 @@
 
 #include "hq/bandwidth.h"
 #include "hq/neal_smith.h"
-#include "model_input.h"
+#include "studies/model_source.h"
 
-namespace reckon::cli {
+namespace reckon::studies {
 
 struct SensitivityOptions {
   double delay_s = 0.0;              // additional delay in the loop, compensated by the nominal predictor; > 0
@@ -64,11 +64,12 @@ struct SensitivityStudy {
   std::vector<SpreadSummary> spread;  // "all" first, then per group
 };
 
-// InputError for a model without an aircraft (the perturbations need its
-// derivatives), delay_s <= 0, fractions out of range.
+// InputError for a model without an aircraft ("sensitivity.model": the
+// perturbations need its derivatives), delay_s <= 0, fractions out of range
+// ("sensitivity.delay_s", "sensitivity.delay_fraction", ...).
 SensitivityStudy run_sensitivity(const LoadedModel& m, const SensitivityOptions& o);
 
 // "omega_sp*0.5", "Cm_alpha*0.8,Cm_q*1.2,Cm_delta_e*0.8", "delay*1.33".
 std::string case_label(const CriteriaCase& c);
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -1,4 +1,4 @@
-#include "sim_pilots.h"
+#include "studies/sim_pilots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +10,11 @@
 #include "hq/category.h"
 #include "hq/neal_smith.h"
 #include "hq/ocm.h"
+#include "lti/analysis.h"
 #include "lti/connect.h"
 #include "lti/transfer_function.h"
 
-namespace reckon::cli {
+namespace reckon::studies {
 
 namespace sm = reckon::sim;
 
@@ -32,11 +33,12 @@ std::string reasons_text(const std::vector<std::pair<std::string, std::string>>&
   return out.empty() ? "no reason given" : out;
 }
 
-void add_margins(sm::PilotSpec& p, const LoopMargins& m) {
+// The pilot-vehicle loop's margins over the band a pilot closes the loop in.
+void add_margins(sm::PilotSpec& p, const lti::Margins& m) {
   if (m.gain_margin_db) p.report.emplace_back("gain_margin_db", *m.gain_margin_db);
   if (m.phase_crossover_rad_s) p.report.emplace_back("phase_crossover_rad_s", *m.phase_crossover_rad_s);
   if (m.phase_margin_deg) p.report.emplace_back("phase_margin_deg", *m.phase_margin_deg);
-  if (m.crossover_rad_s) p.report.emplace_back("crossover_rad_s", *m.crossover_rad_s);
+  if (m.gain_crossover_rad_s) p.report.emplace_back("crossover_rad_s", *m.gain_crossover_rad_s);
 }
 
 sm::PilotSpec neal_smith_pilot(const sm::PilotRequest& rq, const sm::LoopConfig& c, const lti::DelayedSystem& seen) {
@@ -65,7 +67,7 @@ sm::PilotSpec neal_smith_pilot(const sm::PilotRequest& rq, const sm::LoopConfig&
   if (r.droop_db) p.report.emplace_back("neal_smith_droop_db", *r.droop_db);
   if (r.phase_margin_deg) p.report.emplace_back("neal_smith_phase_margin_deg", *r.phase_margin_deg);
   if (r.level) p.report.emplace_back("neal_smith_level", *r.level);
-  add_margins(p, loop_margins(pilot_vehicle_loop(p, seen)));
+  add_margins(p, lti::margins(pilot_vehicle_loop(p, seen), 1e-2, 1e2));
   return p;
 }
 
@@ -149,28 +151,6 @@ lti::DelayedSystem pilot_vehicle_loop(const sm::PilotSpec& pilot, const lti::Del
   return lti::DelayedSystem(terms);
 }
 
-LoopMargins loop_margins(const lti::DelayedSystem& loop) {
-  const int n = 20000;
-  std::vector<double> w(n);
-  for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = 1e-2 * std::pow(1e4, static_cast<double>(i) / (n - 1));
-  const lti::Bode b = loop.bode(w);
-  LoopMargins m;
-  for (std::size_t i = 1; i < w.size(); ++i) {
-    const double m0 = b.mag_db[i - 1], m1 = b.mag_db[i], p0 = b.phase_deg[i - 1], p1 = b.phase_deg[i];
-    if (!m.crossover_rad_s && m0 >= 0 && m1 < 0) {
-      const double f = m0 / (m0 - m1);
-      m.crossover_rad_s = w[i - 1] + f * (w[i] - w[i - 1]);
-      m.phase_margin_deg = 180.0 + p0 + f * (p1 - p0);
-    }
-    if (!m.phase_crossover_rad_s && p0 > -180 && p1 <= -180) {
-      const double f = (p0 + 180) / (p0 - p1);
-      m.phase_crossover_rad_s = w[i - 1] + f * (w[i] - w[i - 1]);
-      m.gain_margin_db = -(m0 + f * (m1 - m0));
-    }
-  }
-  return m;
-}
-
 sm::PilotSpec resolve_sim_pilot(const sm::PilotRequest& rq, const sm::LoopConfig& c) {
   const lti::DelayedSystem seen = analysed_loop(c);
   if (rq.kind == sm::PilotRequestKind::neal_smith_analysis) return neal_smith_pilot(rq, c, seen);
@@ -180,4 +160,4 @@ sm::PilotSpec resolve_sim_pilot(const sm::PilotRequest& rq, const sm::LoopConfig
 
 sm::PilotResolver sim_pilot_resolver() { return resolve_sim_pilot; }
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -1,35 +1,26 @@
 #pragma once
 // The hq -> sim bridge (issue 5 item 3): pilots an experiment asks an
 // analysis for (sim/pilot_request.h). sim does not include hq (DESIGN.md),
-// so the conversion lives here, where both are visible, and is injected
-// into experiment loading as a sim::PilotResolver.
+// so the conversion lives in studies, where both are visible, and is
+// injected into experiment loading as a sim::PilotResolver.
 //
 //  - Neal-Smith "from analysis": hq::neal_smith() on the loop the pilot
 //    sees gives K_p, lead, lag, delay (and the MIL-STD-1797A integrator);
 //    the sim pilot adds the fast pole p/(s + p) of thesis Section 3.2.2.
 //  - OCM: hq::ocm_pilot() (the converged filter, predictor, gains, noise) as
 //    sim::OcmPilotModel matrices.
-// Both report the pilot-vehicle loop's margins with the exact delays.
-#include <optional>
-
+// Both report the pilot-vehicle loop's margins with the exact delays
+// (lti::margins of the DelayedSystem, 0.01-100 rad/s).
 #include "lti/delayed_system.h"
 #include "sim/engine.h"
 #include "sim/pilot_request.h"
 
-namespace reckon::cli {
+namespace reckon::studies {
 
 // What the pilot sees per unit stick in the simulated loop: the aircraft's
 // theta per stick with the total delay (uplink + downlink + the effective
 // additional delay), or the compensator's pilot_view of it.
 lti::DelayedSystem analysed_loop(const sim::LoopConfig& loop);
-
-// Gain and phase margins of a loop transfer L(jw) with its exact delays,
-// read on a fine logarithmic grid (0.01-100 rad/s, 20000 points, phase
-// continued from low frequency) and refined linearly between points.
-struct LoopMargins {
-  std::optional<double> gain_margin_db, phase_crossover_rad_s, phase_margin_deg, crossover_rad_s;
-};
-LoopMargins loop_margins(const lti::DelayedSystem& loop);
 
 // The rational part of a (non-OCM) sim pilot times the analysed loop, with
 // the pilot's delay on every path.
@@ -38,4 +29,4 @@ lti::DelayedSystem pilot_vehicle_loop(const sim::PilotSpec& pilot, const lti::De
 sim::PilotSpec resolve_sim_pilot(const sim::PilotRequest& request, const sim::LoopConfig& loop);
 sim::PilotResolver sim_pilot_resolver();
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -1,16 +1,15 @@
-#include "stats_json.h"
+#include "studies/stats_json.h"
 
 #include <cmath>
-#include <cstdlib>
 
-namespace reckon::cli {
+#include "common/number.h"
+
+namespace reckon::studies {
 
 nlohmann::json key_value(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (!text.empty() && *end == '\0' && std::isfinite(v)) {
-    if (v == std::floor(v) && std::fabs(v) < 1e15) return static_cast<long long>(v);  // 33, not 33.0
-    return v;
+  if (const std::optional<double> v = to_finite_number(text)) {
+    if (*v == std::floor(*v) && std::fabs(*v) < 1e15) return static_cast<long long>(*v);  // 33, not 33.0
+    return *v;
   }
   return text;
 }
@@ -35,4 +34,4 @@ nlohmann::json fit_json(const stats::LinearFit& f, double alpha) {
           {"adj_r_squared", opt(f.adj_r_squared)}};
 }
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

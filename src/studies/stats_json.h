@@ -1,21 +1,21 @@
 #pragma once
-// JSON for the stats commands: an undefined statistic is null, never NaN, and
+// JSON for the stats commands and reproduce stats: an undefined statistic is null, never NaN, and
 // the reason travels beside it.
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include "cli_common.h"
+#include "studies/json.h"
 #include "stats/descriptive.h"
 #include "stats/groups.h"
 #include "stats/regression.h"
 
-namespace reckon::cli {
+namespace reckon::studies {
 
 // A key cell: a number where the text is one ("33" -> 33), else the text.
 nlohmann::json key_value(const std::string& text);
 nlohmann::json key_json(const stats::Sample& s);
 nlohmann::json fit_json(const stats::LinearFit& f, double alpha);
 
-}  // namespace reckon::cli
+}  // namespace reckon::studies

@@ -1,5 +1,5 @@
 // "The pilot the Neal-Smith analysis finds" as the simulation flies it
-// (apps/reckon/sim_pilots.cc): its linear face is hq's pilot times the fast
+// (studies/sim_pilots.cc): its linear face is hq's pilot times the fast
 // pole of thesis 3.2.2, it is chosen for the loop the pilot sees (total
 // delay, compensator), and the simulated loop is stable and tracks.
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@
 #include "lti/frequency_response.h"
 #include "sim/engine.h"
 #include "sim/experiment.h"
-#include "sim_pilots.h"
+#include "studies/sim_pilots.h"
 
 namespace reckon::sim {
 namespace {
@@ -41,7 +41,7 @@ LoopConfig uav_loop(double additional_s) {
 PilotSpec analysed(const LoopConfig& c) {
   PilotRequest rq;
   rq.kind = PilotRequestKind::neal_smith_analysis;
-  return cli::resolve_sim_pilot(rq, c);
+  return studies::resolve_sim_pilot(rq, c);
 }
 
 double report(const PilotSpec& p, const std::string& key) {
@@ -74,8 +74,9 @@ TEST(NealSmithPilot, LinearFaceIsHqPilotTimesFastPole) {
 }
 
 TEST(NealSmithPilot, MarginsAgreeWithLtiMargins) {
-  // loop_margins (grid on a DelayedSystem) against lti::margins (root
-  // refinement on one delayed rational loop) for the uncompensated loop.
+  // The pilot's reported margins (lti::margins of the pilot-vehicle
+  // DelayedSystem built by pilot_vehicle_loop) against lti::margins of the
+  // same loop written as one delayed rational transfer function.
   const LoopConfig c = uav_loop(0.1);
   const PilotSpec p = analysed(c);
   lti::StateSpace yp = lti::to_state_space(pilot_transfer_function(p, nullptr));
@@ -84,9 +85,9 @@ TEST(NealSmithPilot, MarginsAgreeWithLtiMargins) {
   yc.set_delay_s(0.0);
   const lti::Margins m = lti::margins(lti::series(yp, yc), p.delay_s + 0.283, 1e-2, 1e2);
   ASSERT_TRUE(m.gain_margin_db && m.phase_margin_deg);
-  EXPECT_NEAR(report(p, "gain_margin_db"), *m.gain_margin_db, 1e-3);
-  EXPECT_NEAR(report(p, "phase_margin_deg"), *m.phase_margin_deg, 1e-2);
-  EXPECT_NEAR(report(p, "crossover_rad_s"), *m.gain_crossover_rad_s, 1e-4 * *m.gain_crossover_rad_s);
+  EXPECT_NEAR(report(p, "gain_margin_db"), *m.gain_margin_db, 1e-9);
+  EXPECT_NEAR(report(p, "phase_margin_deg"), *m.phase_margin_deg, 1e-7);
+  EXPECT_NEAR(report(p, "crossover_rad_s"), *m.gain_crossover_rad_s, 1e-9 * *m.gain_crossover_rad_s);
 }
 
 TEST(NealSmithPilot, SimulatedLoopIsStableAndTracksSmoothedStep) {

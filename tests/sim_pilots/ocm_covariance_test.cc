@@ -13,7 +13,7 @@
 #include "sim/engine.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
-#include "sim_pilots.h"
+#include "studies/sim_pilots.h"
 
 namespace reckon::sim {
 namespace {
@@ -41,7 +41,7 @@ LoopConfig ocm_loop(int rate_hz, double delay_s, double sigma_rad, double omega_
   PilotRequest rq;
   rq.kind = PilotRequestKind::ocm;
   rq.forcing_bandwidth_rad_s = omega_w;
-  c.pilot = cli::resolve_sim_pilot(rq, c);
+  c.pilot = studies::resolve_sim_pilot(rq, c);
   return c;
 }
 

@@ -100,6 +100,30 @@ TEST(Margins, ThirdOrderLoopClosedForm) {
   EXPECT_NEAR(*md.phase_margin_deg, *m.phase_margin_deg - wc * 0.1 * kDeg, 1e-7);
 }
 
+TEST(Margins, TwoDelayedPathsClosedForm) {
+  // L = (1/s)(0.5 e^{-0.1 s} + 0.5 e^{-0.3 s}) = e^{-0.2 s} cos(0.1 w) / s on
+  // the jw axis: |L| = cos(0.1 w) / w, phase -90 deg - 0.2 w (w < 5 pi).
+  // Phase crossover at 0.2 w = pi/2; gain crossover where cos(0.1 w) = w.
+  const StateSpace half_integrator = to_state_space({(Vector(1) << 0.5).finished(), (Vector(2) << 1, 0).finished(), 0});
+  const DelayedSystem l({{half_integrator, 0.1}, {half_integrator, 0.3}});
+  const Margins m = margins(l, 1e-2, 10.0);
+  ASSERT_TRUE(m.phase_crossover_rad_s && m.gain_margin_db);
+  const double wp = std::numbers::pi / 2 / 0.2;
+  EXPECT_NEAR(*m.phase_crossover_rad_s, wp, 1e-9 * wp);
+  EXPECT_NEAR(*m.gain_margin_db, -20 * std::log10(std::cos(0.1 * wp) / wp), 1e-9);
+  double wc = 1.0;  // Newton on cos(0.1 w) - w
+  for (int k = 0; k < 50; ++k) wc -= (std::cos(0.1 * wc) - wc) / (-0.1 * std::sin(0.1 * wc) - 1);
+  ASSERT_TRUE(m.gain_crossover_rad_s && m.phase_margin_deg);
+  EXPECT_NEAR(*m.gain_crossover_rad_s, wc, 1e-9);
+  EXPECT_NEAR(*m.phase_margin_deg, 90 - 0.2 * wc * kDeg, 1e-7);
+  // One path: the StateSpace form is the same routine on one term.
+  const StateSpace integrator = to_state_space({(Vector(1) << 1).finished(), (Vector(2) << 1, 0).finished(), 0});
+  const Margins one = margins(DelayedSystem(integrator, 0.2), 1e-2, 10.0), same = margins(integrator, 0.2, 1e-2, 10.0);
+  ASSERT_TRUE(one.phase_margin_deg && same.phase_margin_deg);
+  EXPECT_EQ(*one.phase_margin_deg, *same.phase_margin_deg);
+  EXPECT_NEAR(*one.phase_margin_deg, 90 - 0.2 * kDeg, 1e-7);  // crossover at w = 1
+}
+
 TEST(Analysis, PolesZerosDamping) {
   // (s + 3) / (s^2 + 2 s + 4): omega_n = 2, zeta = 0.5, zero at -3.
   const StateSpace g = to_state_space({(Vector(2) << 1, 3).finished(), (Vector(3) << 1, 2, 4).finished(), 0});

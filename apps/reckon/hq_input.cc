@@ -1,0 +1,28 @@
+#include "hq_input.h"
+
+#include "cli_common.h"
+#include "common/error.h"
+
+namespace reckon::cli {
+
+void HqInput::add_to(CLI::App* cmd) {
+  model.add_to(cmd);
+  auto* d = cmd->add_option("--delay", delay_text, "additional delay on top of the model's own, s");
+  auto* ds = cmd->add_option("--delays", delays_text, "additional delays START:STOP:STEP, s");
+  d->excludes(ds);
+  ds->excludes(d);
+  cmd->add_option("--compensator", compensator, "compensator SPEC (e.g. predictor:delay=0.2, leadlag:method=crane,wc=3.5), or tf:num=..;den=.. / ss:FILE.json in series");
+  cmd->add_flag("--json", json, "print one JSON document");
+}
+
+std::vector<double> HqInput::delays() const {
+  std::vector<double> out;
+  if (!delay_text.empty()) out.push_back(parse_number("--delay", delay_text));
+  else if (!delays_text.empty()) out = parse_range("--delays", delays_text);
+  else out.push_back(0.0);
+  for (double d : out)
+    if (d < 0) throw InputError(delay_text.empty() ? "--delays" : "--delay", format_number(d), "delay must be >= 0 s");
+  return out;
+}
+
+}  // namespace reckon::cli

@@ -1,0 +1,30 @@
+#pragma once
+// Options shared by the `reckon hq` commands: the model, the delays, the
+// compensator. The loop each criterion reads is studies::make_loop
+// (studies/hq_loop.h).
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "model_input.h"
+#include "studies/hq_loop.h"
+
+namespace reckon::cli {
+
+using studies::HqLoop;
+using studies::make_loop;
+
+struct HqInput {
+  ModelOptions model;
+  std::string delay_text;   // --delay S
+  std::string delays_text;  // --delays START:STOP:STEP
+  std::string compensator;  // --compensator SPEC
+  bool json = false;
+
+  void add_to(CLI::App* cmd);
+  // The additional delays asked for (default: 0). InputError for both/none
+  // malformed or negative values.
+  std::vector<double> delays() const;
+};
+
+}  // namespace reckon::cli
