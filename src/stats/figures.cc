@@ -73,7 +73,7 @@ void plot(const std::filesystem::path& dir, const std::string& stem, const std::
   std::ofstream(gp) << s.str();
   fig.files.push_back(gp);
   for (const auto& c : curves) fig.files.push_back(c.dat);
-  const plot::GnuplotRun run = plot::run_gnuplot(s.str(), {}, gnuplot);
+  const reckon::plot::GnuplotRun run = reckon::plot::run_gnuplot(s.str(), {}, gnuplot);
   if (!run.started) throw InputError("gnuplot", gnuplot, "cannot be started");
   if (!run.ok()) throw InputError("gnuplot", gnuplot, "failed on " + gp.string() + ": " + run.output);
 }

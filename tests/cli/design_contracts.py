@@ -500,6 +500,22 @@ with tempfile.TemporaryDirectory() as tmp:
         if p.get("resonance_db") is None and "resonance_db" not in p.get("reasons", {}):
             fail(f"heldout{i}: Neal-Smith null without a reason")
 
+# Without --json every design command prints readable text, not JSON, with
+# the same values (issue 12): "key: value" lines.
+for args, line in [(["design", "washout", "--tau", "1", "--rate", "30"], "A: 0.967539"),
+                   (["design", "lead-lag", "--delay", "0.1", "--wc", "3.5"], "method: crane"),
+                   (["design", "velocity", "--delay", "0.1"], "rate_hz: 30"),
+                   (["design", "predictor", "--aircraft", "utility-uav", "--delay", "0.2"], "name: utility-uav"),
+                   (["design", "kalman-predictor", "--aircraft", "utility-uav", "--delay", "0.2"], "name: utility-uav")]:
+    p = run(*args)
+    try:
+        json.loads(p.stdout)
+        fail(f"{' '.join(args)} without --json printed JSON")
+    except json.JSONDecodeError:
+        pass
+    if line not in p.stdout.splitlines():
+        fail(f"{' '.join(args)}: text output lacks the line {line!r}: {p.stdout[:300]!r}")
+
 # Bad spec strings: one line naming the field and the value.
 for spec, field, value in [("predictor:delay=-0.2", "compensator.delay", "-0.2"),
                            ("predictor:delay=nan", "compensator.delay", "nan"),

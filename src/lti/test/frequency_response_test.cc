@@ -105,7 +105,7 @@ TEST(Margins, TwoDelayedPathsClosedForm) {
   // the jw axis: |L| = cos(0.1 w) / w, phase -90 deg - 0.2 w (w < 5 pi).
   // Phase crossover at 0.2 w = pi/2; gain crossover where cos(0.1 w) = w.
   const StateSpace half_integrator = to_state_space({(Vector(1) << 0.5).finished(), (Vector(2) << 1, 0).finished(), 0});
-  const DelayedSystem l({{half_integrator, 0.1}, {half_integrator, 0.3}});
+  const DelayedSystem l(std::vector<DelayedTerm>{{half_integrator, 0.1}, {half_integrator, 0.3}});
   const Margins m = margins(l, 1e-2, 10.0);
   ASSERT_TRUE(m.phase_crossover_rad_s && m.gain_margin_db);
   const double wp = std::numbers::pi / 2 / 0.2;
