@@ -1,32 +1,24 @@
 #pragma once
-// --aircraft NAME | --model FILE, shared by every analysis command.
+// --aircraft NAME | --model FILE, shared by every analysis command; the
+// loading itself is studies::load_model (studies/model_source.h).
 #include <CLI/CLI.hpp>
-#include <optional>
 #include <string>
 
-#include "airframe/aircraft.h"
-#include "lti/state_space.h"
+#include "studies/model_source.h"
 
 namespace reckon::cli {
+
+using studies::LoadedModel;
 
 struct ModelOptions {
   std::string aircraft;    // catalogue name, optionally name:mode
   std::string model_file;  // aircraft TOML or state-space JSON
-  // Registers both options, mutually exclusive. `required`: one must be given.
+  // Registers both options, mutually exclusive; load_model() reports
+  // neither (CLI11 has no "one of" for options).
   void add_to(CLI::App* cmd, bool required = true);
+  studies::ModelSource source() const { return {aircraft, model_file}; }
 };
 
-struct LoadedModel {
-  std::string name;
-  // The model the analysis uses: for an aircraft, pilot_model() (theta per
-  // aft stick, pilot's sign, baseline delay included); for a JSON file, the
-  // system as written.
-  lti::StateSpace sys;
-  std::optional<airframe::Aircraft> aircraft;
-};
-
-// Throws InputError when neither or both are given, for unknown aircraft and
-// for files that cannot be read or parsed.
-LoadedModel load_model(const ModelOptions& opts);
+inline LoadedModel load_model(const ModelOptions& opts) { return studies::load_model(opts.source()); }
 
 }  // namespace reckon::cli
