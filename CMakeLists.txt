@@ -26,11 +26,14 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
 # SLICOT is a Fortran library without a CMake package; it is called through
-# extern "C" symbols and needs LAPACK, BLAS and the gfortran runtime.
-find_library(SLICOT_LIBRARY slicot REQUIRED)
+# extern "C" symbols and needs LAPACK, BLAS and the gfortran runtime
+# (cmake/FindSLICOT.cmake, installed for consumers too).
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(LAPACK REQUIRED)
+find_package(SLICOT REQUIRED)
 add_library(reckon_slicot INTERFACE)
-target_link_libraries(reckon_slicot INTERFACE ${SLICOT_LIBRARY} LAPACK::LAPACK gfortran)
+set_target_properties(reckon_slicot PROPERTIES EXPORT_NAME slicot)
+target_link_libraries(reckon_slicot INTERFACE SLICOT::SLICOT)
 
 if(RECKON_BUILD_TESTS)
   enable_testing()
@@ -40,10 +43,15 @@ endif()
 
 # The built-in aircraft catalogue lives in data/aircraft; binaries find it
 # through RECKON_DATA_DIR (overridable at run time with $RECKON_DATA_DIR).
+# An installed package has it in <prefix>/share/reckon/data, which its
+# consumers are told by reckonConfig.cmake (cmake/reckon_package.cmake).
 set(RECKON_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "Data folder")
 
 add_subdirectory(src)
 add_subdirectory(apps)
+# cmake --install: headers, libraries, reckonConfig.cmake, data, programs.
+include(cmake/reckon_package.cmake)
+reckon_install_package()
 if(RECKON_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

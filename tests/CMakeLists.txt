@@ -44,3 +44,25 @@ set_tests_properties(cli_link_contracts PROPERTIES TIMEOUT 600)
 reckon_test(compensated_ocm_test
   SOURCES compensated_ocm_test.cc
   DEPS reckon_hq reckon_compensate reckon_airframe)
+
+# The allocation guard (tests/support) and the no-allocation tests it
+# serves: every compensator's discrete step here, Simulation::run in
+# src/sim/test/alloc_test.cc (linked from here so sim's CMakeLists stays
+# its module's own).
+add_subdirectory(support)
+reckon_test(compensator_step_alloc_test
+  SOURCES alloc/compensator_step_alloc_test.cc
+  DEPS reckon_compensate reckon_airframe reckon_alloc_guard)
+if(TARGET sim_alloc_test)
+  target_link_libraries(sim_alloc_test PRIVATE reckon_alloc_guard)
+endif()
+
+# The installed package (issue 12 item 8): cmake --install into a fresh
+# prefix, a consumer project with find_package(reckon), its Bandwidth of
+# the utility UAV against `reckon hq bandwidth --json`.
+add_test(NAME install_consumer
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.py
+          ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_work
+          ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CXX_COMPILER})
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)

@@ -1,29 +1,19 @@
-// No allocation in the step loop: operator new is counted around
-// Simulation::run() (its own executable, so the counting new stays here).
+// No allocation in the step loop: Simulation::run() is guarded after
+// construction by tests/support's AllocationGuard, which counts malloc &
+// co. as well as operator new (Eigen::MatrixXd allocates through malloc).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <Eigen/Dense>
 
 #include "airframe/catalogue.h"
 #include "sim/experiment.h"
+#include "support/alloc_guard.h"
 #include "test_ocm_model.h"
-
-namespace {
-std::atomic<long long> g_allocs{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace reckon::sim {
 namespace {
+
+using reckon::testing::AllocationGuard;
 
 LoopConfig loop() {
   LoopConfig c;
@@ -42,10 +32,10 @@ LoopConfig loop() {
 
 TEST(Allocation, UncompensatedRunDoesNotAllocate) {
   Simulation sim(loop());
-  sim.run(1);  // warm-up
-  const long long before = g_allocs.load();
+  AllocationGuard guard;
+  sim.run(1);
   sim.run(2);
-  EXPECT_EQ(g_allocs.load() - before, 0);
+  EXPECT_EQ(guard.count(), 0) << "allocations in two uncompensated runs";
 }
 
 TEST(Allocation, CompensatedRunDoesNotAllocatePerStep) {
@@ -53,11 +43,11 @@ TEST(Allocation, CompensatedRunDoesNotAllocatePerStep) {
   LoopConfig c = loop();
   c.compensator = make_compensator_hook("kalman:measure=alpha-q-theta-kalman", c.aircraft, {});
   Simulation sim(c);
+  AllocationGuard guard;
   sim.run(1);
-  const long long before = g_allocs.load();
   sim.run(2);
-  // 45 s task: 1350 display frames; anything per frame would show here.
-  EXPECT_EQ(g_allocs.load() - before, 0) << "allocations in one compensated run (compensate's step)";
+  // 45 s task: 1350 display frames a run; anything per frame would show here.
+  EXPECT_EQ(guard.count(), 0) << "allocations in two compensated runs (compensate's step)";
 }
 
 TEST(Allocation, OcmPilotWithRemnantOnForcingTaskDoesNotAllocate) {
@@ -71,10 +61,10 @@ TEST(Allocation, OcmPilotWithRemnantOnForcingTaskDoesNotAllocate) {
   c.pilot.command_rms_rad = 0.02;
   c.pilot.rate_window_s = 1.0 / 30;
   Simulation sim(c);
+  AllocationGuard guard;
   sim.run(1);
-  const long long before = g_allocs.load();
   sim.run(2);
-  EXPECT_EQ(g_allocs.load() - before, 0) << "allocations in one OCM run";
+  EXPECT_EQ(guard.count(), 0) << "allocations in two OCM runs";
 }
 
 TEST(Allocation, VariableDelayTrackingAndDropoutsDoNotAllocate) {
@@ -89,11 +79,26 @@ TEST(Allocation, VariableDelayTrackingAndDropoutsDoNotAllocate) {
   c.link.dropouts = {{20.0, 22.0}};
   c.link.horizon = HorizonPolicy::tracking;
   Simulation sim(c);
-  const RunResult warm = sim.run(1);
-  ASSERT_EQ(warm.link.losses, 1);  // the dropout did lose the link
-  const long long before = g_allocs.load();
+  AllocationGuard guard;
+  const RunResult first = sim.run(1);
   sim.run(2);
-  EXPECT_EQ(g_allocs.load() - before, 0) << "allocations in one variable-delay run";
+  const auto allocations = guard.count();
+  ASSERT_EQ(first.link.losses, 1);  // the dropout did lose the link
+  EXPECT_EQ(allocations, 0) << "allocations in two variable-delay runs";
+}
+
+TEST(Allocation, GuardFailsOnAnInjectedEigenTemporary) {
+  // The same guarded loop with one dynamic-size Eigen temporary made inside
+  // the guard (what a MatrixXd expression in a step would do): counted.
+  Simulation sim(loop());
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(3, 3) * 2.0;
+  AllocationGuard guard;
+  const RunResult r = sim.run(1);
+  const Eigen::MatrixXd temporary = a * a;
+  const auto allocations = guard.count();
+  EXPECT_DOUBLE_EQ(temporary.trace(), 12.0);
+  EXPECT_GT(r.metrics.rmste_rad, 0.0);
+  EXPECT_GE(allocations, 1) << "the guard missed a MatrixXd temporary";
 }
 
 }  // namespace
