@@ -22,6 +22,7 @@ set(_reckon_find_SLICOT "find_dependency(SLICOT)")
 set(_reckon_find_LAPACK "find_dependency(LAPACK)")
 set(_reckon_find_SDL2 "find_dependency(SDL2)")
 set(_reckon_find_OpenGL "find_dependency(OpenGL)")
+set(_reckon_find_CLI11 "find_dependency(CLI11)")
 
 function(reckon_install_package)
   get_property(modules GLOBAL PROPERTY RECKON_MODULES)

@@ -73,14 +73,14 @@ INSTANTIATE_TEST_SUITE_P(
     EveryKind, CompensatorStep,
     ::testing::Values(Case{"predictor:delay=0.2"}, Case{"predictor:delay=0.2,predict=q"},
                       Case{"predictor:delay=0.2,deadband=on,limits=on"}, Case{"predictor:delay=0.2+washout:tau=1"},
-                      Case{"observer:delay=0.2"}, Case{"observer:delay=0.2,measure=alpha/q/theta,speed=3"},
+                      Case{"observer:delay=0.2"}, Case{"observer:delay=0.2,measure=theta,speed=3"},
                       Case{"kalman:measure=theta"}, Case{"kalman:measure=alpha-q-theta-kalman+washout:tau=1"},
                       Case{"kalman:measure=alpha-q,deadband=on"}, Case{"leadlag:method=crane,wc=3.5,delay=0.2"},
                       Case{"leadlag:method=franklin-powell,wc=3.5,delay=0.2"}, Case{"velocity:delay=0.2"},
                       Case{"washout:tau=1"}, Case{"none"}),
-    [](const ::testing::TestParamInfo<Case>& info) {
+    [](const ::testing::TestParamInfo<Case>& p) {
       std::string name;
-      for (const char* p = info.param.spec; *p; ++p) name += std::isalnum(static_cast<unsigned char>(*p)) ? *p : '_';
+      for (const char* c = p.param.spec; *c; ++c) name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
       return name;
     });
 

@@ -38,7 +38,8 @@ def main():
     failures = []
 
     run([cmake, "--install", build, "--prefix", prefix])
-    cfg = prefix / "lib" / "cmake" / "reckon"
+    configs = sorted(prefix.glob("lib*/**/cmake/reckon/reckonConfig.cmake"))
+    cfg = configs[0].parent if configs else prefix / "lib" / "cmake" / "reckon"
     for f in ("reckonConfig.cmake", "reckonConfigVersion.cmake", "reckonTargets.cmake"):
         if not (cfg / f).is_file():
             failures.append(f"{cfg / f} not installed")
