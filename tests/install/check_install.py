@@ -13,6 +13,7 @@ usage: check_install.py CMAKE BUILD_DIR WORK_DIR CONSUMER_SRC RECKON SOURCE_DIR 
 """
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -62,8 +63,12 @@ def main():
         if tree_src in entry["command"]:
             failures.append(f"consumer compile of {entry['file']} refers to {tree_src}")
     link_txt = (cbuild / "CMakeFiles" / "bandwidth_of_uav.dir" / "link.txt").read_text()
-    if str(Path(build).resolve()) in link_txt:
-        failures.append("consumer links from the build tree instead of the install prefix")
+    libs = re.findall(r"\S*libreckon_\w+\.a", link_txt)
+    if not libs:
+        failures.append("consumer links no reckon library")
+    for lib in libs:
+        if not Path(lib).resolve().is_relative_to(prefix.resolve()):
+            failures.append(f"consumer links {lib}, not a library of the install prefix")
 
     exe = cbuild / "bandwidth_of_uav"
     got = json.loads(run([exe], env=env).stdout)
