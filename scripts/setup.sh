@@ -15,6 +15,10 @@ PACKAGES=(
   # SDL2/OpenGL3 backends, Mesa's software OpenGL, stb's PNG writer, and an
   # X server without a screen for the rendering tests (.ci/run starts it).
   libsdl2-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth fonts-dejavu-core
+  # The station's out-front video (GStreamer through appsink): the headers,
+  # and base (videotestsrc, videoconvert, appsink, uridecodebin) and good
+  # (udpsrc/udpsink, the RTP payloaders) for the loopback test.
+  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
 )
 
 missing=()

@@ -6,9 +6,11 @@ find_package(PkgConfig REQUIRED)
 # imgui's .pc requires stb (stb_rectpack/stb_truetype); stb also writes PNGs.
 pkg_check_modules(RECKON_STATION_UI REQUIRED IMPORTED_TARGET imgui sdl2 stb)
 find_package(OpenGL REQUIRED)
+# The out-front video (Appendix C.4.1): any GStreamer source through appsink.
+pkg_check_modules(RECKON_STATION_VIDEO REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0 gstreamer-video-1.0)
 
 reckon_module(station
   SOURCES hud_state.cc hud_geometry.cc hud_draw.cc hud_renderer.cc image.cc
-          stick_calibration.cc fallback_stick.cc stick_input.cc
-  DEPS reckon_common PkgConfig::RECKON_STATION_UI OpenGL::GL nlohmann_json::nlohmann_json)
+          stick_calibration.cc fallback_stick.cc stick_input.cc video_source.cc
+  DEPS reckon_common PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json)
 add_subdirectory(test)

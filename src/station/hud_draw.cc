@@ -49,11 +49,13 @@ void centred_text(ImDrawList& list, ImFont* font, float size_px, double cx, doub
 
 }  // namespace
 
-void draw_hud(ImDrawList& list, const HudGeometry& g, const HudState& s, const HudFonts& fonts) {
+void draw_hud(ImDrawList& list, const HudGeometry& g, const HudState& s, const HudFonts& fonts, bool synthetic_scene) {
   const HudLayout L = layout_hud(g, s);
   const double h = g.height_px, t = L.bar_thickness_px;
-  draw_scene(list, g, s, L.horizon_row);
-  fill(list, {0.0, static_cast<double>(g.width_px)}, L.rows_of(pin(L.horizon_row, h)), palette::kHorizon);
+  if (synthetic_scene) {
+    draw_scene(list, g, s, L.horizon_row);
+    fill(list, {0.0, static_cast<double>(g.width_px)}, L.rows_of(pin(L.horizon_row, h)), palette::kHorizon);
+  }
 
   const Span desired_rows{pin(L.desired_rows.begin, h), pin(L.desired_rows.end, h)};
   const Span adequate_rows{pin(L.adequate_rows.begin, h), pin(L.adequate_rows.end, h)};

@@ -19,6 +19,10 @@ struct HudFonts {
   float small_px = 13.0f;
 };
 
-void draw_hud(ImDrawList& list, const HudGeometry& geometry, const HudState& state, const HudFonts& fonts);
+// `synthetic_scene` false: the out-front video is already on the list (the
+// renderer's background), so the sky, ground and horizon line are left out;
+// the camera shows the real horizon. The symbology is the same either way.
+void draw_hud(ImDrawList& list, const HudGeometry& geometry, const HudState& state, const HudFonts& fonts,
+              bool synthetic_scene = true);
 
 }  // namespace reckon::station

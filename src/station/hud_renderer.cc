@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <string_view>
@@ -70,7 +71,33 @@ struct HudRenderer::Impl {
   bool sdl_backend = false, gl_backend = false;
   HudFonts fonts;
   GLuint fbo = 0, colour_rb = 0;
+  GLuint video_tex = 0;
+  int video_w = 0, video_h = 0;
   int frames = 0;
+
+  // The camera frame into a texture: storage made once per size, then
+  // each frame is a sub-image upload.
+  void upload_video(const RgbImage& v) {
+    RECKON_DEMAND(v.width > 0 && v.height > 0 &&
+                      v.rgb.size() == 3 * static_cast<std::size_t>(v.width) * static_cast<std::size_t>(v.height),
+                  "a video frame holds 3 bytes per pixel");
+    if (!video_tex) glGenTextures(1, &video_tex);
+    glBindTexture(GL_TEXTURE_2D, video_tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // RgbImage rows are packed
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    if (v.width != video_w || v.height != video_h) {
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, v.width, v.height, 0, GL_RGB, GL_UNSIGNED_BYTE, v.rgb.data());
+      video_w = v.width;
+      video_h = v.height;
+    } else {
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, v.width, v.height, GL_RGB, GL_UNSIGNED_BYTE, v.rgb.data());
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  }
 
   void make_current() const {
     SDL_GL_MakeCurrent(window, gl);
@@ -118,6 +145,7 @@ struct HudRenderer::Impl {
       imgui = nullptr;
     }
     if (gl) {
+      if (video_tex) glDeleteTextures(1, &video_tex);
       if (fbo) {
         glDeleteFramebuffers(1, &fbo);
         glDeleteRenderbuffers(1, &colour_rb);
@@ -171,10 +199,11 @@ HudRenderer::HudRenderer(const HudWindowOptions& options) : impl_(std::make_uniq
 
 HudRenderer::~HudRenderer() { impl_->shutdown(); }
 
-void HudRenderer::draw(const HudState& state) {
+void HudRenderer::draw(const HudState& state, const RgbImage* video) {
   state.validate();
   Impl& m = *impl_;
   m.make_current();
+  if (video) m.upload_video(*video);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplSDL2_NewFrame();
   // The frame is the framebuffer object's size, whatever the window manager
@@ -183,7 +212,16 @@ void HudRenderer::draw(const HudState& state) {
   io.DisplaySize = ImVec2(static_cast<float>(m.geometry.width_px), static_cast<float>(m.geometry.height_px));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   ImGui::NewFrame();
-  draw_hud(*ImGui::GetBackgroundDrawList(), m.geometry, state, m.fonts);
+  ImDrawList& list = *ImGui::GetBackgroundDrawList();
+  if (video) {
+    // The camera's vertical field of view fills the height, as the scene's does.
+    const float h = static_cast<float>(m.geometry.height_px);
+    const float w = h * static_cast<float>(video->width) / static_cast<float>(video->height);
+    const float x0 = 0.5f * (static_cast<float>(m.geometry.width_px) - w);
+    list.AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(m.video_tex)), ImVec2(x0, 0.0f),
+                  ImVec2(x0 + w, h));
+  }
+  draw_hud(list, m.geometry, state, m.fonts, video == nullptr);
   ImGui::Render();
 
   glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);

@@ -46,8 +46,11 @@ class HudRenderer {
   HudRenderer& operator=(const HudRenderer&) = delete;
 
   // Draws one frame of `state` (validated: InputError naming the field) and
-  // shows it when the window is visible.
-  void draw(const HudState& state);
+  // shows it when the window is visible. With `video` (the delayed camera
+  // frame, Appendix C.4.1) the picture is uploaded as a texture and drawn
+  // as the out-front background in place of the synthetic scene: scaled to
+  // the window's height (the camera's 37 deg), centred, its aspect kept.
+  void draw(const HudState& state, const RgbImage* video = nullptr);
   int frames_drawn() const;
 
   // The last frame drawn, read back from the GPU; InputError before the
