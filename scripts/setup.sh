@@ -17,8 +17,10 @@ PACKAGES=(
   libsdl2-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth fonts-dejavu-core
   # The station's out-front video (GStreamer through appsink): the headers,
   # and base (videotestsrc, videoconvert, appsink, uridecodebin) and good
-  # (udpsrc/udpsink, the RTP payloaders) for the loopback test.
+  # (udpsrc/udpsink, the RTP payloaders) for the loopback test; libav
+  # (avdec_h264) decodes a vehicle's H.264, ugly (x264enc) sends it in the test.
   libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
+  gstreamer1.0-libav gstreamer1.0-plugins-ugly
 )
 
 missing=()

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 #include <thread>
 
@@ -101,6 +102,48 @@ TEST(VideoSource, RtpOnLoopbackGivesTheTestPatternsSizeAndColour) {
   EXPECT_EQ(frames, 10) << "frames received in 10 s; status: " << source.status();
   EXPECT_EQ(source.frames_pulled(), frames);
   EXPECT_EQ(source.status(), "");
+}
+
+// The vehicle's usual stream: H.264 over RTP. A solid colour goes through
+// 4:2:0 YUV and back, so each channel may be off by a few counts (8-bit
+// quantisation in both conversions); 6 of 255 is that, not a neighbour colour.
+TEST(VideoSource, H264OverRtpOnLoopbackKeepsTheSizeAndTheColour) {
+  SKIP_UNLESS_ELEMENTS("videotestsrc", "x264enc", "rtph264pay", "udpsink", "udpsrc", "rtph264depay", "avdec_h264",
+                       "videoconvert", "appsink");
+  const int port = free_udp_port();
+  VideoSource source("udpsrc port=" + std::to_string(port) +
+                     " caps=\"application/x-rtp,media=video,clock-rate=90000,encoding-name=H264,payload=96\""
+                     " ! rtph264depay ! avdec_h264");
+  GError* error = nullptr;
+  GstElement* sender = gst_parse_launch(
+      ("videotestsrc is-live=true pattern=solid-color foreground-color=0xff20c040 ! video/x-raw,width=" +
+       std::to_string(kW) + ",height=" + std::to_string(kH) +
+       ",framerate=30/1 ! videoconvert ! x264enc tune=zerolatency speed-preset=ultrafast key-int-max=5 ! "
+       "rtph264pay config-interval=1 pt=96 ! udpsink host=127.0.0.1 port=" + std::to_string(port))
+          .c_str(),
+      &error);
+  ASSERT_EQ(error, nullptr) << error->message;
+  ASSERT_NE(gst_element_set_state(sender, GST_STATE_PLAYING), GST_STATE_CHANGE_FAILURE);
+  VideoFrame frame;
+  int frames = 0;
+  const double start = now_s();
+  while (frames < 5 && now_s() - start < 15.0) {
+    if (source.try_pull(frame, now_s())) {
+      ++frames;
+      ASSERT_EQ(frame.image.width, kW);
+      ASSERT_EQ(frame.image.height, kH);
+      const Rgb c = frame.image.at(kW / 2, kH / 2);
+      if (frames == 1) std::printf("H.264 round trip of (32, 192, 64): (%d, %d, %d)\n", c.r, c.g, c.b);
+      EXPECT_NEAR(c.r, kR, 6);
+      EXPECT_NEAR(c.g, kG, 6);
+      EXPECT_NEAR(c.b, kB, 6);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  gst_element_set_state(sender, GST_STATE_NULL);
+  gst_object_unref(sender);
+  EXPECT_EQ(frames, 5) << "frames received in 15 s; status: " << source.status();
 }
 
 TEST(VideoSource, TryPullNeverWaits) {
