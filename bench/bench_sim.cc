@@ -47,7 +47,7 @@ sim::LoopConfig full_loop(bool compensated) {
   c.gust.peak_m_s = 4 * 0.3048;
   c.gust.start_s = 20;
   c.plant.noise_alpha_rad = c.plant.noise_q_rad_s = c.plant.noise_theta_rad = 0.003;
-  if (compensated && sim::compensators_available())
+  if (compensated)
     c.compensator = sim::make_compensator_hook("kalman:measure=theta,deadband=on", c.aircraft, {});
   return c;
 }

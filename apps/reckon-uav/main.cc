@@ -88,11 +88,12 @@ int run(const Args& a) {
   const double dt = plant.dt_s(), start = monotonic_s();
   std::uint64_t steps = 0, sent = 0, stick_msgs = 0, link_losses = 0;
   LinkState last_state = LinkState::waiting;
+  std::vector<std::uint8_t> rx(kMaxDatagramBytes);
   double next_heartbeat = start;
   while (!g_stop) {
     const double now = monotonic_s();
     if (duration > 0 && now - start >= duration) break;
-    while (auto d = sock.receive()) {
+    while (auto d = sock.receive(rx)) {
       parser.feed_datagram(d->bytes);
       while (parser.next(in))
         if (in.def->id == 69) {

@@ -102,12 +102,13 @@ void run_listen(const ListenArgs& a) {
   Message m(*find_message(0u));
   json messages = json::array();
   const double start = monotonic_s();
+  std::vector<std::uint8_t> rx(kMaxDatagramBytes);
   while (!g_stop && (count == 0 || static_cast<long>(messages.size()) < count)) {
     const double left = start + timeout - monotonic_s();
     if (left <= 0) break;
     sock.wait_readable(std::min(left, 0.01));
     monitor.update(monotonic_s());
-    while (auto d = sock.receive()) {
+    while (auto d = sock.receive(rx)) {
       parser.feed_datagram(d->bytes);
       while (parser.next(m) && (count == 0 || static_cast<long>(messages.size()) < count)) {
         monitor.on_sample(true, d->rx_time_s);

@@ -53,7 +53,7 @@ sm::LinkProfileCase profile_case(const std::string& text, double t_end, const st
   const link::DelayProfile p = link::DelayProfile::parse("--profile", text);
   sm::LinkProfileCase c;
   c.name = p.describe();
-  c.added_delay = sm::DelaySchedule(p.breakpoints(t_end), "--profile");
+  c.added_delay = link::DelayProfile::points(p.breakpoints(t_end), "--profile");
   c.dropouts = dropouts;
   c.description = "added downlink delay " + c.name;
   for (const sm::Interval& d : dropouts)

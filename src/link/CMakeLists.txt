@@ -1,8 +1,16 @@
-# MAVLink v2 codec, UDP transport, time stamps and latency, link emulation.
-# Only the standard library and POSIX sockets: the fuzzer (tests/link_fuzz)
-# builds the codec sources alone with clang.
-reckon_module(link
-  SOURCES crc.cc messages.cc typed_messages.cc frame.cc clock.cc udp.cc latency.cc
-          link_monitor.cc delay_profile.cc link_emulator.cc relay.cc
+# link, in two libraries (DESIGN.md):
+#   reckon_link_core  no sockets: MAVLink v2 codec, time stamps, latency
+#                     estimation, link monitor, telemetry receiver, horizon
+#                     tracker, delay profiles, link emulation. sim uses it.
+#   reckon_link_udp   POSIX UDP sockets and the relay.
+# Only the standard library: the fuzzer (tests/link_fuzz) builds the codec
+# sources alone with clang.
+reckon_module(link_core
+  SOURCES crc.cc messages.cc typed_messages.cc frame.cc clock.cc latency.cc link_monitor.cc horizon_tracker.cc
+          delay_profile.cc link_emulator.cc
   DEPS reckon_common)
+reckon_module(link_udp SOURCES udp.cc relay.cc DEPS reckon_link_core)
+# The whole module, for programs that use both halves.
+add_library(reckon_link INTERFACE)
+target_link_libraries(reckon_link INTERFACE reckon_link_core reckon_link_udp)
 add_subdirectory(test)

@@ -21,6 +21,20 @@ double number(const std::string& field, const std::string& whole, const std::str
   return v;
 }
 
+// Linear between points a and b (a.first <= t < b.first).
+double interpolate(const std::pair<double, double>& a, const std::pair<double, double>& b, double t) {
+  return a.second + (b.second - a.second) * (t - a.first) / (b.first - a.first);
+}
+
+// A (t, delay) table read at t (binary search): constant outside it.
+double read_table(const std::vector<std::pair<double, double>>& tb, double t) {
+  // First point with time > t; the segment ends there.
+  const auto it = std::upper_bound(tb.begin(), tb.end(), t, [](double x, const auto& p) { return x < p.first; });
+  if (it == tb.begin()) return tb.front().second;
+  if (it == tb.end()) return tb.back().second;
+  return interpolate(*(it - 1), *it, t);
+}
+
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -82,6 +96,20 @@ DelayProfile DelayProfile::square(double low_s, double high_s, double period_s) 
   return p;
 }
 
+DelayProfile DelayProfile::points(std::vector<std::pair<double, double>> table, const std::string& field) {
+  if (table.empty()) throw InputError(field, "[]", "needs at least one (t_s, delay_s) point");
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const auto [t, d] = table[i];
+    if (!std::isfinite(t)) throw InputError(field + " t_s", format_number(t), "must be finite");
+    if (i > 0 && t < table[i - 1].first) throw InputError(field + " t_s", format_number(t), "times must not decrease");
+    if (!std::isfinite(d) || d < 0 || d > 10) throw InputError(field + " delay_s", format_number(d), "must be in [0, 10] s");
+  }
+  DelayProfile p;
+  p.kind_ = Kind::points;
+  p.steps_ = std::move(table);
+  return p;
+}
+
 DelayProfile DelayProfile::parse(const std::string& field, const std::string& text) {
   const auto colon = text.find(':');
   const std::string kind = text.substr(0, colon);
@@ -99,20 +127,20 @@ DelayProfile DelayProfile::parse(const std::string& field, const std::string& te
                    z = number(field, text, parts[2]);
       return kind == "ramp" ? ramp(x, y, z) : square(x, y, z);
     }
-    if (kind == "steps") {
+    if (kind == "steps" || kind == "points") {
       std::vector<std::pair<double, double>> sched;
       for (const auto& item : split(text.substr(colon + 1), ',')) {
         const auto eq = item.find('=');
-        if (eq == std::string::npos) throw InputError(field, "'" + text + "'", "expected steps:TIME=DELAY,...");
+        if (eq == std::string::npos) throw InputError(field, "'" + text + "'", "expected " + kind + ":TIME=DELAY,...");
         sched.emplace_back(number(field, text, item.substr(0, eq)), number(field, text, item.substr(eq + 1)));
       }
-      return steps(std::move(sched));
+      return kind == "steps" ? steps(std::move(sched)) : points(std::move(sched), field);
     }
   } catch (const InputError& e) {
     if (e.field() == field) throw;
     throw InputError(field, "'" + text + "'", e.what());
   }
-  throw InputError(field, "'" + text + "'", "unknown profile '" + kind + "' (use a number, ramp:, steps: or square:)");
+  throw InputError(field, "'" + text + "'", "unknown profile '" + kind + "' (use a number, ramp:, steps:, square: or points:)");
 }
 
 double DelayProfile::at(double t_s) const {
@@ -132,6 +160,7 @@ double DelayProfile::at(double t_s) const {
       const double phase = t_s / c_ - std::floor(t_s / c_);
       return phase < 0.5 ? a_ : b_;
     }
+    case Kind::points: return read_table(steps_, t_s);
   }
   return 0.0;
 }
@@ -141,7 +170,8 @@ double DelayProfile::max_s() const {
     case Kind::fixed: return a_;
     case Kind::ramp:
     case Kind::square: return std::max(a_, b_);
-    case Kind::steps: {
+    case Kind::steps:
+    case Kind::points: {
       double m = 0;
       for (const auto& s : steps_) m = std::max(m, s.second);
       return m;
@@ -163,6 +193,7 @@ std::vector<std::pair<double, double>> DelayProfile::breakpoints(double t_end) c
         p.emplace_back(steps_[i].first, steps_[i].second);
       }
       break;
+    case Kind::points: p = steps_; break;
     case Kind::square: {
       p.emplace_back(0.0, a_);
       for (long k = 0; static_cast<double>(k) * c_ <= t_end; ++k) {
@@ -178,13 +209,42 @@ std::vector<std::pair<double, double>> DelayProfile::breakpoints(double t_end) c
   return p;
 }
 
+double DelayProfile::mean_s(double t0, double t1) const {
+  if (!(t1 > t0)) return at(t0);
+  const std::vector<std::pair<double, double>> tb = breakpoints(t1);
+  // Trapezoids over the breakpoints inside [t0, t1] (the table is linear between them).
+  std::vector<double> ts{t0};
+  for (const auto& p : tb)
+    if (p.first > t0 && p.first < t1) ts.push_back(p.first);
+  ts.push_back(t1);
+  double area = 0;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const double a = ts[i], b = ts[i + 1];
+    if (b <= a) continue;
+    // Values just inside the segment (a jump at a or b belongs to the side it opens).
+    const double eps = 1e-12 * std::max(1.0, std::abs(b - a));
+    area += 0.5 * (read_table(tb, a + eps) + read_table(tb, b - eps)) * (b - a);
+  }
+  return area / (t1 - t0);
+}
+
+double DelayProfile::Cursor::at(double t) {
+  const auto& p = points_;
+  if (p.empty()) return 0.0;
+  while (i_ < p.size() && p[i_].first <= t) ++i_;  // i_: first point later than t
+  if (i_ == 0) return p.front().second;
+  if (i_ == p.size()) return p.back().second;
+  return interpolate(p[i_ - 1], p[i_], t);
+}
+
 std::string DelayProfile::describe() const {
   switch (kind_) {
     case Kind::fixed: return format_number(a_);
     case Kind::ramp: return "ramp:" + format_number(a_) + ":" + format_number(b_) + ":" + format_number(c_);
     case Kind::square: return "square:" + format_number(a_) + ":" + format_number(b_) + ":" + format_number(c_);
-    case Kind::steps: {
-      std::string s = "steps:";
+    case Kind::steps:
+    case Kind::points: {
+      std::string s = kind_ == Kind::steps ? "steps:" : "points:";
       for (std::size_t i = 0; i < steps_.size(); ++i)
         s += (i ? "," : "") + format_number(steps_[i].first) + "=" + format_number(steps_[i].second);
       return s;

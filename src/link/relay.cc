@@ -15,7 +15,7 @@ RelayStats run_relay(const RelayConfig& cfg, const std::atomic<bool>* stop) {
   LinkEmulator<std::vector<std::uint8_t>> up(cfg.up, start), down(cfg.down, start);
   std::optional<Endpoint> client;
   RelayStats stats;
-  std::vector<std::uint8_t> item;
+  std::vector<std::uint8_t> item, rx(kMaxDatagramBytes);
   UdpSocket* sockets[] = {&listen, &toward};
 
   while (!(stop && stop->load())) {
@@ -28,12 +28,13 @@ RelayStats run_relay(const RelayConfig& cfg, const std::atomic<bool>* stop) {
     if (cfg.duration_s > 0) wait = std::min(wait, start + cfg.duration_s - now);
     if (wait > 0) wait_any(sockets, wait);
 
-    while (auto d = listen.receive()) {
+    // The emulators hold a copy of each datagram until it is due.
+    while (auto d = listen.receive(rx)) {
       client = d->from;
-      up.push(d->bytes, d->rx_time_s);
+      up.push(std::vector<std::uint8_t>(d->bytes.begin(), d->bytes.end()), d->rx_time_s);
     }
-    while (auto d = toward.receive())
-      if (d->from == cfg.forward) down.push(d->bytes, d->rx_time_s);
+    while (auto d = toward.receive(rx))
+      if (d->from == cfg.forward) down.push(std::vector<std::uint8_t>(d->bytes.begin(), d->bytes.end()), d->rx_time_s);
 
     const double t = monotonic_s();
     while (up.pop(t, item))

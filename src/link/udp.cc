@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 
 #include "common/error.h"
@@ -113,15 +114,17 @@ bool UdpSocket::send_to(const Endpoint& to, std::span<const std::uint8_t> bytes)
   return n == static_cast<ssize_t>(bytes.size());
 }
 
-std::optional<Datagram> UdpSocket::receive() {
-  std::uint8_t buf[65536];
+std::optional<Datagram> UdpSocket::receive(std::span<std::uint8_t> buffer) {
   sockaddr_in from{};
   socklen_t from_len = sizeof from;
-  const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &from_len);
+  // MSG_TRUNC: the datagram's real length is returned even when it is longer than the buffer.
+  const ssize_t n = ::recvfrom(fd_, buffer.data(), buffer.size(), MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &from_len);
   if (n < 0) return std::nullopt;  // EAGAIN, or an ICMP error from an earlier send
   Datagram d;
   d.rx_time_s = monotonic_s();
-  d.bytes.assign(buf, buf + n);
+  const auto len = static_cast<std::size_t>(n);
+  d.truncated = len > buffer.size();
+  d.bytes = buffer.first(std::min(len, buffer.size()));
   d.from.addr = from;
   return d;
 }

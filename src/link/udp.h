@@ -24,10 +24,16 @@ Endpoint parse_endpoint(const std::string& field, const std::string& text);
 // Checks a port number given on the command line; throws InputError.
 std::uint16_t parse_port(const std::string& field, double value, bool allow_zero = false);
 
+// The largest UDP payload: a buffer this long never truncates.
+inline constexpr std::size_t kMaxDatagramBytes = 65536;
+
+// One received datagram, its bytes inside the caller's buffer (valid until
+// that buffer is reused).
 struct Datagram {
-  std::vector<std::uint8_t> bytes;
+  std::span<const std::uint8_t> bytes;
   Endpoint from;
   double rx_time_s = 0.0;  // monotonic
+  bool truncated = false;  // longer than the buffer: the rest was discarded
 };
 
 class UdpSocket {
@@ -45,8 +51,10 @@ class UdpSocket {
 
   // Never blocks; returns false if the kernel would not take the datagram.
   bool send_to(const Endpoint& to, std::span<const std::uint8_t> bytes);
-  // Never blocks; nullopt when nothing is waiting.
-  std::optional<Datagram> receive();
+  // Never blocks; nullopt when nothing is waiting. The datagram is read
+  // into `buffer` (the caller's, reused from call to call: no allocation per
+  // datagram); kMaxDatagramBytes holds any.
+  std::optional<Datagram> receive(std::span<std::uint8_t> buffer);
   // Waits up to timeout_s for a datagram (poll); true if one is waiting.
   bool wait_readable(double timeout_s) const;
   std::uint16_t local_port() const;

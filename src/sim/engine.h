@@ -12,8 +12,9 @@
 //                       downlink delay lines;
 //   display (30 Hz)     the delayed telemetry (downlink + additional delay,
 //                       either interpolated or as N whole frames of a video
-//                       buffer) goes to the compensator (DisplayStage), whose
-//                       output is shown until the next frame.
+//                       buffer) goes to the compensator
+//                       (compensate::DiscreteCompensator), whose output is
+//                       shown until the next frame.
 //
 // Between events the plant is integrated exactly by zero-order hold (all
 // its inputs are held), for every distinct gap of the schedule. Events at
@@ -22,11 +23,13 @@
 // allocate.
 //
 // With config.link active (link_conditions.h: a time-varying downlink delay,
-// dropouts) the display reads the newest telemetry sample that has arrived
-// instead of the continuous transport delay, frames without a newer sample
-// are stale (the predictor holds its last good state), a silence longer
-// than link.link_timeout_s freezes the display ("link lost"), and the
-// predictor's horizon follows link.horizon (fixed / tracking / oracle).
+// dropouts) the telemetry goes through an emulated downlink to a
+// link::TelemetryReceiver: the display reads the newest sample that has
+// arrived instead of the continuous transport delay, frames without a newer
+// sample are stale (the predictor holds its last good state), a silence
+// longer than link.link_timeout_s freezes the display ("link lost"), and a
+// link::HorizonTracker sets the predictor's horizon (fixed / tracking /
+// oracle). These are the objects a real-time station drives (docs/sim.md).
 // RMSTE is then adjusted by the delay left between the aircraft and the
 // display at each sample: uplink + age of the shown sample - horizon.
 #include <cstdint>
@@ -36,9 +39,12 @@
 #include <vector>
 
 #include "airframe/aircraft.h"
+#include "compensate/compensator.h"
+#include "link/delay_profile.h"
+#include "link/horizon_tracker.h"
+#include "link/telemetry_receiver.h"
 #include "lti/delayed_system.h"
 #include "sim/delay_line.h"
-#include "sim/display_stage.h"
 #include "sim/forcing.h"
 #include "sim/link_conditions.h"
 #include "sim/metrics.h"
@@ -69,10 +75,11 @@ struct Delays {
   void validate() const;
 };
 
-// Makes the display stage for a frame period; null = no compensator.
+// Makes the compensator for a frame period (compensate's discrete face, the
+// object the station runs); null = no compensator.
 struct CompensatorHook {
   std::string spec;  // for outputs ("none" when absent)
-  std::function<std::unique_ptr<DisplayStage>(double frame_s, double additional_delay_s)> make;
+  std::function<std::unique_ptr<compensate::DiscreteCompensator>(double frame_s, double additional_delay_s)> make;
   // The delay the stage compensates (the RMSTE shift, Appendix F.3.1).
   std::function<double(double additional_delay_s)> compensated_delay_s;
   bool active() const { return static_cast<bool>(make); }
@@ -144,33 +151,64 @@ class Simulation {
   int samples() const { return n_samples_; }
 
  private:
+  // One telemetry sample: what the aircraft sends (sensor noise included).
+  struct Telemetry {
+    double alpha_rad = 0, q_rad_s = 0, theta_rad = 0;
+  };
+  struct InFlight {  // a sample on the emulated downlink
+    double sent_s, arrives_s;
+    Telemetry sample;
+  };
+  struct RunState;  // one run's random streams, held values and sums (engine.cc)
+
+  // Construction, in steps.
+  void build_schedule();
+  void build_link(double duration_s);
+  void build_compensator();
+  void build_delay_lines();
+  void tabulate_task(double duration_s);
+  // run(), one step per event of the schedule.
+  void begin_run(RunState& s, TimeHistory* h);
+  void on_telemetry(RunState& s, double t);
+  void on_display(RunState& s, double t);
+  void show_delayed_telemetry(RunState& s, double t);  // fixed delay
+  void show_received_telemetry(RunState& s, double t);  // active link
+  void deliver_arrivals(double t);
+  void follow_link_latency(RunState& s, double t);
+  void score_horizon(RunState& s, double t);
+  bool on_stick(RunState& s, double t, int k);  // false after the last sample
+  void on_plant_input(RunState& s, double t);
+  RunResult finish_run(RunState& s);
+  // The one call of the compensator's step (its output struct is read here).
+  double compensate_frame(const compensate::StationFrame& frame);
+  double horizon_now() const { return compensator_ ? horizon_.horizon_s() : 0.0; }
+
   LoopConfig config_;
   int tick_hz_ = 0, n_samples_ = 0;
-  long long end_tick_ = 0;
   int div_stick_ = 0, div_tel_ = 0, div_disp_ = 0, div_plant_ = 0;
   std::vector<int> gaps_;  // gap after each event tick of one second's pattern
   std::vector<int> gap_steps_;  // the plant's prepared step for each gap
   std::vector<int> event_ticks_;
   std::vector<unsigned char> event_flags_;  // bit 0 telemetry, 1 display, 2 stick, 3 plant input
-  double shift_s_ = 0.0, total_delay_s_ = 0.0, additional_eff_s_ = 0.0;
+  double shift_s_ = 0.0, total_delay_s_ = 0.0, additional_eff_s_ = 0.0, down_cont_s_ = 0.0;
   int frames_ = 0;
   Plant plant_;
   Pilot pilot_;
   DiscreteTurbulence turbulence_;
   DiscreteForcing forcing_;  // the task's random command, if any
-  std::unique_ptr<DisplayStage> stage_;
+  std::unique_ptr<compensate::DiscreteCompensator> compensator_;
   DelayLine uplink_, down_alpha_, down_q_, down_theta_, theta_hist_;
   FrameDelay frame_alpha_, frame_q_, frame_theta_;
   std::vector<StepInfo> steps_;
-  // Active link (link_conditions.h).
-  struct InFlight {
-    double sent_s, arrives_s;
-  };
+  // Active link (link_conditions.h): the emulated downlink (a ring of
+  // samples not yet arrived), the station's receiver and horizon tracker.
   bool link_ = false;
   double fixed_horizon_s_ = 0.0, hist_max_s_ = 0.0;
-  DelaySchedule::Cursor added_;
-  std::vector<InFlight> in_flight_;  // ring of samples not yet arrived
-  std::size_t flight_mask_ = 0;
+  link::DelayProfile::Cursor added_;
+  std::vector<InFlight> in_flight_;
+  std::size_t flight_mask_ = 0, flight_head_ = 0, flight_n_ = 0;
+  link::TelemetryReceiver<Telemetry> receiver_;
+  link::HorizonTracker horizon_;
   std::vector<double> command_;  // task command at each stick sample (the same every run)
   std::vector<double> gust_;     // discrete gust at each plant-input event (likewise)
   // Per-run buffers (stick grid).

@@ -82,11 +82,10 @@ Experiment parse_experiment(const std::string& toml_text, const std::filesystem:
 // rebuilt for it; a pilot chosen by an analysis is chosen again).
 LoopConfig config_at_delay(const Experiment& e, double additional_s);
 
-// Compensator hook from a spec (compensate/spec.h), for `aircraft`.
-// InputError when the module was built without compensate.
+// Compensator hook from a spec (compensate/spec.h), for `aircraft`;
+// InputError naming compensator.spec for a bad spec.
 CompensatorHook make_compensator_hook(const std::string& spec, const airframe::Aircraft& aircraft,
                                       const std::filesystem::path& base_dir);
-bool compensators_available();
 
 // An analysed pilot for `loop`: fills the task- and rate-dependent defaults
 // (OCM: command RMS, rate window, forcing bandwidth), asks the resolver,

@@ -1,73 +1,37 @@
 #pragma once
 // A time-varying link for a run (issue 7 items 7-8): the downlink's added
-// delay as a schedule, telemetry dropouts, and how the predictor's horizon
-// is set. The sim cannot see the link module (DESIGN.md arrows); the
-// command line turns a link::DelayProfile into a DelaySchedule.
+// delay (a link::DelayProfile, the type the relay uses too), telemetry
+// dropouts, and how the predictor's horizon is set (link::HorizonPolicy).
 //
 // What the engine does with it (engine.h): each telemetry sample taken at
-// s arrives at s + downlink_s + d(s), d from the schedule evaluated at the
+// s arrives at s + downlink_s + d(s), d from the profile evaluated at the
 // telemetry rate; samples arriving inside a dropout are lost. Each display
-// frame shows the newest sample that has arrived (time stamps: a late,
-// overtaken sample is discarded, as a ground station does), so the data
-// shown is t - s old. A frame with no newer sample is stale: the predictor
-// holds its last good state (compensator.h, StationFrame::fresh). After
-// link_timeout_s of silence the link is lost: the display freezes on the
-// last shown pitch and the run records "link lost" until a sample arrives.
+// frame shows the newest sample that has arrived (link::TelemetryReceiver:
+// time stamps decide, a late, overtaken sample is discarded, as a ground
+// station does), so the data shown is t - s old. A frame with no newer
+// sample is stale: the predictor holds its last good state
+// (compensate::StationFrame::fresh). After link_timeout_s of silence the
+// link is lost (link::LinkMonitor): the display freezes on the last shown
+// pitch and the run records "link lost" until a sample arrives. The
+// horizon comes from link::HorizonTracker.
 #include <cmath>
-#include <string>
-#include <utility>
+#include <optional>
 #include <vector>
+
+#include "link/delay_profile.h"
+#include "link/horizon_tracker.h"
 
 namespace reckon::sim {
 
-// Piecewise-linear delay against time: (t_s, delay_s) points with
-// non-decreasing times; two points at one time make a jump (the later
-// value holds from that time on). Constant before the first and after the
-// last point.
-class DelaySchedule {
- public:
-  DelaySchedule() = default;
-  // InputError naming `field` for an empty table, decreasing times, or a
-  // negative / non-finite delay.
-  DelaySchedule(std::vector<std::pair<double, double>> points, const std::string& field = "link.delay");
-  bool empty() const { return points_.empty(); }
-  double at(double t_s) const;  // any time (binary search)
-  double max_s() const;
-  // Time average over [t0, t1] (exact for the piecewise-linear table).
-  double mean_s(double t0_s, double t1_s) const;
-  const std::vector<std::pair<double, double>>& points() const { return points_; }
-
-  // Evaluation at non-decreasing times without search (the step loop).
-  class Cursor {
-   public:
-    Cursor() = default;
-    explicit Cursor(const DelaySchedule* s) : s_(s) {}
-    double at(double t_s);
-    void reset() { i_ = 0; }
-
-   private:
-    const DelaySchedule* s_ = nullptr;
-    std::size_t i_ = 0;
-  };
-
- private:
-  std::vector<std::pair<double, double>> points_;
-};
+using link::HorizonPolicy;
 
 struct Interval {
   double start_s = 0, end_s = 0;  // [start, end)
 };
 
-enum class HorizonPolicy {
-  fixed,     // tau = fixed_horizon_s (or the schedule's time average) all run
-  tracking,  // tau = smoothed measured latency - the known fixed downlink part
-  oracle,    // tau = the true age of the shown sample - downlink_s (a bound, not a station)
-};
-std::string to_string(HorizonPolicy p);
-HorizonPolicy horizon_policy_from_string(const std::string& field, const std::string& text);
-
 struct LinkConditions {
-  DelaySchedule added_delay;       // the downlink's added delay; empty: delays.additional_s, constant
+  // The downlink's added delay against run time; none: delays.additional_s, constant.
+  std::optional<link::DelayProfile> added_delay;
   std::vector<Interval> dropouts;  // arrival-time intervals in which every telemetry sample is lost
   // Silence before "link lost": link::kDefaultLinkTimeout_s (0.3 s), the
   // same as the station's LinkMonitor.
@@ -85,7 +49,7 @@ struct LinkConditions {
   double stamp_resolution_s = 0.001;
   double max_horizon_s = 2.0;      // horizons the predictor is prepared for
 
-  bool active() const { return !added_delay.empty() || !dropouts.empty(); }
+  bool active() const { return added_delay.has_value() || !dropouts.empty(); }
   void validate() const;
 };
 

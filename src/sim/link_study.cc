@@ -66,7 +66,7 @@ LinkStudy run_link_study(const LinkStudyOptions& o, const std::vector<LinkProfil
       c.link.dropouts = pc.dropouts;
       if (policy != "none") {
         c.compensator = hook;
-        c.link.horizon = horizon_policy_from_string("policy", policy);
+        c.link.horizon = link::horizon_policy_from_string("policy", policy);
       }
       // Every policy of a profile flies the same turbulence, noise and
       // dropouts (same point id for the seeds): paired comparisons.

@@ -21,7 +21,7 @@ namespace reckon::sim {
 struct LinkProfileCase {
   std::string name;         // e.g. "ramp:0.1:0.4:45" (link::DelayProfile text)
   std::string description;  // for the table
-  DelaySchedule added_delay;
+  link::DelayProfile added_delay;
   std::vector<Interval> dropouts;
 };
 

@@ -1,6 +1,6 @@
 reckon_test(link_test
-  SOURCES codec_test.cc transport_test.cc emulation_test.cc
-  DEPS reckon_link)
+  SOURCES codec_test.cc transport_test.cc emulation_test.cc receiver_test.cc
+  DEPS reckon_link_core reckon_link_udp)
 
 # Independent check against node-mavlink over loopback UDP (tests/link_node):
 # installs the pinned package into the build folder with npm ci when needed.

@@ -11,6 +11,54 @@
 using namespace reckon::link;
 using reckon::InputError;
 
+TEST(DelayProfile, PointsClosedFormsJumpsAndCursor) {
+  // An experiment file's delay_points_s: piecewise linear, a repeated time a jump.
+  const DelayProfile ramp = DelayProfile::points({{0.0, 0.1}, {45.0, 0.4}}, "link.delay");
+  EXPECT_DOUBLE_EQ(ramp.at(-1), 0.1);
+  EXPECT_DOUBLE_EQ(ramp.at(22.5), 0.25);
+  EXPECT_DOUBLE_EQ(ramp.at(50), 0.4);
+  EXPECT_NEAR(ramp.mean_s(0, 45), 0.25, 1e-15);
+  EXPECT_NEAR(ramp.mean_s(0, 90), (0.25 * 45 + 0.4 * 45) / 90, 1e-15);
+  // A jump at 10 s: 100 ms before, 400 ms from then on.
+  const DelayProfile jump = DelayProfile::points({{0.0, 0.1}, {10.0, 0.1}, {10.0, 0.4}}, "link.delay");
+  EXPECT_DOUBLE_EQ(jump.at(9.999), 0.1);
+  EXPECT_DOUBLE_EQ(jump.at(10.0), 0.4);
+  EXPECT_NEAR(jump.mean_s(0, 20), 0.25, 1e-12);
+  // The same points in text form.
+  EXPECT_EQ(DelayProfile::parse("--delay", "points:0=0.1,10=0.1,10=0.4").describe(), "points:0=0.1,10=0.1,10=0.4");
+  DelayProfile::Cursor cur(jump, 30.0), cur2(ramp, 30.0);
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = k / 130.0;
+    ASSERT_EQ(cur.at(t), jump.at(t)) << t;
+    ASSERT_EQ(cur2.at(t), ramp.at(t)) << t;
+  }
+  cur.reset();
+  EXPECT_EQ(cur.at(0.0), 0.1);
+  try {
+    DelayProfile::points({{1.0, 0.1}, {0.5, 0.2}}, "link.delay");
+    ADD_FAILURE() << "decreasing times accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "link.delay t_s");
+    EXPECT_EQ(e.value(), "0.5");
+  }
+  EXPECT_THROW(DelayProfile::points({{0.0, -0.1}}), InputError);
+  EXPECT_THROW(DelayProfile::points({}), InputError);
+}
+
+TEST(DelayProfile, MeanOfEveryShapeIsItsTimeAverage) {
+  // Closed forms over [0, 30]: ramp 0.1 -> 0.4 over 30 s averages 0.25;
+  // a 0.1/0.7 square of period 4 s over 28 s (7 periods) averages 0.4;
+  // steps 0.25 (0-10), 0.6 (10-20), 0.25 (20-30) average 1.1/3.
+  EXPECT_NEAR(DelayProfile::parse("d", "ramp:0.1:0.4:30").mean_s(0, 30), 0.25, 1e-12);
+  EXPECT_NEAR(DelayProfile::parse("d", "square:0.1:0.7:4").mean_s(0, 28), 0.4, 1e-12);
+  EXPECT_NEAR(DelayProfile::parse("d", "steps:0=0.25,10=0.6,20=0.25").mean_s(0, 30), 1.1 / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(DelayProfile::fixed(0.2).mean_s(5, 5), 0.2);
+  // The cursor over a ramp tabulated to its end reads the ramp (to round-off).
+  const DelayProfile r = DelayProfile::ramp(0.1, 0.4, 30);
+  DelayProfile::Cursor c(r, 45.0);
+  for (double t = 0; t < 45; t += 0.37) ASSERT_NEAR(c.at(t), r.at(t), 1e-15) << t;
+}
+
 TEST(DelayProfile, ShapesAndParsing) {
   EXPECT_DOUBLE_EQ(DelayProfile::parse("--delay", "0.25").at(7.0), 0.25);
   const auto ramp = DelayProfile::parse("--delay", "ramp:0.1:0.4:30");

@@ -1,6 +1,7 @@
 // UDP on loopback, time stamps, latency/jitter estimates, dead-link detection.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <thread>
 
@@ -18,7 +19,8 @@ using namespace reckon::link;
 TEST(Udp, NonBlockingLoopbackRoundTrip) {
   UdpSocket rx("port", "127.0.0.1", 0);
   UdpSocket tx;
-  EXPECT_FALSE(rx.receive().has_value());  // nothing waiting: returns at once
+  std::vector<std::uint8_t> buf(kMaxDatagramBytes);
+  EXPECT_FALSE(rx.receive(buf).has_value());  // nothing waiting: returns at once
   const Endpoint to = parse_endpoint("to", "127.0.0.1:" + std::to_string(rx.local_port()));
   Attitude a;
   a.pitch = -0.25f;
@@ -26,7 +28,7 @@ TEST(Udp, NonBlockingLoopbackRoundTrip) {
   const double t_send = monotonic_s();
   ASSERT_TRUE(tx.send_to(to, encode_frame(to_message(a))));
   ASSERT_TRUE(rx.wait_readable(1.0));
-  auto d = rx.receive();
+  auto d = rx.receive(buf);
   ASSERT_TRUE(d.has_value());
   EXPECT_GE(d->rx_time_s, t_send);
   EXPECT_LT(d->rx_time_s - t_send, 0.5);
@@ -35,6 +37,29 @@ TEST(Udp, NonBlockingLoopbackRoundTrip) {
   Message m("HEARTBEAT");
   ASSERT_TRUE(p.next(m));
   EXPECT_EQ(to_attitude(m).pitch, -0.25f);
+}
+
+TEST(Udp, ReceiveReadsIntoTheCallersBufferAndReportsTruncation) {
+  UdpSocket rx("port", "127.0.0.1", 0);
+  UdpSocket tx;
+  const Endpoint to = parse_endpoint("to", "127.0.0.1:" + std::to_string(rx.local_port()));
+  const std::vector<std::uint8_t> sent = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  std::array<std::uint8_t, 16> big{};
+  std::array<std::uint8_t, 4> small{};
+  ASSERT_TRUE(tx.send_to(to, sent));
+  ASSERT_TRUE(rx.wait_readable(1.0));
+  auto d = rx.receive(big);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->bytes.data(), big.data());  // no copy: the bytes are in the caller's buffer
+  EXPECT_FALSE(d->truncated);
+  EXPECT_EQ(std::vector<std::uint8_t>(d->bytes.begin(), d->bytes.end()), sent);
+  ASSERT_TRUE(tx.send_to(to, sent));
+  ASSERT_TRUE(rx.wait_readable(1.0));
+  d = rx.receive(small);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_TRUE(d->truncated);
+  ASSERT_EQ(d->bytes.size(), 4u);
+  EXPECT_EQ(d->bytes[3], 4);
 }
 
 TEST(Udp, BadEndpointsNameTheField) {
@@ -111,13 +136,14 @@ TEST(LinkMonitor, DeadUdpLinkDetectedWithinHalfASecond) {
     stopped_at = monotonic_s();
   });
   LinkMonitor<Attitude> mon;
+  std::vector<std::uint8_t> buf(kMaxDatagramBytes);
   FrameParser parser;
   Message m("ATTITUDE");
   double lost_at = 0.0;
   const double deadline = monotonic_s() + 5.0;
   while (monotonic_s() < deadline) {
     rx.wait_readable(0.01);
-    while (auto d = rx.receive()) {
+    while (auto d = rx.receive(buf)) {
       parser.feed_datagram(d->bytes);
       while (parser.next(m)) mon.on_sample(to_attitude(m), d->rx_time_s);
     }
@@ -150,6 +176,7 @@ TEST(Relay, AddsTheConfiguredDelayOverRealUdp) {
   UdpSocket tx;
   const Endpoint to = parse_endpoint("to", "127.0.0.1:" + std::to_string(relay_port));
   LatencyEstimator lat;
+  std::vector<std::uint8_t> buf(kMaxDatagramBytes);
   FrameParser parser;
   Message m("ATTITUDE");
   auto send = [&](float pitch) {
@@ -160,7 +187,7 @@ TEST(Relay, AddsTheConfiguredDelayOverRealUdp) {
   };
   int probes_sent = 0, probes_seen = 0;
   auto drain = [&] {
-    while (auto d = sink.receive()) {
+    while (auto d = sink.receive(buf)) {
       parser.feed_datagram(d->bytes);
       while (parser.next(m)) {
         const Attitude a = to_attitude(m);

@@ -49,7 +49,6 @@ TEST(Allocation, UncompensatedRunDoesNotAllocate) {
 }
 
 TEST(Allocation, CompensatedRunDoesNotAllocatePerStep) {
-  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   LoopConfig c = loop();
   c.compensator = make_compensator_hook("kalman:measure=alpha-q-theta-kalman", c.aircraft, {});
   Simulation sim(c);
@@ -81,11 +80,10 @@ TEST(Allocation, VariableDelayTrackingAndDropoutsDoNotAllocate) {
   // Issue 7 items 7-8: a ramping delay, the tracking horizon (the gains
   // table is built at construction; set_horizon_s every frame) and a
   // dropout that loses the link.
-  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   LoopConfig c = loop();
   c.delays.mode = AdditionalDelayMode::interpolated;
   c.compensator = make_compensator_hook("kalman:measure=alpha-q-theta-kalman", c.aircraft, {});
-  c.link.added_delay = DelaySchedule({{0.0, 0.1}, {10.0, 0.1}, {10.0, 0.4}, {45.0, 0.2}});
+  c.link.added_delay = link::DelayProfile::points({{0.0, 0.1}, {10.0, 0.1}, {10.0, 0.4}, {45.0, 0.2}});
   c.link.dropouts = {{20.0, 22.0}};
   c.link.horizon = HorizonPolicy::tracking;
   Simulation sim(c);

@@ -206,13 +206,11 @@ TEST(Experiment, BadAnalysedPilotFieldsNameTheField) {
 }
 
 TEST(Experiment, BadCompensatorSpecNamesField) {
-  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   const std::string bad = std::string(kGood) + "[compensator]\nspec = \"kalman:measure=gamma\"\n";
   EXPECT_EQ(field_of(bad), "compensator.spec");
 }
 
 TEST(Compensator, ConstantInputPredictorRunMatchesUndelayedPlant) {
-  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   // Open-loop stick step at t = 0 held constant; plant sees it 150 ms later.
   // A state predictor whose horizon is the whole loop delay shows, at every
   // display frame after the input has been constant over a full horizon,
@@ -255,7 +253,6 @@ TEST(Compensator, ConstantInputPredictorRunMatchesUndelayedPlant) {
 }
 
 TEST(Compensator, KalmanVariantsFlyAndBeatNoCompensationAt200ms) {
-  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   Experiment e = parse_experiment(replace(kGood, "additional_ms = 100", "additional_ms = 200"), {});
   std::vector<PointSpec> pts{{0, e.config}};
   LoopConfig comp = e.config;

@@ -1,4 +1,4 @@
-// A time-varying link in the loop (issue 7 items 7-8): delay schedules,
+// A time-varying link in the loop (issue 7 items 7-8): delay profiles,
 // the tracking horizon, dropouts (hold and "link lost"), reproducibility.
 #include <gtest/gtest.h>
 
@@ -43,35 +43,7 @@ LoopConfig loop(const std::string& spec = "kalman:measure=alpha-q-theta-kalman,d
   return c;
 }
 
-const DelaySchedule kRamp({{0.0, 0.1}, {45.0, 0.4}});
-
-TEST(DelaySchedule, ClosedFormsJumpsAndCursor) {
-  EXPECT_DOUBLE_EQ(kRamp.at(-1), 0.1);
-  EXPECT_DOUBLE_EQ(kRamp.at(22.5), 0.25);
-  EXPECT_DOUBLE_EQ(kRamp.at(50), 0.4);
-  EXPECT_NEAR(kRamp.mean_s(0, 45), 0.25, 1e-15);
-  EXPECT_NEAR(kRamp.mean_s(0, 90), (0.25 * 45 + 0.4 * 45) / 90, 1e-15);
-  // A jump at 10 s: 100 ms before, 400 ms from then on.
-  const DelaySchedule jump({{0.0, 0.1}, {10.0, 0.1}, {10.0, 0.4}});
-  EXPECT_DOUBLE_EQ(jump.at(9.999), 0.1);
-  EXPECT_DOUBLE_EQ(jump.at(10.0), 0.4);
-  EXPECT_NEAR(jump.mean_s(0, 20), 0.25, 1e-12);
-  DelaySchedule::Cursor cur(&jump), cur2(&kRamp);
-  for (int k = 0; k <= 3000; ++k) {
-    const double t = k / 130.0;
-    ASSERT_EQ(cur.at(t), jump.at(t)) << t;
-    ASSERT_EQ(cur2.at(t), kRamp.at(t)) << t;
-  }
-  try {
-    DelaySchedule({{1.0, 0.1}, {0.5, 0.2}});
-    ADD_FAILURE() << "decreasing times accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "link.delay t_s");
-    EXPECT_EQ(e.value(), "0.5");
-  }
-  EXPECT_THROW(DelaySchedule({{0.0, -0.1}}), InputError);
-  EXPECT_THROW(DelaySchedule(std::vector<std::pair<double, double>>{}), InputError);
-}
+const link::DelayProfile kRamp = link::DelayProfile::points({{0.0, 0.1}, {45.0, 0.4}});
 
 TEST(LinkLoop, BadConfigurationsNameTheField) {
   LoopConfig c = loop();
@@ -143,7 +115,7 @@ TEST(LinkLoop, TrackingHorizonSettlesAfterAJumpWithItsTimeConstant) {
   // constant 1 / (30 ln(16/15)) = 0.52 s): 0.15 (15/16)^6.5 = 99 ms left at
   // 10.5 s, under 1 ms from 13 s on (+ the 4.4 ms mean sample age and stamp bias).
   LoopConfig c = loop();
-  const DelaySchedule jump({{0.0, 0.1}, {10.0, 0.1}, {10.0, 0.25}});
+  const link::DelayProfile jump = link::DelayProfile::points({{0.0, 0.1}, {10.0, 0.1}, {10.0, 0.25}});
   c.link.added_delay = jump;
   c.link.horizon = HorizonPolicy::tracking;
   TimeHistory h;
@@ -166,7 +138,7 @@ TEST(LinkLoop, DropoutHoldsThenFreezesTheDisplayAsLinkLost) {
   // frame after 22.0 s: 1.7 s lost, one loss; the short one only makes
   // stale frames (6 at 30 Hz).
   LoopConfig c = loop();
-  c.link.added_delay = DelaySchedule({{0.0, 0.1}});
+  c.link.added_delay = link::DelayProfile::points({{0.0, 0.1}});
   c.link.dropouts = {{20.0, 22.0}, {30.0, 30.2}};
   TimeHistory h;
   const RunResult r = Simulation(c).run(2, &h);
@@ -203,8 +175,8 @@ TEST(LinkExperiment, ExampleFileAndBadLinkTables) {
   const Experiment e = load_experiment(file);
   const LinkConditions& L = e.config.link;
   ASSERT_TRUE(L.active());
-  EXPECT_DOUBLE_EQ(L.added_delay.at(22.5), 0.25);
-  EXPECT_DOUBLE_EQ(L.added_delay.max_s(), 0.4);
+  EXPECT_DOUBLE_EQ(L.added_delay->at(22.5), 0.25);
+  EXPECT_DOUBLE_EQ(L.added_delay->max_s(), 0.4);
   ASSERT_EQ(L.dropouts.size(), 1u);
   EXPECT_DOUBLE_EQ(L.dropouts[0].start_s, 20.0);
   EXPECT_DOUBLE_EQ(L.dropouts[0].end_s, 22.0);

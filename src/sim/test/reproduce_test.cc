@@ -11,7 +11,6 @@ namespace reckon::sim {
 namespace {
 
 TEST(Reproduce, Section55PatternAndPublishedColumns) {
-  ASSERT_TRUE(compensators_available()) << "sim was built without compensate, so the compensated runs cannot be tested";
   ReproduceOptions o;
   o.runs = 3;
   o.threads = 2;
