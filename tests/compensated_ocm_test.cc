@@ -106,7 +106,8 @@ TEST(CompensatedOcm, KalmanVariantsMatchTheStatePredictor) {
 // view that failed: consistent matrices, a stable filter and loop.
 TEST(CompensatedOcm, PilotMatricesOnTheKalmanView) {
   const af::Aircraft ac = af::load_catalogue_aircraft("utility-uav");
-  const hq::OcmPilot p = hq::ocm_pilot(view(ac, "kalman:measure=alpha-q-theta-kalman,delay=0.1", 0.1));
+  const hq::OcmPilot pilot = hq::ocm_pilot(view(ac, "kalman:measure=alpha-q-theta-kalman,delay=0.1", 0.1));
+  const lti::KalmanPredictorRegulator& p = pilot.regulator;
   const auto n = p.A.rows();
   ASSERT_EQ(p.B.rows(), n);
   ASSERT_EQ(p.C_y.rows(), 2);
@@ -121,7 +122,7 @@ TEST(CompensatedOcm, PilotMatricesOnTheKalmanView) {
   EXPECT_GT(p.observation_noise[0], 0.0);
   EXPECT_GT(p.observation_noise[1], 0.0);
   EXPECT_GT(p.motor_noise, 0.0);
-  EXPECT_NEAR(p.result.cost_J, hq::ocm(view(ac, "predictor:delay=0.1", 0.1)).cost_J, 1e-5 * p.result.cost_J);
+  EXPECT_NEAR(pilot.result.cost_J, hq::ocm(view(ac, "predictor:delay=0.1", 0.1)).cost_J, 1e-5 * pilot.result.cost_J);
 }
 
 }  // namespace

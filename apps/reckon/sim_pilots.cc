@@ -41,8 +41,8 @@ void add_margins(sm::PilotSpec& p, const LoopMargins& m) {
 
 sm::PilotSpec neal_smith_pilot(const sm::PilotRequest& rq, const sm::LoopConfig& c, const lti::DelayedSystem& seen) {
   hq::NealSmithOptions o;
-  o.variant = hq::parse_neal_smith_variant(rq.variant, "pilot.variant");
-  o.category = hq::parse_category(rq.category, "pilot.category");
+  o.variant = rq.variant;
+  o.category = rq.category;
   if (rq.bandwidth_rad_s > 0) o.bandwidth_rad_s = rq.bandwidth_rad_s;
   o.droop_db = rq.droop_db;
   const hq::NealSmithResult r = hq::neal_smith(seen, o);
@@ -85,21 +85,11 @@ sm::PilotSpec ocm_pilot(const sm::PilotRequest& rq, const sm::LoopConfig& c, con
   } catch (const NumericalError& e) {
     throw InputError("pilot.model", "ocm", std::string("the OCM has no solution for this loop: ") + e.what());
   }
-  auto m = std::make_shared<sm::OcmPilotModel>();
-  m->A = op.A;
-  m->B = op.B;
-  m->C_y = op.C_y;
-  m->L = op.L;
-  m->K = op.K;
-  m->neuromuscular_rate_rad_s = op.neuromuscular_rate_rad_s;
-  m->delay_s = op.delay_s;
-  m->observation_noise[0] = op.observation_noise[0];
-  m->observation_noise[1] = op.observation_noise[1];
-  m->motor_noise = op.motor_noise;
+  const lti::KalmanPredictorRegulator& k = op.regulator;
   sm::PilotSpec p = c.pilot;
   p.kind = sm::PilotKind::ocm;
-  p.ocm = m;
-  p.delay_s = op.delay_s;
+  p.ocm = std::make_shared<const lti::KalmanPredictorRegulator>(k);
+  p.delay_s = k.delay_s;
   p.source = "hq OCM solution (omega_w " + format_number(o.forcing_bandwidth_rad_s) + " rad/s, rho_y " +
              format_number(o.observation_noise_ratio) + ", rho_u " + format_number(o.motor_noise_ratio) + ", tau_N " +
              format_number(o.neuromuscular_lag_s) + " s, Pade " + std::to_string(o.pade_order) +
@@ -111,7 +101,7 @@ sm::PilotSpec ocm_pilot(const sm::PilotRequest& rq, const sm::LoopConfig& c, con
   p.report.emplace_back("motor_noise_ratio", o.motor_noise_ratio);
   p.report.emplace_back("forcing_bandwidth_rad_s", o.forcing_bandwidth_rad_s);
   p.report.emplace_back("pade_order", o.pade_order);
-  p.report.emplace_back("ocm_states", static_cast<double>(op.A.rows()));
+  p.report.emplace_back("ocm_states", static_cast<double>(k.A.rows()));
   p.report.emplace_back("predicted_rms_error_deg", r.rms_error * s * kDeg);
   p.report.emplace_back("predicted_rms_stick", r.rms_control * s);
   p.report.emplace_back("cost_J", r.cost_J);
@@ -119,9 +109,9 @@ sm::PilotSpec ocm_pilot(const sm::PilotRequest& rq, const sm::LoopConfig& c, con
   p.report.emplace_back("control_rate_weight", r.control_rate_weight);
   p.report.emplace_back("neuromuscular_lag_s", r.neuromuscular_lag_s);
   p.report.emplace_back("iterations", r.iterations);
-  p.report.emplace_back("observation_noise_e", op.observation_noise[0] * s * s);
-  p.report.emplace_back("observation_noise_e_dot", op.observation_noise[1] * s * s);
-  p.report.emplace_back("motor_noise", op.motor_noise * s * s);
+  p.report.emplace_back("observation_noise_e", k.observation_noise[0] * s * s);
+  p.report.emplace_back("observation_noise_e_dot", k.observation_noise[1] * s * s);
+  p.report.emplace_back("motor_noise", k.motor_noise * s * s);
   if (r.phase_margin_deg) p.report.emplace_back("phase_margin_deg", *r.phase_margin_deg);
   if (r.crossover_rad_s) p.report.emplace_back("crossover_rad_s", *r.crossover_rad_s);
   return p;

@@ -8,7 +8,7 @@
 //    sees gives K_p, lead, lag, delay (and the MIL-STD-1797A integrator);
 //    the sim pilot adds the fast pole p/(s + p) of thesis Section 3.2.2.
 //  - OCM: hq::ocm_pilot() (the converged filter, predictor, gains, noise) as
-//    sim::OcmPilotModel matrices.
+//    the lti::KalmanPredictorRegulator sim steps, passed through.
 // Both report the pilot-vehicle loop's margins with the exact delays.
 #include <optional>
 

@@ -121,13 +121,12 @@ lti::StateSpace pitch_rate_feedback_block(const PitchRateFeedback& f) {
 
 lti::StateSpace permute_states(const lti::StateSpace& sys, const std::vector<int>& order) {
   const int n = sys.n_states();
-  if (static_cast<int>(order.size()) != n)
-    throw InputError("order", std::to_string(order.size()) + " entries", "must list every state once");
+  RECKON_DEMAND(static_cast<int>(order.size()) == n, "permute_states: the order must list every state once");
   lti::Matrix P = lti::Matrix::Zero(n, n);  // x_new = P x_old
   std::vector<bool> seen(n, false);
   for (int i = 0; i < n; ++i) {
     const int j = order[i];
-    if (j < 0 || j >= n || seen[j]) throw InputError("order", std::to_string(j), "is not a permutation of the states");
+    RECKON_DEMAND(j >= 0 && j < n && !seen[j], "permute_states: " + std::to_string(j) + " breaks the permutation");
     seen[j] = true;
     P(i, j) = 1.0;
   }

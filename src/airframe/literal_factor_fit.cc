@@ -123,9 +123,17 @@ FitResult fit_literal_factors(const PublishedShortPeriod& published, double u0_m
     opt.set_ftol_abs(options.ftol_abs);
     opt.set_xtol_rel(options.xtol_rel);
     opt.set_maxeval(options.max_evaluations);
+    // NLopt reports its own failures (round-off limited, a generic failure,
+    // a forced stop) as std::runtime_error; reckon's errors from the
+    // objective pass through as they are, and a logic error (a bad argument,
+    // a bug) is not reported as a failed fit.
     try {
       opt.optimize(x, cost);
-    } catch (const std::exception& e) {
+    } catch (const InputError&) {
+      throw;
+    } catch (const NumericalError&) {
+      throw;
+    } catch (const std::runtime_error& e) {
       throw NumericalError(std::string("literal-factor fit (NLopt Nelder-Mead) failed: ") + e.what());
     }
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "airframe/gust.h"
 #include "common/error.h"
 #include "lti/connect.h"
 #include "lti/riccati.h"
@@ -55,10 +56,9 @@ lti::StateSpace section55_model(const airframe::Aircraft& ac, KalmanVariant v) {
 
 KalmanDesign design_kalman(const airframe::Aircraft& ac, const lti::StateSpace& model, const KalmanPredictorOptions& o) {
   if (!uses_kalman_filter(o.variant)) throw InputError("measure", to_string(o.variant), "this variant has no Kalman filter");
-  TurbulenceOptions t = o.turbulence;
-  if (o.airspeed_from_aircraft) t.airspeed_ft_s = ac.derivatives.u0_m_s / 0.3048;
-  const lti::StateSpace filter = turbulence_filter(t);
-  const AugmentedModel aug = augment_with_turbulence(model, gust_input(ac, model), filter);
+  const lti::StateSpace filter =
+      airframe::turbulence_filter(o.turbulence, o.turbulence_airspeed_m_s.value_or(ac.derivatives.u0_m_s));
+  const AugmentedModel aug = augment_with_turbulence(model, airframe::gust_input(ac, model, "gust input"), filter);
   KalmanDesign d;
   d.augmented = aug.sys;
   d.G = aug.G;

@@ -12,14 +12,16 @@
 //
 // Kalman gain L = P C' R^{-1} with P from eq. 5.9; Q = diag(.01, .01)
 // (eq. 5.10), R = diag(1/30, 1/20, 1/30) (eq. 5.11) for (alpha, q, theta),
-// the rows of R for the measured states. Q, R are read in the thesis'
-// display units (measurements in deg, gust noise in ft/s) and converted to
-// the model's radians: R_rad = R (pi/180)^2.
+// the rows of R for the measured states. R is read in the thesis' display
+// units (deg) and converted to the model's radians: R_rad = R (pi/180)^2;
+// Q is the intensity of the unit white noise that drives the forming filter
+// (its scale sigma_w is in the filter, in m/s).
 #include <optional>
 #include <string>
 #include <variant>
 
 #include "airframe/aircraft.h"
+#include "airframe/turbulence.h"
 #include "compensate/observer_predictor.h"
 #include "compensate/state_predictor.h"
 #include "compensate/turbulence.h"
@@ -39,8 +41,11 @@ struct KalmanPredictorOptions {
   double delay_s = 0.0;
   lti::Matrix Q = lti::Matrix::Identity(2, 2) * 0.01;  // eq. 5.10
   lti::Vector R_alpha_q_theta = (lti::Vector(3) << 1.0 / 30, 1.0 / 20, 1.0 / 30).finished();  // eq. 5.11, deg^2
-  TurbulenceOptions turbulence;  // airspeed defaults to the aircraft's
-  bool airspeed_from_aircraft = true;
+  // Eq. 5.1 as the thesis prints it, L = 500 ft, sigma_w = 1 ft/s (not stated
+  // by the thesis), at the aircraft's u0 unless an airspeed is given
+  // (69.7 ft/s for the UAV).
+  airframe::TurbulenceSpec turbulence{airframe::TurbulenceKind::von_karman_5_1_factored, 0.3048, 500 * 0.3048, 0.0};
+  std::optional<double> turbulence_airspeed_m_s;
   InputModel input;
 };
 

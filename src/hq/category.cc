@@ -11,13 +11,4 @@ Category parse_category(const std::string& text, const std::string& field) {
   throw InputError(field, "'" + text + "'", "unknown flight-phase category; expected A, B or C");
 }
 
-std::string to_string(Category c) {
-  switch (c) {
-    case Category::A: return "A";
-    case Category::B: return "B";
-    case Category::C: return "C";
-  }
-  return "?";
-}
-
 }  // namespace reckon::hq

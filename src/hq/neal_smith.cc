@@ -52,11 +52,6 @@ struct Loop {
   double closed_db(double w) const { return closed_db(w, plant.response(w)); }
 };
 
-struct Grid {
-  std::vector<double> w;
-  std::vector<cd> p;
-};
-
 // Closed-loop stability of 1 + L on the exact-delay loop (Nyquist, no open-loop
 // right-half-plane poles; k free integrators in L): the unwrapped change of
 // arg(1 + L(jw)) over 0+ < w < inf must be k pi/2.
@@ -82,8 +77,6 @@ NealSmithVariant parse_neal_smith_variant(const std::string& text, const std::st
   throw InputError(field, "'" + text + "'", "unknown Neal-Smith variant; expected original or milstd");
 }
 
-std::string to_string(NealSmithVariant v) { return v == NealSmithVariant::original ? "original" : "milstd"; }
-
 double neal_smith_bandwidth_rad_s(Category c) {
   switch (c) {
     case Category::A: return 3.5;
@@ -100,6 +93,203 @@ std::pair<double, double> neal_smith_lead_lag(double phi_deg, double w) {
   const double tau1 = x / w;
   return {tau1, 1.0 / (tau1 * w * w)};
 }
+
+namespace {
+
+// The plant response cached on a log grid 1e-3 wbw .. 30 wbw, wbw itself on it.
+struct Grid {
+  std::vector<double> w;
+  std::vector<cd> p;
+  int i_bw = 0;  // index of wbw
+};
+
+Grid response_grid(const lti::DelayedSystem& sys, double wbw) {
+  Grid grid;
+  const double w_lo = 1e-3 * wbw, w_hi = 30 * wbw;
+  const int per_decade = 800;
+  const int n_below = 3 * per_decade;
+  for (int i = 0; i <= n_below; ++i) grid.w.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
+  grid.w.back() = wbw;
+  grid.i_bw = n_below;
+  for (int i = 1; wbw * std::pow(10.0, static_cast<double>(i) / per_decade) <= w_hi; ++i)
+    grid.w.push_back(wbw * std::pow(10.0, static_cast<double>(i) / per_decade));
+  for (double w : grid.w) grid.p.push_back(sys.response(w));
+  return grid;
+}
+
+// The pilot as a function of his compensation phi at wbw: the lead/lag of
+// criteria.md 2.3 and the gain K_p that puts the loop on the closed-loop
+// -90 deg contour at wbw, |L| = -cos(arg L), on the principal branch
+// arg L in (-180, -90). set_pilot() leaves `loop` holding that pilot.
+struct PilotSearch {
+  Loop& loop;
+  const Grid& grid;
+  double wbw;
+  double w_res_max;  // the resonance is searched up to here
+
+  void set_pilot(double phi) const {
+    const auto [t1, t2] = neal_smith_lead_lag(phi, wbw);
+    loop.tau1 = t1;
+    loop.tau2 = t2;
+    loop.gain = 1.0;
+    const cd l0 = loop.open(wbw, grid.p[static_cast<std::size_t>(grid.i_bw)]);
+    loop.gain = -std::cos(std::arg(l0)) / std::abs(l0);
+  }
+
+  // The least |theta/theta_c| for w <= wbw, refined by golden section at an
+  // interior minimum; its frequency in *w_at when asked.
+  double droop(double phi, double* w_at = nullptr) const {
+    set_pilot(phi);
+    double m = std::numeric_limits<double>::infinity();
+    int im = 0;
+    for (int i = 0; i <= grid.i_bw; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const double c = loop.closed_db(grid.w[k], grid.p[k]);
+      if (c < m) {
+        m = c;
+        im = i;
+      }
+    }
+    const auto km = static_cast<std::size_t>(im);
+    if (im > 0 && im < grid.i_bw) {
+      const double x = golden_maximum([this](double lw) { return -loop.closed_db(std::exp(lw)); }, std::log(grid.w[km - 1]),
+                                      std::log(grid.w[km + 1]), 1e-12);
+      m = std::min(m, loop.closed_db(std::exp(x)));
+      if (w_at) *w_at = std::exp(x);
+    } else if (w_at) {
+      *w_at = grid.w[km];
+    }
+    return m;
+  }
+
+  // The largest |theta/theta_c| above the droop frequency (so it may be
+  // negative, criteria.md 2.3), up to w_res_max: above the pilot's roll-off
+  // the pure lead of eq. 2.17 is not a pilot (with a feedthrough loop its
+  // gain, and so a spurious peak, grows without bound there).
+  double resonance(double phi, double* w_at) const {
+    double w_droop = 0;
+    droop(phi, &w_droop);
+    double m = -std::numeric_limits<double>::infinity();
+    std::size_t im = 0;
+    for (std::size_t i = 0; i < grid.w.size() && grid.w[i] <= w_res_max; ++i) {
+      if (grid.w[i] < w_droop) continue;
+      const double c = loop.closed_db(grid.w[i], grid.p[i]);
+      if (c > m) {
+        m = c;
+        im = i;
+      }
+    }
+    *w_at = grid.w[im];
+    if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop && grid.w[im + 1] <= w_res_max) {
+      const double x = golden_maximum([this](double lw) { return loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),
+                                      std::log(grid.w[im + 1]), 1e-12);
+      const double c = loop.closed_db(std::exp(x));
+      if (c > m) {
+        m = c;
+        *w_at = std::exp(x);
+      }
+    }
+    return m;
+  }
+};
+
+// Admissible phi: |phi| < 90 and arg(L0(wbw)) + phi in (-180, -90) + 360 n,
+// theta = arg(L0(wbw)) in degrees (principal).
+std::vector<std::pair<double, double>> admissible_compensation(double theta) {
+  std::vector<std::pair<double, double>> ranges;
+  for (int n = -2; n <= 2; ++n) {
+    const double lo = std::max(-89.5, -180.0 - theta + 360.0 * n + 0.05);
+    const double hi = std::min(89.5, -90.0 - theta + 360.0 * n - 0.05);
+    if (hi > lo) ranges.emplace_back(lo, hi);
+  }
+  return ranges;
+}
+
+struct Candidate {
+  double phi, resonance, w_res;
+};
+struct Candidates {
+  std::vector<Candidate> stable;
+  int unstable = 0;
+};
+
+// Every phi where the droop meets the rule (a sign change of droop - rule on
+// 120 steps per range, refined by Brent), split into closed-loop stable
+// pilots (with their resonance) and unstable ones.
+Candidates droop_solutions(const PilotSearch& search, const std::vector<std::pair<double, double>>& ranges,
+                           double droop_db, int integrators, double w_lo) {
+  Candidates out;
+  auto excess = [&search, droop_db](double phi) { return search.droop(phi) - droop_db; };
+  for (const auto& [lo, hi] : ranges) {
+    const int n = 120;
+    double prev_phi = lo, prev = excess(lo);
+    for (int i = 1; i <= n; ++i) {
+      const double phi = lo + (hi - lo) * i / n;
+      const double g = excess(phi);
+      if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) {
+        const double root = brent_root(excess, prev_phi, phi, 1e-9);
+        search.set_pilot(root);
+        if (closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
+          double w_res = 0;
+          const double res = search.resonance(root, &w_res);
+          out.stable.push_back({root, res, w_res});
+        } else {
+          ++out.unstable;
+        }
+      }
+      prev_phi = phi;
+      prev = g;
+    }
+  }
+  return out;
+}
+
+// Phase margin at the lowest gain crossover |L| = 1 of the loop's current
+// pilot, walking the unwrapped phase of L (plant continued from 0+, pilot
+// terms analytic at w_lo).
+std::optional<double> phase_margin(const lti::DelayedSystem& sys, const Loop& loop, double w_lo, double wbw) {
+  const double anchor = sys.bode({w_lo}).phase_deg.at(0) + std::arg(loop.pilot(w_lo)) * kDeg -
+                        w_lo * loop.pilot_delay_s * kDeg + (loop.integrator ? (std::atan(5 * w_lo) * kDeg - 90.0) : 0.0);
+  ResponseWalk walk([&loop](double w) { return loop.open(w); }, w_lo, anchor, max_path_delay_s(sys) + loop.pilot_delay_s);
+  while (walk.last().w_rad_s < std::max(1e3, 100 * wbw)) {
+    const ResponseSample a = walk.last();
+    walk.step();
+    const ResponseSample& b = walk.last();
+    if (a.mag_db >= 0 && b.mag_db < 0) {
+      const double wc = refine_crossing(walk, a, b, [](const ResponseSample& x) { return x.mag_db; });
+      return 180.0 + walk.at(a, wc).phase_deg;
+    }
+  }
+  return std::nullopt;
+}
+
+// Closed-loop damping from a Pade model: 1 + L = 0 with every delay replaced
+// by an order-6 approximant; the oscillatory pole nearest j w_res.
+std::optional<double> closed_loop_damping(const lti::DelayedSystem& sys, const Loop& loop, double w_res) {
+  const lti::TransferFunction p = lti::to_transfer_function(sys.pade_state_space(6));
+  const lti::TransferFunction d = lti::pade(loop.pilot_delay_s, 6);
+  Eigen::VectorXd num = loop.gain * lti::poly_multiply(lti::poly_multiply(p.num, d.num), Eigen::Vector2d(loop.tau1, 1.0));
+  Eigen::VectorXd den = lti::poly_multiply(lti::poly_multiply(p.den, d.den), Eigen::Vector2d(loop.tau2, 1.0));
+  if (loop.integrator) {
+    num = lti::poly_multiply(num, Eigen::Vector2d(5.0, 1.0));
+    den = lti::poly_multiply(den, Eigen::Vector2d(1.0, 0.0));
+  }
+  const Eigen::VectorXcd roots = lti::poly_roots(lti::poly_add(den, num));
+  const cd target(0, w_res);
+  double best_dist = std::numeric_limits<double>::infinity();
+  std::optional<double> zeta;
+  for (Eigen::Index i = 0; i < roots.size(); ++i) {
+    if (roots(i).imag() <= 1e-9) continue;
+    const double dist = std::abs(roots(i) - target);
+    if (dist < best_dist) {
+      best_dist = dist;
+      zeta = -roots(i).real() / std::abs(roots(i));
+    }
+  }
+  return zeta;
+}
+
+}  // namespace
 
 NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions& opts) {
   if (!sys.is_stable(true))
@@ -124,120 +314,15 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
   loop.stability_pole = opts.stability_pole_rad_s;
   r.stability_pole_rad_s = opts.stability_pole_rad_s;
 
-  // Plant response cached on a log grid 1e-3 wbw .. 30 wbw (wbw itself on it).
-  Grid grid;
-  const double w_lo = 1e-3 * wbw, w_hi = 30 * wbw;
-  const int per_decade = 800;
-  const int n_below = 3 * per_decade;
-  for (int i = 0; i <= n_below; ++i) grid.w.push_back(w_lo * std::pow(10.0, static_cast<double>(i) / per_decade));
-  grid.w.back() = wbw;
-  const int i_bw = n_below;
-  for (int i = 1; wbw * std::pow(10.0, static_cast<double>(i) / per_decade) <= w_hi; ++i)
-    grid.w.push_back(wbw * std::pow(10.0, static_cast<double>(i) / per_decade));
-  for (double w : grid.w) grid.p.push_back(sys.response(w));
-
-  const cd fixed_bw = loop.fixed(wbw, grid.p[i_bw]);
-
-  // For compensation phi: K_p puts the loop on the closed-loop -90 deg contour
-  // at wbw, |L| = -cos(arg L), on the principal branch arg L in (-180, -90).
-  auto set_pilot = [&](double phi) {
-    const auto [t1, t2] = neal_smith_lead_lag(phi, wbw);
-    loop.tau1 = t1;
-    loop.tau2 = t2;
-    loop.gain = 1.0;
-    const cd l0 = loop.open(wbw, grid.p[i_bw]);
-    loop.gain = -std::cos(std::arg(l0)) / std::abs(l0);
-  };
-  auto droop_at = [&](double phi, double* w_at = nullptr) {
-    set_pilot(phi);
-    double m = std::numeric_limits<double>::infinity();
-    int im = 0;
-    for (int i = 0; i <= i_bw; ++i) {
-      const double c = loop.closed_db(grid.w[i], grid.p[i]);
-      if (c < m) {
-        m = c;
-        im = i;
-      }
-    }
-    if (im > 0 && im < i_bw) {  // refine an interior minimum
-      const double x = golden_maximum([&](double lw) { return -loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),
-                                      std::log(grid.w[im + 1]), 1e-12);
-      m = std::min(m, loop.closed_db(std::exp(x)));
-      if (w_at) *w_at = std::exp(x);
-    } else if (w_at) {
-      *w_at = grid.w[im];
-    }
-    return m;
-  };
-  // Resonance: the largest |theta/theta_c| above the droop frequency (the
-  // frequency of the droop minimum), so it may be negative (criteria.md 2.3).
-  // Searched up to the pilot's roll-off when one is set: above it the pure
-  // lead of eq. 2.17 is not a pilot (with a feedthrough loop its gain, and so
-  // a spurious peak, grows without bound there).
+  const Grid grid = response_grid(sys, wbw);
+  const double w_lo = 1e-3 * wbw, w_hi = 30 * wbw;  // the grid's ends
   const double w_res_max = opts.stability_pole_rad_s > 0 ? std::min(w_hi, opts.stability_pole_rad_s) : w_hi;
-  auto resonance_at = [&](double phi, double* w_at) {
-    double w_droop = 0;
-    droop_at(phi, &w_droop);
-    double m = -std::numeric_limits<double>::infinity();
-    std::size_t im = 0;
-    for (std::size_t i = 0; i < grid.w.size() && grid.w[i] <= w_res_max; ++i) {
-      if (grid.w[i] < w_droop) continue;
-      const double c = loop.closed_db(grid.w[i], grid.p[i]);
-      if (c > m) {
-        m = c;
-        im = i;
-      }
-    }
-    *w_at = grid.w[im];
-    if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop && grid.w[im + 1] <= w_res_max) {
-      const double x = golden_maximum([&](double lw) { return loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),
-                                      std::log(grid.w[im + 1]), 1e-12);
-      const double c = loop.closed_db(std::exp(x));
-      if (c > m) {
-        m = c;
-        *w_at = std::exp(x);
-      }
-    }
-    return m;
-  };
+  const PilotSearch search{loop, grid, wbw, w_res_max};
 
-  // Admissible phi: |phi| < 90 and arg(L0(wbw)) + phi in (-180, -90) + 360 n.
-  const double theta = std::arg(fixed_bw) * kDeg;  // principal, (-180, 180]
-  std::vector<std::pair<double, double>> ranges;
-  for (int n = -2; n <= 2; ++n) {
-    const double lo = std::max(-89.5, -180.0 - theta + 360.0 * n + 0.05);
-    const double hi = std::min(89.5, -90.0 - theta + 360.0 * n - 0.05);
-    if (hi > lo) ranges.emplace_back(lo, hi);
-  }
-
-  struct Candidate {
-    double phi, resonance, w_res;
-  };
-  std::vector<Candidate> stable;
-  int unstable_roots = 0;
-  for (const auto& [lo, hi] : ranges) {
-    const int n = 120;
-    double prev_phi = lo, prev = droop_at(lo) - opts.droop_db;
-    for (int i = 1; i <= n; ++i) {
-      const double phi = lo + (hi - lo) * i / n;
-      const double g = droop_at(phi) - opts.droop_db;
-      if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) {
-        const double root = brent_root([&](double x) { return droop_at(x) - opts.droop_db; }, prev_phi, phi, 1e-9);
-        set_pilot(root);
-        if (closed_loop_stable(loop, k, w_lo, wbw)) {
-          double w_res = 0;
-          const double res = resonance_at(root, &w_res);
-          stable.push_back({root, res, w_res});
-        } else {
-          ++unstable_roots;
-        }
-      }
-      prev_phi = phi;
-      prev = g;
-    }
-  }
-  if (stable.empty()) {
-    const std::string text = unstable_roots > 0
+  const cd fixed_bw = loop.fixed(wbw, grid.p[static_cast<std::size_t>(grid.i_bw)]);
+  const Candidates found = droop_solutions(search, admissible_compensation(std::arg(fixed_bw) * kDeg), opts.droop_db, k, w_lo);
+  if (found.stable.empty()) {
+    const std::string text = found.unstable > 0
                                  ? "every pilot meeting the bandwidth and droop rules destabilises the loop"
                                  : "no pilot compensation in (-90, 90) deg meets the bandwidth and droop rules";
     for (const char* key : {"pilot_gain", "lead_s", "lag_s", "compensation_deg", "resonance_db", "droop_db",
@@ -246,65 +331,26 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
     return r;
   }
   // The pilot takes the least resonant of the stable solutions.
-  const Candidate best = *std::min_element(stable.begin(), stable.end(),
+  const Candidate best = *std::min_element(found.stable.begin(), found.stable.end(),
                                            [](const Candidate& a, const Candidate& b) { return a.resonance < b.resonance; });
-  set_pilot(best.phi);
+  search.set_pilot(best.phi);
   r.pilot_gain = loop.gain;
   r.lead_s = loop.tau1;
   r.lag_s = loop.tau2;
   r.compensation_deg = std::arg(cd(1, wbw * loop.tau1) / cd(1, wbw * loop.tau2)) * kDeg;
   r.resonance_db = best.resonance;
   r.resonance_rad_s = best.w_res;
-  r.droop_db = droop_at(best.phi);
-  set_pilot(best.phi);
+  r.droop_db = search.droop(best.phi);
+  search.set_pilot(best.phi);
 
-  // Phase margin at the lowest gain crossover |L| = 1.
-  {
-    // Unwrapped phase of L: plant (lti, continued from 0+) + pilot terms, analytic at w_lo.
-    const double anchor = sys.bode({w_lo}).phase_deg.at(0) + std::arg(loop.pilot(w_lo)) * kDeg -
-                          w_lo * r.pilot_delay_s * kDeg +
-                          (r.integrator_added ? (std::atan(5 * w_lo) * kDeg - 90.0) : 0.0);
-    ResponseWalk walk([&loop](double w) { return loop.open(w); }, w_lo, anchor,
-                      max_path_delay_s(sys) + r.pilot_delay_s);
-    std::optional<double> pm;
-    while (walk.last().w_rad_s < std::max(1e3, 100 * wbw)) {
-      const ResponseSample a = walk.last();
-      walk.step();
-      const ResponseSample& b = walk.last();
-      if (a.mag_db >= 0 && b.mag_db < 0) {
-        const double wc = refine_crossing(walk, a, b, [](const ResponseSample& s) { return s.mag_db; });
-        pm = 180.0 + walk.at(a, wc).phase_deg;
-        break;
-      }
-    }
-    if (pm) r.phase_margin_deg = *pm;
-    else why("phase_margin_deg", "the pilot-vehicle loop gain never crosses 0 dB");
-  }
-
-  // Closed-loop damping from a Pade model: 1 + L = 0 with every delay replaced
-  // by an order-6 approximant; the pole nearest j*omega_resonance.
+  r.phase_margin_deg = phase_margin(sys, loop, w_lo, wbw);
+  if (!r.phase_margin_deg) why("phase_margin_deg", "the pilot-vehicle loop gain never crosses 0 dB");
+  // A Pade loop that cannot be formed (a singular realisation) is a reason,
+  // not a failure of the criterion; anything else is a bug and propagates.
   try {
-    const lti::TransferFunction p = lti::to_transfer_function(sys.pade_state_space(6));
-    const lti::TransferFunction d = lti::pade(r.pilot_delay_s, 6);
-    Eigen::VectorXd num = loop.gain * lti::poly_multiply(lti::poly_multiply(p.num, d.num), Eigen::Vector2d(loop.tau1, 1.0));
-    Eigen::VectorXd den = lti::poly_multiply(lti::poly_multiply(p.den, d.den), Eigen::Vector2d(loop.tau2, 1.0));
-    if (r.integrator_added) {
-      num = lti::poly_multiply(num, Eigen::Vector2d(5.0, 1.0));
-      den = lti::poly_multiply(den, Eigen::Vector2d(1.0, 0.0));
-    }
-    const Eigen::VectorXcd roots = lti::poly_roots(lti::poly_add(den, num));
-    const cd target(0, best.w_res);
-    double best_dist = std::numeric_limits<double>::infinity();
-    for (Eigen::Index i = 0; i < roots.size(); ++i) {
-      if (roots(i).imag() <= 1e-9) continue;
-      const double dist = std::abs(roots(i) - target);
-      if (dist < best_dist) {
-        best_dist = dist;
-        r.closed_loop_damping = -roots(i).real() / std::abs(roots(i));
-      }
-    }
+    r.closed_loop_damping = closed_loop_damping(sys, loop, best.w_res);
     if (!r.closed_loop_damping) why("closed_loop_damping", "no oscillatory closed-loop pole");
-  } catch (const std::exception& e) {
+  } catch (const NumericalError& e) {
     why("closed_loop_damping", std::string("Pade closed loop failed: ") + e.what());
   }
 

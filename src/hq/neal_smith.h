@@ -14,12 +14,11 @@
 
 namespace reckon::hq {
 
-enum class NealSmithVariant {
-  original,  // Neal & Smith 1970: pilot delay 0.3 s
-  milstd,    // MIL-STD-1797A: 0.25 s, and (5s+1)/s when the plant has no free s
-};
+// original (Neal & Smith 1970: pilot delay 0.3 s) or milstd (MIL-STD-1797A:
+// 0.25 s, and (5s+1)/s when the plant has no free s); airframe's enum.
+using airframe::NealSmithVariant;
+// "original", "milstd" (or "mil-std", "1797a"); InputError naming `field`.
 NealSmithVariant parse_neal_smith_variant(const std::string& text, const std::string& field = "--variant");
-std::string to_string(NealSmithVariant v);
 
 // Table 2.1 (criteria.md 2.2): A 3.5, B 1.5, C (landing) 2.5 rad/s.
 double neal_smith_bandwidth_rad_s(Category c);

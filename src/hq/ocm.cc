@@ -10,6 +10,7 @@
 #include "hq/neal_smith_levels.h"
 #include "hq/response_walk.h"
 #include "hq/root_finding.h"
+#include "lti/lyapunov.h"
 #include "lti/matrix_exponential.h"
 #include "lti/minimal_realisation.h"
 #include "lti/riccati.h"
@@ -28,20 +29,6 @@ constexpr double kDeg = 180.0 / kPi;
 // Section 5.5 Kalman views' duplicated filter modes are found from 1e-10
 // (the UAV at 0.1 s), none of the catalogue's own modes before 1e-6.
 constexpr double kMinimalTol = 1e-8;
-
-// A X + X A' + Q = 0 by Kronecker products (the OCM's matrices are small).
-Matrix lyapunov(const Matrix& A, const Matrix& Q) {
-  const Eigen::Index n = A.rows();
-  const Matrix I = Matrix::Identity(n, n);
-  // vec(A X) = (I kron A) vec X, vec(X A') = (A kron I) vec X (column-major).
-  Matrix K2(n * n, n * n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) K2.block(i * n, j * n, n, n) = (i == j ? A : Matrix::Zero(n, n)) + A(i, j) * I;
-  const Vector q = Eigen::Map<const Vector>(Q.data(), n * n);
-  const Vector x = K2.partialPivLu().solve(-q);
-  Matrix X = Eigen::Map<const Matrix>(x.data(), n, n);
-  return 0.5 * (X + X.transpose());
-}
 
 // integral_0^h e^{As} W e^{A's} ds over one step by Van Loan (1978).
 Matrix van_loan_step(const Matrix& A, const Matrix& W, double h) {
@@ -198,7 +185,7 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
     const lti::KalmanResult kf = lti::kalman_continuous(Ae, Matrix::Identity(n, n), m.Cy, W, Matrix(Vy.asDiagonal()));
     Lk = kf.L;
     const Matrix Etau = Phi * kf.P * Phi.transpose() + covariance_integral(Ae, W, tau);
-    Xhat = lyapunov(Acl, Phi * Lk * Matrix(Vy.asDiagonal()) * Lk.transpose() * Phi.transpose());
+    Xhat = lti::lyapunov_continuous(Acl, Phi * Lk * Matrix(Vy.asDiagonal()) * Lk.transpose() * Phi.transpose());
     X = Xhat + Etau;
     Etau_last = Etau;
     const Matrix Ey = m.Cy * X * m.Cy.transpose();
@@ -237,12 +224,11 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
   return sol;
 }
 
-}  // namespace
-
-OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
+// The criterion's numbers from a converged solution: cost, RMS, HQR,
+// crossover and the Bacon-Schmidt measures.
+OcmResult analyse(const lti::DelayedSystem& sys, const OcmOptions& o, const Solution& sol) {
   OcmResult r;
   auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
-  const Solution sol = solve(sys, o);
   const Model& m = sol.m;
   const Matrix &K = sol.K, &Kx = sol.Kx, &Ae = sol.Ae, &Phi = sol.Phi, &Lk = sol.Lk, &X = sol.X, &Xhat = sol.Xhat,
                &Etau_last = sol.Etau;
@@ -312,21 +298,27 @@ OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) {
   return r;
 }
 
+}  // namespace
+
+OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& o) { return analyse(sys, o, solve(sys, o)); }
+
 OcmPilot ocm_pilot(const lti::DelayedSystem& sys, const OcmOptions& o) {
+  // One solution serves both the matrices and the criterion's numbers.
   const Solution sol = solve(sys, o);
   OcmPilot p;
-  p.A = sol.Ae;
-  p.B = sol.m.B0;
-  p.C_y = sol.m.Cy;
-  p.L = sol.Lk;
-  p.K = sol.Kx;
-  p.u_index = sol.m.iu;
-  p.neuromuscular_rate_rad_s = sol.Lu;
-  p.delay_s = o.observation_delay_s;
-  p.observation_noise[0] = sol.Vy(0);
-  p.observation_noise[1] = sol.Vy(1);
-  p.motor_noise = sol.Vu;
-  p.result = ocm(sys, o);
+  lti::KalmanPredictorRegulator& k = p.regulator;
+  k.A = sol.Ae;
+  k.B = sol.m.B0;
+  k.C_y = sol.m.Cy;
+  k.L = sol.Lk;
+  k.K = sol.Kx;
+  k.u_index = sol.m.iu;
+  k.neuromuscular_rate_rad_s = sol.Lu;
+  k.delay_s = o.observation_delay_s;
+  k.observation_noise[0] = sol.Vy(0);
+  k.observation_noise[1] = sol.Vy(1);
+  k.motor_noise = sol.Vu;
+  p.result = analyse(sys, o, sol);
   return p;
 }
 

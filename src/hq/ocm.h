@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "lti/delayed_system.h"
+#include "lti/kalman_predictor_regulator.h"
 
 namespace reckon::hq {
 
@@ -58,28 +59,15 @@ struct OcmResult {
 OcmResult ocm(const lti::DelayedSystem& sys, const OcmOptions& opts = {});
 
 // The converged OCM pilot as matrices a time-domain simulation can step
-// (sim's `ocm` pilot). chi is the pilot's internal model (plant with its
-// delay as a Pade approximant, command filter c, c_dot, stick u). He observes
-// y(t) = [e, e_dot](t - tau) + v_y and
-//   estimates p ~ chi(t - tau):  p' = A p + B nu(t - tau) + L (y - C_y p)
-//   predicts across tau:  chi_hat = e^{A tau} p + int_{t-tau}^t e^{A(t-s)} B nu(s) ds
-//   commands:  nu = -K chi_hat                      (nu = L_u u_c)
-//   moves the stick:  u' = -L_u u + nu + L_u v_m    (neuromuscular lag, motor noise)
-// v_y and v_m are white with the converged intensities (E v(t)v(t+s) = V delta(s)),
-// for a command of unit variance (they scale with its variance). Units: e in
-// the model's output (rad for an aircraft's pilot_model()), u in stick units.
+// (sim's `ocm` pilot): lti::KalmanPredictorRegulator with chi the pilot's
+// internal model (plant with its delay as a Pade approximant, command filter
+// c, c_dot, stick u), observations y = [e, e_dot](t - tau) + v_y, nu = L_u u_c.
+// The noise intensities are for a command of unit variance (they scale with
+// its variance). Units: e in the model's output (rad for an aircraft's
+// pilot_model()), u in stick units.
 struct OcmPilot {
-  lti::Matrix A;    // n x n, A_e: the internal model with the neuromuscular lag
-  lti::Matrix B;    // n x 1, where nu enters (u_dot)
-  lti::Matrix C_y;  // 2 x n, observations [e, e_dot]
-  lti::Matrix L;    // n x 2, steady-state Kalman gain
-  lti::Matrix K;    // 1 x n, K_x (zero on u: that part is the lag L_u)
-  int u_index = 0;  // the stick's state in chi
-  double neuromuscular_rate_rad_s = 0.0;  // L_u = 1/tau_N
-  double delay_s = 0.0;                   // tau, the perceptual delay
-  double observation_noise[2] = {0, 0};   // V_y for e, e_dot
-  double motor_noise = 0.0;               // V_u (stick units^2 s)
-  OcmResult result;  // ocm() for the same system and options
+  lti::KalmanPredictorRegulator regulator;
+  OcmResult result;  // ocm() for the same system and options (the same solution)
 };
 OcmPilot ocm_pilot(const lti::DelayedSystem& sys, const OcmOptions& opts = {});
 

@@ -7,6 +7,7 @@
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/number.h"
 
 namespace reckon::hq {
 
@@ -48,11 +49,9 @@ std::vector<Row> read_csv(const std::filesystem::path& path) {
 std::optional<double> number(const Row& r, const std::string& key) {
   auto it = r.find(key);
   if (it == r.end() || it->second.empty()) return std::nullopt;
-  try {
-    return std::stod(it->second);
-  } catch (const std::exception&) {
-    throw InputError(key, it->second, "not a number in the thesis table");
-  }
+  const std::optional<double> v = to_finite_number(it->second);
+  if (!v) throw InputError(key, it->second, "not a number in the thesis table");
+  return v;
 }
 
 struct Flown {

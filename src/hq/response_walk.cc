@@ -24,8 +24,8 @@ double max_path_delay_s(const lti::DelayedSystem& sys) {
 
 ResponseWalk::ResponseWalk(Response g, double w_start_rad_s, double anchor_phase_deg, double max_delay_s)
     : g_(std::move(g)), max_delay_s_(max_delay_s) {
-  if (!(w_start_rad_s > 0) || !std::isfinite(w_start_rad_s))
-    throw InputError("w_start_rad_s", format_number(w_start_rad_s), "must be a positive frequency");
+  RECKON_DEMAND(w_start_rad_s > 0 && std::isfinite(w_start_rad_s),
+                "ResponseWalk: the start frequency must be positive, got " + format_number(w_start_rad_s));
   ResponseSample s;
   s.w_rad_s = w_start_rad_s;
   s.g = g_(w_start_rad_s);
@@ -52,8 +52,7 @@ ResponseSample ResponseWalk::at(const ResponseSample& from, double w_rad_s) cons
 ResponseSample ResponseWalk::at(double w_rad_s) const {
   auto it = std::upper_bound(samples_.begin(), samples_.end(), w_rad_s,
                              [](double w, const ResponseSample& s) { return w < s.w_rad_s; });
-  if (it == samples_.begin())
-    throw InputError("w_rad_s", format_number(w_rad_s), "below the walked frequency range");
+  RECKON_DEMAND(it != samples_.begin(), "ResponseWalk::at: " + format_number(w_rad_s) + " rad/s is below the walked range");
   return make(w_rad_s, *(it - 1));
 }
 

@@ -7,7 +7,7 @@
 namespace reckon::lti {
 
 Matrix expm(const Matrix& M) {
-  if (M.rows() != M.cols()) throw InputError("matrix", std::to_string(M.rows()) + "x" + std::to_string(M.cols()), "expm needs a square matrix");
+  RECKON_DEMAND(M.rows() == M.cols(), "expm needs a square matrix, got " + std::to_string(M.rows()) + "x" + std::to_string(M.cols()));
   require_finite(M, "matrix");
   if (M.size() == 0) return M;
   return M.exp();
@@ -16,8 +16,8 @@ Matrix expm(const Matrix& M) {
 DelayIntegral van_loan(const Matrix& A, const Matrix& B, double tau_s) {
   if (!std::isfinite(tau_s) || tau_s < 0) throw InputError("delay_s", format_number(tau_s), "must be finite and >= 0");
   const auto n = A.rows(), m = B.cols();
-  if (A.cols() != n) throw InputError("A", std::to_string(n) + "x" + std::to_string(A.cols()), "must be square");
-  if (B.rows() != n) throw InputError("B", std::to_string(B.rows()) + "x" + std::to_string(m), "must have as many rows as A");
+  RECKON_DEMAND(A.cols() == n, "van_loan: A must be square");
+  RECKON_DEMAND(B.rows() == n, "van_loan: B must have as many rows as A");
   // Block exponential (Van Loan 1978): the upper-right block is the integral
   // of e^{As} B over [0, tau], with no inverse of A anywhere.
   Matrix M = Matrix::Zero(n + m, n + m);

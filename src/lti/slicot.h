@@ -15,6 +15,16 @@ void sb02od_(const char* dico, const char* jobb, const char* fact, const char* u
 }
 
 extern "C" {
+// Lyapunov equations (JOB = 'X': solution only): continuous
+// op(A)' X + X op(A) = scale C, discrete op(A)' X op(A) - X = scale C; C is
+// overwritten by X, A by its Schur form, U by the Schur vectors.
+void sb03md_(const char* dico, const char* job, const char* fact, const char* trana, const int* n, double* a,
+             const int* lda, double* u, const int* ldu, double* c, const int* ldc, double* scale, double* sep,
+             double* ferr, double* wr, double* wi, int* iwork, double* dwork, const int* ldwork, int* info,
+             std::size_t, std::size_t, std::size_t, std::size_t);
+}
+
+extern "C" {
 // Minimal (JOB = 'M'), controllable ('C') or observable ('O') realisation;
 // B is LDB x max(M, P) and C is LDC x N with LDC >= max(1, M, P).
 void tb01pd_(const char* job, const char* equil, const int* n, const int* m, const int* p, double* a, const int* lda,

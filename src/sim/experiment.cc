@@ -204,12 +204,14 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
       chosen_by_analysis({"gain", "lead_s", "lag_s", "delay_s", "integrator"}, "the Neal-Smith analysis");
       p.kind = PilotKind::neal_smith;
       rq.kind = PilotRequestKind::neal_smith_analysis;
-      rq.variant = t.string("variant", "original");
-      if (rq.variant != "original" && rq.variant != "milstd")
-        throw InputError("pilot.variant", rq.variant, "must be original or milstd");
-      rq.category = t.string("category", "A");
-      if (rq.category != "A" && rq.category != "B" && rq.category != "C")
-        throw InputError("pilot.category", rq.category, "must be A, B or C");
+      const std::string variant = t.string("variant", "original");
+      if (variant != "original" && variant != "milstd")
+        throw InputError("pilot.variant", variant, "must be original or milstd");
+      rq.variant = variant == "original" ? airframe::NealSmithVariant::original : airframe::NealSmithVariant::milstd;
+      const std::string category = t.string("category", "A");
+      if (category != "A" && category != "B" && category != "C")
+        throw InputError("pilot.category", category, "must be A, B or C");
+      rq.category = category == "A" ? airframe::Category::A : category == "B" ? airframe::Category::B : airframe::Category::C;
       rq.bandwidth_rad_s = t.number("bandwidth_rad_s", 0.0);
       if (t.has("bandwidth_rad_s") && !(rq.bandwidth_rad_s > 0))
         throw InputError("pilot.bandwidth_rad_s", format_number(rq.bandwidth_rad_s), "must be > 0");
@@ -307,7 +309,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     c.gust.peak_m_s = t.quantity("peak", {{"m_s", 1.0}, {"ft_s", kFt}}, 0.0);
     c.gust.start_s = t.number("start_s", 0.0);
     c.gust.omega_rad_s = t.number("omega_rad_s", 3.5);
-    c.gust.shape = t.string("shape", "bump");
+    c.gust.shape = gust_shape_from_string("gust.shape", t.string("shape", "bump"));
     t.reject_unknown();
     c.gust.validate();
   }

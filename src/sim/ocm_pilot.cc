@@ -7,7 +7,8 @@
 
 namespace reckon::sim {
 
-void OcmPilotModel::validate() const {
+void validate_ocm_pilot(const lti::KalmanPredictorRegulator& m) {
+  const lti::Matrix &A = m.A, &B = m.B, &C_y = m.C_y, &L = m.L, &K = m.K;
   const Eigen::Index n = A.rows();
   if (n < 1 || A.cols() != n || B.rows() != n || B.cols() != 1 || C_y.rows() != 2 || C_y.cols() != n ||
       L.rows() != n || L.cols() != 2 || K.rows() != 1 || K.cols() != n)
@@ -21,19 +22,19 @@ void OcmPilotModel::validate() const {
   auto nonneg = [](double v, const char* f) {
     if (!(v >= 0) || !std::isfinite(v)) throw InputError(f, format_number(v), "must be finite and >= 0");
   };
-  positive(neuromuscular_rate_rad_s, "pilot.ocm.neuromuscular_rate_rad_s");
-  positive(delay_s, "pilot.observation_delay_s");
-  nonneg(observation_noise[0], "pilot.ocm.observation_noise_e");
-  nonneg(observation_noise[1], "pilot.ocm.observation_noise_e_dot");
-  nonneg(motor_noise, "pilot.ocm.motor_noise");
+  positive(m.neuromuscular_rate_rad_s, "pilot.ocm.neuromuscular_rate_rad_s");
+  positive(m.delay_s, "pilot.observation_delay_s");
+  nonneg(m.observation_noise[0], "pilot.ocm.observation_noise_e");
+  nonneg(m.observation_noise[1], "pilot.ocm.observation_noise_e_dot");
+  nonneg(m.motor_noise, "pilot.ocm.motor_noise");
 }
 
-OcmPilotDynamics::OcmPilotDynamics(std::shared_ptr<const OcmPilotModel> model, double dt_s, double rate_window_s,
+OcmPilotDynamics::OcmPilotDynamics(std::shared_ptr<const lti::KalmanPredictorRegulator> model, double dt_s, double rate_window_s,
                                    double command_rms_rad, bool remnant)
     : model_(std::move(model)), dt_(dt_s), window_(rate_window_s) {
   if (!model_) throw InputError("pilot.model", "ocm", "no OCM solution was provided");
-  const OcmPilotModel& m = *model_;
-  m.validate();
+  const lti::KalmanPredictorRegulator& m = *model_;
+  validate_ocm_pilot(m);
   if (!(rate_window_s >= dt_s) || !std::isfinite(rate_window_s))
     throw InputError("pilot.rate_window_s", format_number(rate_window_s), "must be >= the stick period");
   if (!(command_rms_rad > 0) || !std::isfinite(command_rms_rad))

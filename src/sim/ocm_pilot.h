@@ -1,8 +1,8 @@
 #pragma once
 // The Optimal Control Model pilot with remnant, in the time domain (issue 5
 // item 3; thesis 2.4.3, eq. 2.18-2.19; Kleinman, Baron & Levison). sim does
-// not include hq: the model arrives as plain matrices (OcmPilotModel, filled
-// from hq::ocm_pilot() by the application, apps/reckon/sim_pilots.cc).
+// not include hq: the model arrives as lti::KalmanPredictorRegulator, the
+// type hq::ocm_pilot() designs (passed through by apps/reckon/sim_pilots.cc).
 //
 // With chi the pilot's internal model (A, B), the pilot
 //   observes   y = [e, e_dot](t - tau) + v_y
@@ -30,29 +30,24 @@
 #include <cstdint>
 #include <memory>
 
-#include "lti/state_space.h"
+#include "lti/kalman_predictor_regulator.h"
 #include "sim/delay_line.h"
 #include "sim/random.h"
 #include "sim/types.h"
 
 namespace reckon::sim {
 
-// The converged OCM pilot, hq::OcmPilot without the hq type.
-struct OcmPilotModel {
-  lti::Matrix A, B, C_y, L, K;  // n x n, n x 1, 2 x n, n x 2, 1 x n
-  double neuromuscular_rate_rad_s = 10.0;   // L_u
-  double delay_s = 0.2;                     // tau
-  double observation_noise[2] = {0, 0};     // V_y per unit command variance (rad^2 s, rad^2/s)
-  double motor_noise = 0.0;                 // V_u per unit command variance (stick^2 s)
-  void validate() const;                    // InputError naming "pilot.ocm.*"
-};
+// The converged OCM pilot: V_y per unit command variance (rad^2 s,
+// rad^2/s), V_u likewise (stick^2 s). InputError naming "pilot.ocm.*" when
+// the matrices are inconsistent or the rates not positive.
+void validate_ocm_pilot(const lti::KalmanPredictorRegulator& m);
 
 class OcmPilotDynamics {
  public:
   OcmPilotDynamics() = default;
   // dt_s: stick period; command_rms_rad scales the remnant intensities;
   // remnant = false flies the pilot noise-free (his filter still assumes it).
-  OcmPilotDynamics(std::shared_ptr<const OcmPilotModel> model, double dt_s, double rate_window_s,
+  OcmPilotDynamics(std::shared_ptr<const lti::KalmanPredictorRegulator> model, double dt_s, double rate_window_s,
                    double command_rms_rad, bool remnant);
   void reset(std::uint64_t remnant_seed);
   // Stick (before the travel limit) from the error shown now.
@@ -67,7 +62,7 @@ class OcmPilotDynamics {
   const double* last_noise() const { return noise_; }
 
  private:
-  std::shared_ptr<const OcmPilotModel> model_;
+  std::shared_ptr<const lti::KalmanPredictorRegulator> model_;
   int n_ = 0;
   double dt_ = 0, window_ = 0, tau_ = 0, a_u_ = 0;
   double sig_[3] = {0, 0, 0};

@@ -38,7 +38,7 @@ void PilotSpec::validate() const {
       throw InputError("pilot.omega_c_rad_s", format_number(omega_c_rad_s), "must be > 0");
   } else {
     if (!ocm) throw InputError("pilot.model", "ocm", "no OCM solution was provided (the application resolves it from hq)");
-    ocm->validate();
+    validate_ocm_pilot(*ocm);
     if (!(command_rms_rad > 0) || !std::isfinite(command_rms_rad))
       throw InputError("pilot.command_rms_deg", format_number(command_rms_rad * 180 / 3.141592653589793), "must be finite and > 0");
     if (!(rate_window_s > 0) || !std::isfinite(rate_window_s))

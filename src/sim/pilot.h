@@ -56,7 +56,7 @@ struct PilotSpec {
   double neuromuscular_s = 0.1;  // T_N
   // OCM: the converged solution (delay_s is its tau), the command RMS that
   // scales its remnant, the window of the perceived rate, remnant on/off.
-  std::shared_ptr<const OcmPilotModel> ocm;
+  std::shared_ptr<const lti::KalmanPredictorRegulator> ocm;
   double command_rms_rad = 0.0;
   double rate_window_s = 0.0;
   bool remnant = true;

@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "airframe/flying_qualities.h"
 #include "sim/pilot.h"
 
 namespace reckon::sim {
@@ -20,10 +21,10 @@ enum class PilotRequestKind { none, neal_smith_analysis, ocm };
 
 struct PilotRequest {
   PilotRequestKind kind = PilotRequestKind::none;
-  // Neal-Smith (hq::NealSmithOptions): variant "original" | "milstd",
-  // category "A" | "B" | "C" or an explicit bandwidth, droop.
-  std::string variant = "original";
-  std::string category = "A";
+  // Neal-Smith (hq::NealSmithOptions): variant, category or an explicit
+  // bandwidth, droop.
+  airframe::NealSmithVariant variant = airframe::NealSmithVariant::original;
+  airframe::Category category = airframe::Category::A;
   double bandwidth_rad_s = 0.0;  // 0: the category's (Table 2.1)
   double droop_db = -3.0;
   // OCM (hq::OcmOptions).

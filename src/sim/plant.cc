@@ -4,14 +4,14 @@
 #include <cmath>
 
 #include "airframe/blocks.h"
+#include "airframe/gust.h"
 #include "common/error.h"
 #include "lti/connect.h"
 
 namespace reckon::sim {
 
 namespace {
-// prefilters -> pitch_model(), states alpha, q, theta first (the prefilter's
-// states do not depend on alpha, so A(:, alpha) stays the gust input).
+// prefilters -> pitch_model(), states alpha, q, theta first.
 lti::StateSpace with_prefilters(const airframe::Aircraft& ac) {
   const lti::StateSpace pm = ac.pitch_model();
   const airframe::ControlMode* mode = ac.active_mode();
@@ -52,7 +52,7 @@ Plant::Plant(const airframe::Aircraft& ac, const PlantOptions& options, double t
   if (!(V_ > 0)) throw InputError("flight_condition.airspeed", format_number(V_), "must be > 0");
   lti::Matrix B(n_, 2);
   B.col(0) = pm.B().col(0);
-  B.col(1) = pm.A().col(0);  // B_g per rad of gust angle of attack w_g/V
+  B.col(1) = airframe::gust_alpha_input(ac, pm, "aircraft");  // B_g per rad of gust angle of attack w_g/V (eq. 5.2)
   model_ = lti::StateSpace(pm.A(), B, pm.C(), lti::Matrix::Zero(pm.n_outputs(), 2));
   model_.inputs = {{"delta_e", "rad"}, {"alpha_gust", "rad"}};
   model_.outputs = pm.outputs;

@@ -2,9 +2,9 @@
 // The aircraft as the simulation flies it (issue 5 item 2; thesis Figure
 // 5.21): elevator command (rad, body sign: delta_e_cmd = -K_G x_s) ->
 // travel limit -> dead zone -> actuators + airframe (+ SAS) from
-// Aircraft::pitch_model(), with the vertical gust w_g entering through
-//   B_g = A(:, alpha) / V                                       (eq. 5.2)
-// (a vertical gust changes the aerodynamic angle of attack by w_g/V).
+// Aircraft::pitch_model(), with the vertical gust w_g entering as a gust
+// angle of attack w_g/V through the bare airframe's alpha derivatives
+// (eq. 5.2, airframe::gust_alpha_input, shared with compensate's Kalman design).
 // Integrated exactly by zero-order hold: for every distinct interval length
 // the engine uses, (e^{A h}, integral e^{As} ds [B, B_g]) is precomputed at
 // construction, so stepping is a fixed-size matrix-vector product.

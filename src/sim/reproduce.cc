@@ -314,7 +314,7 @@ LoopConfig section55_loop(const airframe::Aircraft& ac, const Task& task, double
   c.gust.peak_m_s = 4 * kFt;
   c.gust.start_s = 20.0;
   c.gust.omega_rad_s = 3.5;
-  c.gust.shape = "bump";
+  c.gust.shape = GustShape::bump;
   // Eq. 5.11 read as per-sample variances of the telemetry (deg^2).
   c.plant.noise_alpha_rad = std::sqrt(1.0 / 30) * kDeg;
   c.plant.noise_q_rad_s = std::sqrt(1.0 / 20) * kDeg;

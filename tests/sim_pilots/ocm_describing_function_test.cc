@@ -21,7 +21,7 @@ namespace {
 
 using cd = std::complex<double>;
 
-cd kleinman(const hq::OcmPilot& p, double w) {
+cd kleinman(const lti::KalmanPredictorRegulator& p, double w) {
   const Eigen::Index n = p.A.rows();
   const Eigen::MatrixXcd A = p.A.cast<cd>(), B = p.B.cast<cd>(), C = p.C_y.cast<cd>(), L = p.L.cast<cd>(), K = p.K.cast<cd>();
   const Eigen::MatrixXcd Phi = lti::expm(p.A * p.delay_s).cast<cd>();
@@ -37,14 +37,8 @@ cd kleinman(const hq::OcmPilot& p, double w) {
 TEST(OcmPilotDynamics, MatchesKleinmanDescribingFunction) {
   const airframe::Aircraft ac = airframe::load_catalogue_aircraft("utility-uav");
   const hq::OcmPilot hp = hq::ocm_pilot(lti::DelayedSystem(ac.pilot_model()), {});
-  auto m = std::make_shared<OcmPilotModel>();
-  m->A = hp.A;
-  m->B = hp.B;
-  m->C_y = hp.C_y;
-  m->L = hp.L;
-  m->K = hp.K;
-  m->neuromuscular_rate_rad_s = hp.neuromuscular_rate_rad_s;
-  m->delay_s = hp.delay_s;
+  // The noise-free pilot: the same regulator with its remnant switched off below.
+  auto m = std::make_shared<const lti::KalmanPredictorRegulator>(hp.regulator);
   const double dt = 1.0 / 2400;
   for (double w : {0.3, 1.0, 2.0, 4.0}) {
     OcmPilotDynamics pilot(m, dt, dt, 1.0, false);
@@ -67,7 +61,7 @@ TEST(OcmPilotDynamics, MatchesKleinmanDescribingFunction) {
     const double det = ss * cc - sc * sc;
     const double a = (us * cc - uc * sc) / det, b = (uc * ss - us * sc) / det;
     const cd sim(a, b);  // Im{G e^{jwt}} = Re G sin + Im G cos
-    const cd ref = kleinman(hp, w);
+    const cd ref = kleinman(hp.regulator, w);
     // Discretisation at 2400 Hz: held inputs and the backward-difference
     // rate lag by about dt (w dt < 2e-3 rad at 4 rad/s).
     EXPECT_LT(std::abs(sim - ref), 5e-3 * std::abs(ref)) << "w " << w << ": sim " << sim << " vs " << ref;

@@ -141,8 +141,9 @@ TEST(Blocks, PermuteStatesIsASimilarityTransform) {
   EXPECT_EQ(p.states[0].name, "theta");
   EXPECT_EQ(p.states[1].name, "alpha");
   for (double w : {0.3, 3.0}) EXPECT_LT(std::abs(eval_ss(p, cd(0, w)) - eval_ss(sys, cd(0, w))), 1e-12);
-  EXPECT_THROW(permute_states(sys, {0, 0, 1}), InputError);
-  EXPECT_THROW(permute_states(sys, {0, 1}), InputError);
+  // A wrong order is a bug in the caller (every order is built in code).
+  EXPECT_DEATH(permute_states(sys, {0, 0, 1}), "breaks the permutation");
+  EXPECT_DEATH(permute_states(sys, {0, 1}), "every state once");
 }
 
 }  // namespace

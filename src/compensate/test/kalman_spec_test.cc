@@ -11,7 +11,7 @@
 #include "common/error.h"
 #include "compensate/kalman_predictor.h"
 #include "compensate/spec.h"
-#include "compensate/turbulence.h"
+#include "airframe/turbulence.h"
 #include "lti/frequency_response.h"
 
 namespace rc = reckon::compensate;
@@ -27,7 +27,10 @@ rc::SpecContext context(const std::string& name) {
 }  // namespace
 
 TEST(Turbulence, Eq51PolesZerosAndGain) {
-  const lti::StateSpace f = rc::turbulence_filter({});
+  // The Kalman design's filter (airframe's factored eq. 5.1) at the thesis'
+  // V = 69.7 ft/s, L = 500 ft, sigma_w = 1 ft/s, in SI.
+  const rc::KalmanPredictorOptions o;
+  const lti::StateSpace f = reckon::airframe::turbulence_filter(o.turbulence, 69.7 * 0.3048);
   const double a = 69.7 / 500;
   Eigen::VectorXcd p = f.A().eigenvalues();
   std::vector<double> re;
@@ -36,9 +39,9 @@ TEST(Turbulence, Eq51PolesZerosAndGain) {
   EXPECT_NEAR(re[0], -11.1 * a, 1e-12);
   EXPECT_NEAR(re[1], -1.22 * a, 1e-12);
   EXPECT_NEAR(re[2], -0.48 * a, 1e-12);
-  // criteria.md 4.3: thesis case gain constant 0.4651 sigma_w.
+  // criteria.md 4.3: thesis case gain constant 0.4651 sigma_w (sigma_w = 1 ft/s).
   const double dc = std::abs(lti::freq_response(f, 1e-9));
-  EXPECT_NEAR(dc * (0.48 * 1.22 * 11.1 * a * a * a) / (0.38 * 7.7 * a * a), 0.4651, 5e-4);
+  EXPECT_NEAR(dc * (0.48 * 1.22 * 11.1 * a * a * a) / (0.38 * 7.7 * a * a), 0.4651 * 0.3048, 5e-4 * 0.3048);
 }
 
 TEST(Kalman, GainMatchesAnIndependentSolutionOfEq59) {

@@ -99,6 +99,25 @@ TEST(Ocm, NonMinimalRealisationGivesTheMinimalResult) {
   }
 }
 
+// ocm_pilot() solves once and reads both its matrices and its criterion
+// numbers from that solution: they are ocm()'s to the last bit, and the
+// regulator satisfies the Kalman filter's stability and the lag it was
+// designed for.
+TEST(Ocm, PilotCarriesTheSameSolutionAsTheCriterion) {
+  const lti::DelayedSystem sys(airframe::load_catalogue_aircraft("utility-uav").pilot_model(), 0.1);
+  const OcmPilot p = ocm_pilot(sys);
+  const OcmResult r = ocm(sys);
+  EXPECT_EQ(p.result.cost_J, r.cost_J);
+  EXPECT_EQ(p.result.iterations, r.iterations);
+  ASSERT_TRUE(p.result.crossover_rad_s && r.crossover_rad_s);
+  EXPECT_EQ(*p.result.crossover_rad_s, *r.crossover_rad_s);
+  const lti::KalmanPredictorRegulator& k = p.regulator;
+  EXPECT_EQ(k.delay_s, OcmOptions{}.observation_delay_s);
+  EXPECT_NEAR(1.0 / k.neuromuscular_rate_rad_s, r.neuromuscular_lag_s, 1e-15);
+  EXPECT_EQ(k.u_index, k.A.rows() - 1);
+  EXPECT_LT((k.A - k.L * k.C_y).eigenvalues().real().maxCoeff(), 0.0);
+}
+
 TEST(Ocm, BadInput) {
   EXPECT_THROW(ocm(test::delayed({1}, {1, -1}, 0.1)), InputError);
   OcmOptions o;

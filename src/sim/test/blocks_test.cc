@@ -159,7 +159,7 @@ TEST(Gust, OneMinusCosine) {
   EXPECT_EQ(g.value(1.0), 0.0);
   EXPECT_NEAR(g.value(2.0 + std::numbers::pi / 3.5), 1.2192, 1e-12);
   EXPECT_NEAR(g.value(2.0 + 2 * std::numbers::pi / 3.5 + 0.1), 0.0, 1e-12);
-  g.shape = "ramp";
+  g.shape = GustShape::ramp;
   EXPECT_NEAR(g.value(10.0), 1.2192, 1e-12);
 }
 

@@ -82,7 +82,7 @@ TEST(Remnant, BadOptionsNameTheField) {
   EXPECT_EQ(field(1.0 / 240, 0.02), "pilot.rate_window_s");  // shorter than a stick period: not clamped
   EXPECT_EQ(field(1.0 / 30, 0.0), "pilot.command_rms_deg");
   EXPECT_EQ(field(1.0 / 30, 0.02), "(no error)");
-  auto bad = std::make_shared<OcmPilotModel>(*m);
+  auto bad = std::make_shared<lti::KalmanPredictorRegulator>(*m);
   bad->L = lti::Matrix::Zero(3, 1);
   EXPECT_THROW(OcmPilotDynamics(bad, 1.0 / 120, 1.0 / 30, 0.02, true), InputError);
 }

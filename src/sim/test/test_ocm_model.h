@@ -8,8 +8,8 @@
 
 namespace reckon::sim::testing {
 
-inline std::shared_ptr<OcmPilotModel> small_ocm_model() {
-  auto m = std::make_shared<OcmPilotModel>();
+inline std::shared_ptr<lti::KalmanPredictorRegulator> small_ocm_model() {
+  auto m = std::make_shared<lti::KalmanPredictorRegulator>();
   m->A = lti::Matrix::Zero(3, 3);
   m->A << -0.5, 1.0, 0.0, -1.0, -1.4, 2.0, 0.0, 0.0, -10.0;
   m->B = lti::Matrix::Zero(3, 1);
