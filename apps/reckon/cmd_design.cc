@@ -63,7 +63,7 @@ void add_common(CLI::App* cmd, Common& c, bool model_required = true) {
 
 json predictor_json(const cp::StatePredictor& p) {
   return {{"horizon_s", p.options().delay_s},
-          {"predict", p.options().predict},
+          {"predict", cp::to_string(p.options().predict)},
           {"integrates", p.integrates()},
           {"phi", lti::matrix_to_json(p.phi())},
           {"gamma", lti::matrix_to_json(p.gamma())},
@@ -97,9 +97,7 @@ void register_design_commands(CLI::App& app) {
     cmd->add_option("--kd", *kd, "gain K_d (default: unit gain at wc)");
     cmd->callback([=] {
       cp::LeadLagOptions o;
-      if (*method == "crane") o.method = cp::LeadLagMethod::crane;
-      else if (*method == "franklin-powell" || *method == "fp") o.method = cp::LeadLagMethod::franklin_powell;
-      else throw InputError("--method", *method, "must be crane or franklin-powell");
+      o.method = cp::parse_lead_lag_method("--method", *method);
       o.omega_c_rad_s = *wc;
       o.delay_s = checked_delay(c->delay);
       o.pole_limit_rad_s = *pole_limit;
@@ -185,7 +183,7 @@ void register_design_commands(CLI::App& app) {
       if (!pmodel->empty()) model = cp::load_predictor_model(*pmodel, "--predictor-model").sys;
       cp::StatePredictorOptions o;
       o.delay_s = add + (c->include_baseline ? m.sys.delay_s() : 0.0);
-      o.predict = *predict;
+      o.predict = cp::parse_predicted_state("--predict", *predict);
       const cp::StatePredictor p(model, o);
       json doc = predictor_json(p);
       doc["name"] = m.name;

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
       f.stick = static_cast<double>(k % 97) * 1e-3;
       f.theta_delayed_rad = sink * 1e-9;
       f.q_delayed_rad_s = f.alpha_delayed_rad = static_cast<double>(k % 13) * 1e-4;
-      sink += d->step(f);
+      sink += d->step(f).theta_shown_rad;
     }
     const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / static_cast<double>(frames);
     std::printf("%-50s %8.1f ns/step  (checksum %.3g)\n", spec, ns, sink);

@@ -5,7 +5,8 @@
 //                 (thesis Figures 3.15, 3.44, 3.66), a sum of delayed paths;
 //   discretise()  the same design stepping at a fixed frame for batch
 //                 simulation and the real-time station.
-// Build one from text with parse_compensator_spec() (spec.h).
+// Build one from a typed spec with make_compensator() (factory.h), or from
+// text with parse_compensator_spec() (spec.h).
 #include <memory>
 #include <string>
 
@@ -26,16 +27,41 @@ struct StationFrame {
   // the state fields are then stale and a predictor holds its last good
   // state instead of reading them (issue 7 item 7).
   bool fresh = true;
+  // True while the link monitor declares the link lost; copied into the
+  // output for the display (the compensator itself treats the frame as stale
+  // when `fresh` is false).
+  bool link_lost = false;
+};
+
+// What one station frame shows (eq. 4.14-4.15): the delayed pitch, the
+// prediction before the washout, and what the pilot is shown after it.
+struct DisplayOutput {
+  double theta_D_rad = 0.0;      // the delayed pitch of the frame (frame.theta_delayed_rad)
+  double theta_pred_rad = 0.0;   // predicted pitch before the washout (theta_D when nothing is predicted)
+  double theta_shown_rad = 0.0;  // what the pilot is shown, after the washout: the old step() value
+  double horizon_s = 0.0;        // prediction horizon in use (0 when nothing is predicted)
+  bool stale = false;            // the frame carried no fresh telemetry; the predictor held its state
+  bool link_lost = false;        // copied from the frame
 };
 
 class DiscreteCompensator {
  public:
   virtual ~DiscreteCompensator() = default;
-  // The pitch the pilot is shown (rad, relative to the trim horizon): the
-  // predicted pitch, or theta_D + washout(theta_pred - theta_D) with a
-  // washout. The station draws it at theta_B + (shown - theta_D), eq. 4.14.
-  virtual double step(const StationFrame& frame) = 0;
-  virtual void reset() = 0;
+  // One frame. theta_shown_rad is the pitch the pilot is shown (rad,
+  // relative to the trim horizon): the predicted pitch, or theta_D +
+  // washout(theta_pred - theta_D) with a washout. The station draws it at
+  // theta_B + (shown - theta_D), eq. 4.14. Lead/lag and tf:/ss: blocks
+  // filter the displayed pitch: their theta_pred is the filtered pitch and
+  // their horizon 0 (they shape, they do not predict over a horizon).
+  virtual DisplayOutput step(const StationFrame& frame) = 0;
+  // Starts at steady state for `trim_frame` (trim removed, display_law.h):
+  // as if the aircraft had held those states and the stick that value
+  // forever. Estimators start at the estimate of that steady state, filters
+  // at their steady state for that input, so a station starting at trim
+  // shows the frame's pitch with no start-up transient.
+  virtual void reset(const StationFrame& trim_frame) = 0;
+  // reset() is reset at the all-zero frame (the trim state itself).
+  void reset() { reset(StationFrame{}); }
 
   // Run-time prediction horizon, for a predictor that follows the measured
   // link delay (issue 7 item 8). allow_horizon_changes() prepares (and

@@ -1,6 +1,7 @@
 #include "compensate/display_law.h"
 
 #include "common/error.h"
+#include "lti/connect.h"
 
 namespace reckon::compensate {
 
@@ -24,8 +25,16 @@ double DisplayLaw::step(double theta_pred, double theta_delayed) {
   return boresight_ + (washout_ ? washout_->step(diff) : diff);
 }
 
-void DisplayLaw::reset() {
-  if (washout_) washout_->reset(0.0);
+void DisplayLaw::reset(double theta_pred, double theta_delayed) {
+  if (washout_) washout_->reset(theta_pred - theta_delayed);
+}
+
+lti::DelayedSystem washed_out_view(const lti::DelayedSystem& predicted, const lti::StateSpace& plant, double additional_delay_s,
+                                   const Washout& washout) {
+  std::vector<lti::DelayedTerm> terms;
+  for (const auto& t : predicted.terms()) terms.push_back({lti::series(t.sys, washout.state_space()), t.delay_s});
+  terms.push_back({lti::series(plant, washout.complement_state_space()), additional_delay_s});
+  return lti::DelayedSystem(std::move(terms));
 }
 
 }  // namespace reckon::compensate

@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "compensate/washout.h"
+#include "lti/delayed_system.h"
 #include "lti/state_space.h"
 
 namespace reckon::compensate {
@@ -38,7 +39,9 @@ class DisplayLaw {
   explicit DisplayLaw(double boresight_rad = 0.0, std::optional<Washout> washout = std::nullopt, double dt_s = 0.0);
   // Eq. 4.14 (no washout) or theta_B + washout(theta_pred - theta_D).
   double step(double theta_pred_rad, double theta_delayed_rad);
-  void reset();
+  // Steady state for a constant pair: the washout has settled (output 0)
+  // on theta_pred - theta_D.
+  void reset(double theta_pred_rad = 0.0, double theta_delayed_rad = 0.0);
   double boresight_rad() const { return boresight_; }
   bool has_washout() const { return washout_.has_value(); }
 
@@ -46,5 +49,12 @@ class DisplayLaw {
   double boresight_;
   std::optional<DiscreteWashout> washout_;
 };
+
+// The linear face of the display law with a washout W (eq. 4.14-4.17): the
+// pilot sees theta_D + W (theta_pred - theta_D) = (1 - W) theta_D + W theta_pred,
+// theta_pred = `predicted` (the predictor's pilot_view) and theta_D the plant
+// seen additional_delay_s later.
+lti::DelayedSystem washed_out_view(const lti::DelayedSystem& predicted, const lti::StateSpace& plant, double additional_delay_s,
+                                   const Washout& washout);
 
 }  // namespace reckon::compensate

@@ -10,12 +10,14 @@
 
 namespace reckon::compensate {
 
-KalmanVariant parse_kalman_variant(const std::string& t) {
+KalmanVariant parse_kalman_variant(const std::string& t) { return parse_kalman_variant("measure", t); }
+
+KalmanVariant parse_kalman_variant(const std::string& field, const std::string& t) {
   if (t == "alpha-q") return KalmanVariant::alpha_q;
   if (t == "alpha-q-theta") return KalmanVariant::alpha_q_theta;
   if (t == "theta" || t == "theta-kalman") return KalmanVariant::theta_kalman;
   if (t == "alpha-q-theta-kalman") return KalmanVariant::alpha_q_theta_kalman;
-  throw InputError("measure", t, "unknown Section 5.5 variant; known: alpha-q, alpha-q-theta, theta, alpha-q-theta-kalman");
+  throw InputError(field, t, "unknown Section 5.5 variant; known: alpha-q, alpha-q-theta, theta, alpha-q-theta-kalman");
 }
 
 std::string to_string(KalmanVariant v) {
@@ -32,12 +34,19 @@ bool uses_kalman_filter(KalmanVariant v) {
   return v == KalmanVariant::theta_kalman || v == KalmanVariant::alpha_q_theta_kalman;
 }
 
-std::vector<std::string> measured_states(KalmanVariant v) {
+MeasuredStates measured_station_states(KalmanVariant v) {
+  using S = StationState;
   switch (v) {
-    case KalmanVariant::alpha_q: return {"alpha", "q"};
-    case KalmanVariant::theta_kalman: return {"theta"};
-    default: return {"alpha", "q", "theta"};
+    case KalmanVariant::alpha_q: return {S::alpha, S::q};
+    case KalmanVariant::theta_kalman: return {S::theta};
+    default: return {S::alpha, S::q, S::theta};
   }
+}
+
+std::vector<std::string> measured_states(KalmanVariant v) {
+  std::vector<std::string> names;
+  for (StationState s : measured_station_states(v)) names.push_back(to_string(s));
+  return names;
 }
 
 lti::StateSpace section55_model(const airframe::Aircraft& ac, KalmanVariant v) {
@@ -64,17 +73,17 @@ KalmanDesign design_kalman(const airframe::Aircraft& ac, const lti::StateSpace& 
   d.G = aug.G;
   if (o.Q.rows() != 2 || o.Q.cols() != 2) throw InputError("Q", std::to_string(o.Q.rows()) + "x" + std::to_string(o.Q.cols()), "must be 2x2 (eq. 5.10)");
   d.Q = o.Q;
-  const std::vector<std::string> names = measured_states(o.variant);
-  const std::vector<std::string> all = {"alpha", "q", "theta"};
+  const MeasuredStates measured = measured_station_states(o.variant);
   const double deg2 = std::pow(std::numbers::pi / 180.0, 2);
-  d.R = lti::Matrix::Zero(static_cast<Eigen::Index>(names.size()), static_cast<Eigen::Index>(names.size()));
-  d.C = lti::Matrix(static_cast<Eigen::Index>(names.size()), aug.sys.n_states());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(std::find(all.begin(), all.end(), names[i]) - all.begin());
-    const auto ii = static_cast<Eigen::Index>(i);
+  const auto m = static_cast<Eigen::Index>(measured.size());
+  d.R = lti::Matrix::Zero(m, m);
+  d.C = lti::Matrix(m, aug.sys.n_states());
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const StationState s = measured[static_cast<std::size_t>(i)];
+    const auto k = static_cast<Eigen::Index>(s);  // R_alpha_q_theta is in StationState order
     if (!(o.R_alpha_q_theta(k) > 0)) throw InputError("R", format_number(o.R_alpha_q_theta(k)), "measurement noise densities must be > 0");
-    d.R(ii, ii) = o.R_alpha_q_theta(k) * deg2;
-    d.C.row(ii) = state_row(aug.sys, names[i], "measure");
+    d.R(i, i) = o.R_alpha_q_theta(k) * deg2;
+    d.C.row(i) = state_row(aug.sys, to_string(s), "measure");
   }
   const lti::KalmanResult k = lti::kalman_continuous(d.augmented.A(), d.G, d.C, d.Q, d.R);
   d.L = k.L;
@@ -87,7 +96,7 @@ Section55Predictor make_section55_predictor(const airframe::Aircraft& ac, const 
 }
 
 Section55Predictor make_section55_predictor(const airframe::Aircraft& ac, const lti::StateSpace& model, const KalmanPredictorOptions& o) {
-  const std::string predict = o.variant == KalmanVariant::alpha_q ? "q" : "theta";
+  const PredictedState predict = o.variant == KalmanVariant::alpha_q ? PredictedState::q : PredictedState::theta;
   if (!uses_kalman_filter(o.variant)) {
     StatePredictorOptions p;
     p.delay_s = o.delay_s;
@@ -99,7 +108,7 @@ Section55Predictor make_section55_predictor(const airframe::Aircraft& ac, const 
   ObserverPredictorOptions p;
   p.delay_s = o.delay_s;
   p.predict = predict;
-  p.measured = measured_states(o.variant);
+  p.measured = measured_station_states(o.variant);
   p.input = o.input;
   return ObserverPredictor(d.augmented, d.L, p);
 }

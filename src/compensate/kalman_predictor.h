@@ -29,8 +29,9 @@ namespace reckon::compensate {
 enum class KalmanVariant { alpha_q, alpha_q_theta, theta_kalman, alpha_q_theta_kalman };
 
 // "alpha-q", "alpha-q-theta", "theta" (theta_kalman), "alpha-q-theta-kalman";
-// InputError listing them otherwise.
-KalmanVariant parse_kalman_variant(const std::string& text);
+// InputError naming `field` and listing them otherwise.
+KalmanVariant parse_kalman_variant(const std::string& field, const std::string& text);
+KalmanVariant parse_kalman_variant(const std::string& text);  // field "measure"
 std::string to_string(KalmanVariant v);
 bool uses_kalman_filter(KalmanVariant v);
 
@@ -68,6 +69,9 @@ Section55Predictor make_section55_predictor(const airframe::Aircraft& ac, const 
 Section55Predictor make_section55_predictor(const airframe::Aircraft& ac, const lti::StateSpace& model,
                                             const KalmanPredictorOptions& o);
 
+// The states the variant telemeters, in the order of its measurements.
+MeasuredStates measured_station_states(KalmanVariant v);
+// The same as names ("alpha", "q", "theta"), for reports.
 std::vector<std::string> measured_states(KalmanVariant v);
 
 }  // namespace reckon::compensate

@@ -18,6 +18,12 @@ void require_positive(const std::string& field, double v) {
 
 std::string to_string(LeadLagMethod m) { return m == LeadLagMethod::crane ? "crane" : "franklin-powell"; }
 
+LeadLagMethod parse_lead_lag_method(const std::string& field, const std::string& text) {
+  if (text == "crane") return LeadLagMethod::crane;
+  if (text == "franklin-powell" || text == "fp") return LeadLagMethod::franklin_powell;
+  throw InputError(field, text, "must be crane or franklin-powell (fp)");
+}
+
 LeadLag::LeadLag(const LeadLagOptions& o) : options_(o) {
   require_positive("wc", o.omega_c_rad_s);
   require_positive("pole_limit", o.pole_limit_rad_s);

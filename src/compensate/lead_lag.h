@@ -62,6 +62,9 @@ class LeadLag {
 
 // The discrete face: G_c discretised by zero-order hold at dt_s, stepping on a
 // scalar signal (the displayed pitch at the station). No allocation per step.
+// The two faces put G_c in different places: pilot_view() in front of the
+// plant (on the pilot's output, as the thesis' figures draw it), this one on
+// the display; for a linear single-loop G_c the loop transfer is the same.
 class DiscreteLeadLag {
  public:
   DiscreteLeadLag(const LeadLag& design, double dt_s);
@@ -74,6 +77,10 @@ class DiscreteLeadLag {
   double ad_ = 0, bd_ = 0, c_ = 0, d_ = 0, x_ = 0;
 };
 
+// "crane", "franklin-powell": the method names of the spec grammar and of
+// `reckon design lead-lag --method`.
 std::string to_string(LeadLagMethod m);
+// crane, franklin-powell or fp; InputError naming `field` otherwise.
+LeadLagMethod parse_lead_lag_method(const std::string& field, const std::string& text);
 
 }  // namespace reckon::compensate

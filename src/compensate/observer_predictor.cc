@@ -48,10 +48,10 @@ Eigen::VectorXcd default_observer_poles(const lti::Matrix& A, double speed) {
 }
 
 namespace {
-lti::Matrix measured_rows(const lti::StateSpace& model, const std::vector<std::string>& names) {
-  if (names.empty()) throw InputError("measure", "(none)", "an observer needs at least one measured state");
-  lti::Matrix C(static_cast<Eigen::Index>(names.size()), model.n_states());
-  for (std::size_t i = 0; i < names.size(); ++i) C.row(static_cast<Eigen::Index>(i)) = state_row(model, names[i], "measure");
+lti::Matrix measured_rows(const lti::StateSpace& model, const MeasuredStates& states) {
+  if (states.empty()) throw InputError("measure", "(none)", "an observer needs at least one measured state");
+  lti::Matrix C(static_cast<Eigen::Index>(states.size()), model.n_states());
+  for (std::size_t i = 0; i < states.size(); ++i) C.row(static_cast<Eigen::Index>(i)) = state_row(model, to_string(states[i]), "measure");
   return C;
 }
 
@@ -82,7 +82,7 @@ lti::DelayedSystem ObserverPredictor::pilot_view(const lti::StateSpace& plant, d
   // Plant measurement: the same named states of the aircraft.
   lti::Matrix M(Cm_.rows(), plant.n_states());
   for (std::size_t i = 0; i < options_.measured.size(); ++i)
-    M.row(static_cast<Eigen::Index>(i)) = state_row(plant, options_.measured[i], "measure");
+    M.row(static_cast<Eigen::Index>(i)) = state_row(plant, to_string(options_.measured[i]), "measure");
   lti::StateSpace from_stick(Ao, model().B(), Kphi, lti::Matrix::Zero(1, 1));
   lti::StateSpace plant_y(plant.A(), plant.B(), M, lti::Matrix::Zero(M.rows(), 1), plant.delay_s());
   lti::StateSpace from_y(Ao, L_, Kphi, lti::Matrix::Zero(1, L_.cols()));
@@ -125,6 +125,8 @@ DiscreteObserverPredictor::DiscreteObserverPredictor(const ObserverPredictor& p,
   next_ = lti::Vector::Zero(n);
   N_ = static_cast<int>(std::llround(p.observer_input_delay_s() / dt_s));
   ring_.assign(static_cast<std::size_t>(N_) + 1, 0.0);
+  const Eigen::FullPivLU<lti::Matrix> lu(lti::Matrix::Identity(n, n) - Ad_);
+  if (lu.isInvertible()) rest_ = lu.inverse();
 }
 
 double DiscreteObserverPredictor::step(const lti::Vector& y, double stick, bool fresh) {
@@ -162,6 +164,24 @@ void DiscreteObserverPredictor::reset(double theta0) {
   std::fill(ring_.begin(), ring_.end(), 0.0);
   head_ = 0;
   theta_ = theta0;
+}
+
+void DiscreteObserverPredictor::reset(const lti::Vector& y, double stick, double theta0) {
+  reset(theta0);
+  if (rest_.size() == 0) return;  // no fixed point: start at zero
+  const double u = input_.apply(stick);
+  std::fill(ring_.begin(), ring_.end(), u);
+  // next = Bd u + Ld y, then xhat = (I - Ad_)^{-1} next, by the small kernels.
+  const int n = static_cast<int>(xhat_.size());
+  double* next = next_.data();
+  const double* bu = Bu_.data();
+  for (int i = 0; i < n; ++i) next[i] = bu[i] * u;
+  for (Eigen::Index j = 0; j < By_.cols(); ++j) {
+    const double yj = y(j);
+    const double* col = By_.data() + j * n;
+    for (int i = 0; i < n; ++i) next[i] += col[i] * yj;
+  }
+  small_matvec(rest_.data(), n, next, xhat_.data());
 }
 
 void DiscreteObserverPredictor::allow_horizon_changes(double max_horizon_s) {

@@ -20,6 +20,7 @@
 
 #include "compensate/input_model.h"
 #include "compensate/state_predictor.h"
+#include "compensate/station_state.h"
 #include "lti/delayed_system.h"
 #include "lti/discretise.h"
 #include "lti/state_space.h"
@@ -37,8 +38,8 @@ Eigen::VectorXcd default_observer_poles(const lti::Matrix& A, double speed);
 
 struct ObserverPredictorOptions {
   double delay_s = 0.0;
-  std::string predict = "theta";         // as StatePredictorOptions
-  std::vector<std::string> measured;     // model states telemetered: y = those states
+  PredictedState predict = PredictedState::theta;  // as StatePredictorOptions
+  MeasuredStates measured;                          // model states telemetered: y = those states
   InputModel input;                      // discrete face only
 };
 
@@ -81,6 +82,11 @@ class DiscreteObserverPredictor {
   // y: telemetered measured states (delayed, trim removed), in options().measured order.
   double step(const lti::Vector& y, double stick, bool fresh = true);
   void reset(double theta0_rad = 0.0);
+  // Steady state for a constant measurement y and stick: the estimate is
+  // the fixed point xhat = (I - Ad + Ld Cm)^{-1} (Bd u + Ld y) (the error
+  // dynamics are stable, so it exists) and the stick history holds u.
+  // theta0_rad starts the integrated pitch when predicting q. No allocation.
+  void reset(const lti::Vector& y, double stick, double theta0_rad);
   const lti::Vector& estimate() const { return xhat_; }
   int delay_frames() const { return N_; }
   // Ad - Ld Cm: the estimation-error dynamics per frame.
@@ -102,6 +108,7 @@ class DiscreteObserverPredictor {
   double tau_s_, model_delay_s_;
   HorizonGains gains_;
   lti::Matrix A_, B_, K_;  // continuous model, for the horizon table
+  lti::Matrix rest_;  // (I - Ad_)^{-1}, for the steady-state reset (empty if singular)
   lti::Vector xhat_, next_;
   std::vector<double> ring_;  // stick history: capacity >= N + 1
   std::size_t head_ = 0;

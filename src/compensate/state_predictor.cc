@@ -20,6 +20,14 @@ lti::Matrix state_row(const lti::StateSpace& sys, const std::string& name, const
   throw InputError(field, name, "the model has no such state (states: " + known + ")");
 }
 
+std::string to_string(PredictedState p) { return p == PredictedState::q ? "q" : "theta"; }
+
+PredictedState parse_predicted_state(const std::string& field, const std::string& text) {
+  if (text == "theta") return PredictedState::theta;
+  if (text == "q") return PredictedState::q;
+  throw InputError(field, text, "must be theta (predicted directly) or q (predicted pitch rate, integrated)");
+}
+
 namespace {
 bool has_state(const lti::StateSpace& s, const std::string& name) {
   for (const auto& st : s.states)
@@ -61,10 +69,8 @@ StatePredictor::StatePredictor(const lti::StateSpace& model, const StatePredicto
   if (model.n_inputs() != 1) throw InputError("predictor model inputs", std::to_string(model.n_inputs()), "must be 1 (the stick)");
   if (!std::isfinite(o.delay_s) || o.delay_s < 0) throw InputError("delay", format_number(o.delay_s), "must be finite and >= 0");
   o.input.validate();
-  if (o.predict != "theta" && o.predict != "q")
-    throw InputError("predict", o.predict, "must be theta (predicted directly) or q (predicted pitch rate, integrated)");
-  integrate_ = o.predict == "q";
-  if (o.predict == "theta" && !has_state(model, "theta") && model.n_outputs() == 1) {
+  integrate_ = o.predict == PredictedState::q;
+  if (o.predict == PredictedState::theta && !has_state(model, "theta") && model.n_outputs() == 1) {
     // A state-space model without a state named theta (a JSON file with
     // default names): predict its output, theta by the model contract --
     // eq. 3.8 as printed, z = C phi x + C Phi B u.
@@ -72,7 +78,7 @@ StatePredictor::StatePredictor(const lti::StateSpace& model, const StatePredicto
       throw InputError("predict", "theta", "the model has no state named theta and its output has a direct feedthrough D");
     K_ = model.C();
   } else {
-    K_ = state_row(model, o.predict, "predict");
+    K_ = state_row(model, to_string(o.predict), "predict");
   }
   const lti::DelayIntegral d = lti::van_loan(model.A(), model.B(), o.delay_s);  // eq. 4.11-4.12
   phi_ = d.phi;

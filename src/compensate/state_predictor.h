@@ -30,9 +30,16 @@
 
 namespace reckon::compensate {
 
+// The model state whose prediction is shown: theta (predicted directly) or
+// q (the predicted pitch rate, integrated to pitch; Section 4.2).
+enum class PredictedState { theta, q };
+std::string to_string(PredictedState p);  // "theta", "q": also the model state names
+// InputError naming `field` for anything but theta or q.
+PredictedState parse_predicted_state(const std::string& field, const std::string& text);
+
 struct StatePredictorOptions {
-  double delay_s = 0.0;          // tau, the delay compensated
-  std::string predict = "theta"; // model state whose prediction is shown: "theta" or "q" (then integrated)
+  double delay_s = 0.0;                           // tau, the delay compensated
+  PredictedState predict = PredictedState::theta;  // shown state (q: then integrated)
   InputModel input;              // deadband / limits in the predictor's model (discrete face only)
 };
 
@@ -46,8 +53,8 @@ lti::Matrix state_selection(const lti::StateSpace& model, const lti::StateSpace&
 class StatePredictor {
  public:
   // `model`: SISO, stick -> (any output), states named. InputError for a
-  // negative delay, a non-SISO model or an unknown `predict` state.
-  // predict = "theta" on a model without a state named theta predicts the
+  // negative delay, a non-SISO model or a model without the `predict` state.
+  // predict = theta on a model without a state named theta predicts the
   // model's output (K = C, eq. 3.8), which must then have D = 0.
   StatePredictor(const lti::StateSpace& model, const StatePredictorOptions& options);
 

@@ -18,7 +18,7 @@ class CompensateStage final : public DisplayStage {
     frame_.q_delayed_rad_s = in.q_delayed_rad_s;
     frame_.theta_delayed_rad = in.theta_delayed_rad;
     frame_.fresh = in.fresh;
-    return c_->step(frame_);
+    return c_->step(frame_).theta_shown_rad;
   }
   void reset() override { c_->reset(); }
   void allow_horizon_changes(double max_horizon_s) override { c_->allow_horizon_changes(max_horizon_s); }

@@ -196,6 +196,21 @@ with tempfile.TemporaryDirectory() as tmp:
         if k not in doc.get("pilot", {}):
             failures.append(f"simulate (ocm) pilot lacks {k}")
 
+    # The tf:/ss: compensator forms run in simulate too (issue 12: one grammar
+    # for every command). A unity block is exactly the uncompensated run; a
+    # lead block in front of the display changes it.
+    plain = run_json("simulate", exp, "--runs", "1")
+    unity = run_json("simulate", write("tf1.toml", EXPERIMENT + '[compensator]\nspec = "tf:num=1;den=1"\n'), "--runs", "1")
+    lead = run_json("simulate", write("tflead.toml", EXPERIMENT + '[compensator]\nspec = "tf:num=0.5,1;den=0.1,1"\n'), "--runs", "1")
+    if unity.get("compensator") != "tf:num=1;den=1":
+        failures.append(f"simulate tf: canonical spec {unity.get('compensator')!r}")
+    strip = lambda d: {k: v for k, v in d.items() if k not in ("compensator", "name")}
+    if strip(unity) != strip(plain):
+        diff = [k for k in set(unity) | set(plain) if unity.get(k) != plain.get(k)]
+        failures.append(f"simulate with tf:num=1;den=1 differs from the uncompensated run in {sorted(diff)}")
+    if lead and plain and lead.get("runs_detail", lead.get("summary")) == plain.get("runs_detail", plain.get("summary")):
+        failures.append("simulate with a lead tf: block gives the uncompensated result")
+
     # Bad input: one line naming the field and value, non-zero exit.
     expect_error(["simulate", write("syntax.toml", "name = \n")], "syntax.toml:1")
     expect_error(["simulate", write("unknown.toml", EXPERIMENT.replace("runs = 3", "rnus = 3"))], "rnus")

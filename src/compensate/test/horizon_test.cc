@@ -137,13 +137,13 @@ TEST(StaleFrame, FullStatePredictorHoldsItsLastGoodState) {
   o.delay_s = 0.2;
   const rc::StatePredictor p(ctx.plant, o);
   const rc::StationFrame good{0.3, 0.02, -0.05, 0.1, true};
-  const double out = c->step(good);
+  const double out = c->step(good).theta_shown_rad;
   const lti::Matrix Kphi = p.K_phi();
   const double want = Kphi(0, 0) * good.alpha_delayed_rad + Kphi(0, 1) * good.q_delayed_rad_s +
                       Kphi(0, 2) * good.theta_delayed_rad + p.K_gamma() * good.stick;
   EXPECT_NEAR(out, want, 1e-15);
   const rc::StationFrame stale{-0.4, 9.0, 9.0, 9.0, false};  // garbage states, a new stick
-  EXPECT_NEAR(c->step(stale), want + p.K_gamma() * (stale.stick - good.stick), 1e-15);
+  EXPECT_NEAR(c->step(stale).theta_shown_rad, want + p.K_gamma() * (stale.stick - good.stick), 1e-15);
 }
 
 TEST(StaleFrame, KalmanPredictorMakesTheTimeUpdateOnly) {

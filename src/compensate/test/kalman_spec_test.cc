@@ -120,9 +120,9 @@ TEST(Spec, BadSpecsNameFieldAndValue) {
                         Case{"predictor:delay", "compensator", "predictor:delay"},
                         Case{"leadlag:method=crane,wc=3.5,delay=0.3", "delay", "0.3"},
                         Case{"leadlag:method=magic", "compensator.method", "magic"},
-                        Case{"kalman:measure=beta", "measure", "beta"},
+                        Case{"kalman:measure=beta", "compensator.measure", "beta"},
                         Case{"predictor:model=/no/such.toml", "compensator.model", "/no/such.toml"},
-                        Case{"predictor:predict=beta,delay=0.1", "predict", "beta"},
+                        Case{"predictor:predict=beta,delay=0.1", "compensator.predict", "beta"},
                         Case{"washout:tau=0", "compensator.washout", "0"},
                         Case{"", "compensator", "\"\""},
                         Case{"leadlag+washout:tau=1", "compensator", "leadlag+washout:tau=1"}}) {
@@ -161,9 +161,9 @@ TEST(Spec, StationStepOfThePredictorWithWashout) {
   auto d = rc::parse_compensator_spec("predictor:delay=0.2+washout:tau=1", ctx)->discretise(1.0 / 30, 0.2);
   rc::StationFrame f;
   f.theta_delayed_rad = 0.0;
-  EXPECT_DOUBLE_EQ(d->step(f), 0.0);
+  EXPECT_DOUBLE_EQ(d->step(f).theta_shown_rad, 0.0);
   f.stick = 0.1;  // a stick step shows the predicted change at once
-  EXPECT_GT(d->step(f), 0.0);
+  EXPECT_GT(d->step(f).theta_shown_rad, 0.0);
 }
 
 namespace {

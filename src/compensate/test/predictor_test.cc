@@ -109,7 +109,7 @@ TEST(StatePredictor, IntegratedPitchRateCarriesTheTransientOffset) {
   rc::StatePredictorOptions o;
   o.delay_s = 0.2;
   const rc::StatePredictor th(m, o);
-  o.predict = "q";
+  o.predict = rc::PredictedState::q;
   const rc::StatePredictor q(m, o);
   EXPECT_TRUE(q.integrates());
   const double T = m.delay_s() + 0.2;
@@ -129,16 +129,25 @@ TEST(StatePredictor, IntegratedPitchRateCarriesTheTransientOffset) {
 
 TEST(StatePredictor, UnknownStateAndBadDelayAreInputErrors) {
   const lti::StateSpace m = uav();
-  rc::StatePredictorOptions o;
-  o.predict = "beta";
   try {
-    rc::StatePredictor p(m, o);
+    rc::parse_predicted_state("predict", "beta");
     FAIL();
   } catch (const reckon::InputError& e) {
     EXPECT_EQ(e.field(), "predict");
     EXPECT_EQ(e.value(), "beta");
   }
-  o.predict = "theta";
+  // predict=q on a model without a state named q names the state.
+  const lti::StateSpace unnamed(m.A(), m.B(), m.C(), m.D(), m.delay_s());
+  rc::StatePredictorOptions o;
+  o.predict = rc::PredictedState::q;
+  try {
+    rc::StatePredictor p(unnamed, o);
+    FAIL();
+  } catch (const reckon::InputError& e) {
+    EXPECT_EQ(e.field(), "predict");
+    EXPECT_EQ(e.value(), "q");
+  }
+  o.predict = rc::PredictedState::theta;
   o.delay_s = -0.1;
   EXPECT_THROW(rc::StatePredictor(m, o), reckon::InputError);
 }
@@ -214,7 +223,7 @@ TEST(ObserverPredictor, MatchedModelGivesTheFullStateLinearFace) {
   const lti::Matrix L = rc::luenberger_gain(m.A(), c, rc::default_observer_poles(m.A(), 4.0));
   rc::ObserverPredictorOptions o;
   o.delay_s = 0.2;
-  o.measured = {"theta"};
+  o.measured = {rc::StationState::theta};
   const rc::ObserverPredictor op(m, L, o);
   rc::StatePredictorOptions so;
   so.delay_s = 0.2;
@@ -237,7 +246,7 @@ TEST(ObserverPredictor, DiscreteObserverConvergesAndPredicts) {
   const lti::Matrix L = rc::luenberger_gain(m.A(), c, rc::default_observer_poles(m.A(), 4.0));
   rc::ObserverPredictorOptions o;
   o.delay_s = tau;
-  o.measured = {"theta"};
+  o.measured = {rc::StationState::theta};
   const rc::ObserverPredictor op(m, L, o);
   rc::DiscreteObserverPredictor dp(op, dt);
   EXPECT_EQ(dp.delay_frames(), 5 + static_cast<int>(std::llround(m.delay_s() / dt)));
@@ -307,6 +316,6 @@ TEST(StatePredictor, ModelWithoutNamedStatesPredictsItsOutput) {
   lti::StateSpace with_d(named.A(), named.B(), named.C(), lti::Matrix::Constant(1, 1, 0.5));
   EXPECT_THROW(rc::StatePredictor(with_d, o), reckon::InputError);
   // predict=q still needs a state named q.
-  o.predict = "q";
+  o.predict = rc::PredictedState::q;
   EXPECT_THROW(rc::StatePredictor(unnamed, o), reckon::InputError);
 }
