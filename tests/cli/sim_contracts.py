@@ -204,11 +204,11 @@ with tempfile.TemporaryDirectory() as tmp:
     lead = run_json("simulate", write("tflead.toml", EXPERIMENT + '[compensator]\nspec = "tf:num=0.5,1;den=0.1,1"\n'), "--runs", "1")
     if unity.get("compensator") != "tf:num=1;den=1":
         failures.append(f"simulate tf: canonical spec {unity.get('compensator')!r}")
-    strip = lambda d: {k: v for k, v in d.items() if k not in ("compensator", "name")}
+    strip = lambda d: {k: v for k, v in d.items() if k not in ("compensator", "file")}
     if strip(unity) != strip(plain):
         diff = [k for k in set(unity) | set(plain) if unity.get(k) != plain.get(k)]
         failures.append(f"simulate with tf:num=1;den=1 differs from the uncompensated run in {sorted(diff)}")
-    if lead and plain and lead.get("runs_detail", lead.get("summary")) == plain.get("runs_detail", plain.get("summary")):
+    if lead and plain and strip(lead) == strip(plain):
         failures.append("simulate with a lead tf: block gives the uncompensated result")
 
     # Bad input: one line naming the field and value, non-zero exit.
