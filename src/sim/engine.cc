@@ -379,7 +379,7 @@ void Simulation::score_horizon(RunState& s, double t) {
   ++s.horizon_frames;
 }
 
-double Simulation::compensate_frame(const compensate::StationFrame& frame) { return compensator_->step(frame); }
+double Simulation::compensate_frame(const compensate::StationFrame& frame) { return compensator_->step(frame).theta_shown_rad; }
 
 // Stick (120 Hz): the pilot (or the open-loop stick) on the error shown;
 // the stick into the uplink; the sample's errors and history.

@@ -21,13 +21,11 @@ struct HqLoop {
   std::function<lti::DelayedSystem(double additional_delay_s)> at;
 };
 
-// Compensator specs: src/compensate's grammar (compensate/spec.h, e.g.
-// predictor:delay=0.2, leadlag:method=crane,wc=3.5,delay=0.2), analysed
-// through Compensator::pilot_view(); and two plain blocks in series in front
-// of the plant:
-//   tf:num=B0,B1,...;den=A0,A1,...   a delay-free SISO transfer function
-//                                    (descending powers)
-//   ss:FILE.json                     a delay-free state-space JSON block
+// Compensator specs: src/compensate's grammar (compensate/spec_grammar.h,
+// e.g. predictor:delay=0.2, leadlag:method=crane,wc=3.5,delay=0.2, and the
+// plain blocks tf:num=B0,B1,..;den=A0,A1,.. and ss:FILE.json in front of the
+// plant), analysed through Compensator::pilot_view(); simulate and the
+// station read the same grammar.
 // `predictor_model`: build a predictor, observer or kalman spec from this
 // model instead of m's (a perturbed model in memory, as model=FILE does from
 // a file; the robustness study); ignored by the other kinds.
