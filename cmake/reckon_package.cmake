@@ -23,6 +23,12 @@ set(_reckon_find_LAPACK "find_dependency(LAPACK)")
 set(_reckon_find_SDL2 "find_dependency(SDL2)")
 set(_reckon_find_OpenGL "find_dependency(OpenGL)")
 set(_reckon_find_CLI11 "find_dependency(CLI11)")
+# pkg-config imported targets (record's matio, the station's SDL2/ImGui/stb
+# and GStreamer): the consumer recreates them under the same names.
+set(_reckon_find_PkgConfig "find_dependency(PkgConfig)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(RECKON_STATION_UI REQUIRED IMPORTED_TARGET imgui sdl2 stb)
+pkg_check_modules(RECKON_STATION_VIDEO REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0 gstreamer-video-1.0)")
 
 function(reckon_install_package)
   get_property(modules GLOBAL PROPERTY RECKON_MODULES)

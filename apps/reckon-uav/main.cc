@@ -13,6 +13,7 @@
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/number.h"
 #include "link/clock.h"
 #include "link/frame.h"
 #include "link/link_monitor.h"
@@ -30,10 +31,9 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop = true; }
 
 double number(const std::string& field, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw InputError(field, "'" + text + "'", "not a number");
-  return v;
+  const auto v = to_finite_number(text);
+  if (!v) throw InputError(field, "'" + text + "'", "not a number");
+  return *v;
 }
 
 double non_negative(const std::string& field, const std::string& text) {

@@ -10,6 +10,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "common/error.h"
+#include "common/number.h"
 #include "studies/reproduce_link.h"
 
 namespace reckon::cli {
@@ -29,17 +30,11 @@ struct LinkStudyArgs {
 sm::Interval parse_dropout(const std::string& text) {
   const auto colon = text.find(':');
   if (colon == std::string::npos) throw InputError("--dropout", text, "expected START:END in seconds, e.g. 20:22");
-  try {
-    std::size_t n1 = 0, n2 = 0;
-    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
-    const double s = std::stod(a, &n1), e = std::stod(b, &n2);
-    if (n1 != a.size() || n2 != b.size()) throw std::invalid_argument("trailing");
-    if (!std::isfinite(s) || !std::isfinite(e) || !(e > s) || s < 0)
-      throw InputError("--dropout", text, "needs 0 <= START < END, finite");
-    return {s, e};
-  } catch (const std::logic_error&) {
-    throw InputError("--dropout", text, "expected START:END in seconds, e.g. 20:22");
-  }
+  const auto s = to_finite_number(std::string_view(text).substr(0, colon));
+  const auto e = to_finite_number(std::string_view(text).substr(colon + 1));
+  if (!s || !e) throw InputError("--dropout", text, "expected START:END in seconds, e.g. 20:22");
+  if (!(*e > *s) || *s < 0) throw InputError("--dropout", text, "needs 0 <= START < END, finite");
+  return {*s, *e};
 }
 
 void run(LinkStudyArgs a) {

@@ -13,4 +13,7 @@ reckon_module(link_udp SOURCES udp.cc relay.cc DEPS reckon_link_core)
 # The whole module, for programs that use both halves.
 add_library(reckon_link INTERFACE)
 target_link_libraries(reckon_link INTERFACE reckon_link_core reckon_link_udp)
+add_library(reckon::link ALIAS reckon_link)
+set_target_properties(reckon_link PROPERTIES EXPORT_NAME link)
+install(TARGETS reckon_link EXPORT reckonTargets)
 add_subdirectory(test)

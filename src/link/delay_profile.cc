@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "common/error.h"
+#include "common/number.h"
 
 namespace reckon::link {
 namespace {
@@ -14,11 +15,9 @@ void require_delay(const std::string& field, double v) {
 }
 
 double number(const std::string& field, const std::string& whole, const std::string& part) {
-  char* end = nullptr;
-  const double v = std::strtod(part.c_str(), &end);
-  if (part.empty() || *end != '\0' || !std::isfinite(v))
-    throw InputError(field, "'" + whole + "'", "'" + part + "' is not a number");
-  return v;
+  const auto v = to_finite_number(part);
+  if (!v) throw InputError(field, "'" + whole + "'", "'" + part + "' is not a number");
+  return *v;
 }
 
 // Linear between points a and b (a.first <= t < b.first).

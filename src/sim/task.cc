@@ -8,6 +8,7 @@
 
 #include "common/data_dir.h"
 #include "common/error.h"
+#include "common/number.h"
 
 namespace reckon::sim {
 
@@ -92,21 +93,10 @@ Task load_task_file(const std::filesystem::path& path) {
       continue;
     }
     if (cols.size() < 2) throw InputError(where, l, "needs time_s,command_deg[,segment]");
-    double t = 0, cmd = 0;
-    try {
-      std::size_t p = 0;
-      t = std::stod(cols[0], &p);
-      if (p != cols[0].size()) throw std::invalid_argument("x");
-    } catch (const std::exception&) {
-      throw InputError(where + " time_s", cols[0], "is not a number");
-    }
-    try {
-      std::size_t p = 0;
-      cmd = std::stod(cols[1], &p);
-      if (p != cols[1].size()) throw std::invalid_argument("x");
-    } catch (const std::exception&) {
-      throw InputError(where + " command_deg", cols[1], "is not a number");
-    }
+    const auto t_read = to_finite_number(cols[0]), cmd_read = to_finite_number(cols[1]);
+    if (!t_read) throw InputError(where + " time_s", cols[0], "is not a number");
+    if (!cmd_read) throw InputError(where + " command_deg", cols[1], "is not a number");
+    const double t = *t_read, cmd = *cmd_read;
     task.t_s.push_back(t);
     task.command_rad.push_back(cmd * kRadPerDeg);
     task.segment.push_back(cols.size() > 2 ? cols[2] : "");

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "common/error.h"
+#include "common/number.h"
 
 namespace reckon::stats {
 
@@ -36,10 +37,9 @@ std::vector<std::string> split_list(const std::string& text, char sep) {
 namespace {
 
 bool as_number(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end != s.c_str() && *end == '\0' && std::isfinite(v);
+  const auto x = to_finite_number(s);
+  if (x) v = *x;
+  return x.has_value();
 }
 
 // Numeric order where both are numbers, else the order of first appearance.

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/number.h"
 #include "stats/groups.h"
 
 namespace reckon::stats {
@@ -68,13 +69,12 @@ FactorCoding make_coding(const Table& t, const FactorSpec& spec, const std::vect
       throw InputError(t.source + " row " + std::to_string(r + 2) + " column " + spec.column, "''", "empty factor cell");
     if (std::find(seen.begin(), seen.end(), cell) == seen.end()) seen.push_back(cell);
     if (!all_numeric) continue;
-    char* end = nullptr;
-    double v = std::strtod(cell.c_str(), &end);
-    if (cell.empty() || *end != '\0' || !std::isfinite(v)) {
+    const auto v = to_finite_number(cell);
+    if (!v) {
       all_numeric = false;
       continue;
     }
-    lo = std::min(lo, v), hi = std::max(hi, v);
+    lo = std::min(lo, *v), hi = std::max(hi, *v);
   }
   if (seen.size() < 2) throw InputError("factors", spec.column, "has a single level: it cannot be an effect");
   if (all_numeric) {

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "common/number.h"
 #include "stats/csv.h"
 #include "stats/sqlite_table.h"
 
@@ -30,12 +31,11 @@ std::optional<double> Table::number(std::size_t row, std::size_t col) const {
   if (b == std::string::npos) return std::nullopt;
   std::size_t e = cell.find_last_not_of(" \t");
   std::string s = cell.substr(b, e - b + 1);
-  char* end = nullptr;
-  double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0' || !std::isfinite(v))
+  const auto v = to_finite_number(s);
+  if (!v)
     throw InputError(source + " row " + std::to_string(row + 2) + " column " + columns[col], "'" + cell + "'",
                      "not a finite number");
-  return v;
+  return *v;
 }
 
 Table read_table(const std::string& path, const std::string& sqlite_table) {

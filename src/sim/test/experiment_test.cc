@@ -161,7 +161,7 @@ TEST(Experiment, AnalysedPilotsAreResolvedWithTheirDefaults) {
   const std::string ns_ok = replace(replace(ns, "sigma_deg = 2\n", ""), "bandwidth_rad_s = 1.5\n", "");
   const Experiment n = parse_experiment(ns_ok, {}, "experiment", recorder.fn());
   EXPECT_EQ(recorder.seen->kind, PilotRequestKind::neal_smith_analysis);
-  EXPECT_EQ(recorder.seen->category, "C");
+  EXPECT_EQ(recorder.seen->category, airframe::Category::C);
   EXPECT_DOUBLE_EQ(n.config.pilot.gain, 0.5);
   EXPECT_DOUBLE_EQ(n.config.pilot.fast_pole_rad_s, 20.0);
 }
