@@ -10,8 +10,9 @@ void subtract_trim(const Trim& trim, const lti::Vector& measured, double stick, 
   if (trim.measured.size() != measured.size())
     throw InputError("trim.measured", std::to_string(trim.measured.size()) + " values",
                      "must have one value per telemetered signal (" + std::to_string(measured.size()) + ")");
-  if (delta_measured.size() != measured.size())
-    throw InputError("delta_measured", std::to_string(delta_measured.size()) + " values", "must be preallocated to the measurement size");
+  // The caller preallocates its own buffer: a size mismatch is a bug, not input.
+  RECKON_DEMAND(delta_measured.size() == measured.size(),
+                "delta_measured must be preallocated to the measurement size (" + std::to_string(measured.size()) + ")");
   delta_measured.noalias() = measured - trim.measured;
   delta_stick = stick - trim.stick;
 }
