@@ -421,7 +421,8 @@ printf('U\t%s\t%s\t%s\n', fieldnames(u){1}, 'first', class(u.(fieldnames(u){1}))
 }
 
 TEST_F(Export, MatLoadsInOctaveWithTheSameNumbers) {
-  if (std::system("command -v octave-cli >/dev/null 2>&1") != 0) GTEST_SKIP() << "octave-cli is not installed";
+  // Octave is a project dependency (scripts/setup.sh): its absence is a failure.
+  ASSERT_EQ(std::system("command -v octave-cli >/dev/null 2>&1"), 0) << "octave-cli is not installed (scripts/setup.sh installs octave)";
   for (auto what : {ExportWhat::passes, ExportWhat::ratings, ExportWhat::samples}) {
     SCOPED_TRACE(std::string(to_string(what)));
     const std::string out = dir.file(std::string(to_string(what)) + ".mat");

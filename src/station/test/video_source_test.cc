@@ -44,11 +44,13 @@ int free_udp_port() {
   return ntohs(a.sin_port);
 }
 
-#define SKIP_UNLESS_ELEMENTS(...)                                                                          \
+// The plugins are project dependencies (scripts/setup.sh installs them), so a
+// missing one fails the test rather than skipping it.
+#define REQUIRE_ELEMENTS(...)                                                                          \
   for (const char* e : {__VA_ARGS__})                                                                       \
     if (!gstreamer_has_element(e))                                                                          \
-  GTEST_SKIP() << "GStreamer element " << e << " is missing (scripts/setup.sh installs gstreamer1.0-plugins-base " \
-                  "and -good)"
+  FAIL() << "GStreamer element " << e << " is missing (scripts/setup.sh installs gstreamer1.0-plugins-base, " \
+            "-good, -ugly and -libav)"
 
 std::string receiver(int port) {
   return "udpsrc port=" + std::to_string(port) +
@@ -58,7 +60,7 @@ std::string receiver(int port) {
 }
 
 TEST(VideoSource, RtpOnLoopbackGivesTheTestPatternsSizeAndColour) {
-  SKIP_UNLESS_ELEMENTS("videotestsrc", "rtpvrawpay", "udpsink", "udpsrc", "rtpvrawdepay", "videoconvert", "appsink");
+  REQUIRE_ELEMENTS("videotestsrc", "rtpvrawpay", "udpsink", "udpsrc", "rtpvrawdepay", "videoconvert", "appsink");
   const int port = free_udp_port();
   VideoSource source(receiver(port));
   // The vehicle's end: a live solid-colour camera at 30 frames per second.
@@ -108,7 +110,7 @@ TEST(VideoSource, RtpOnLoopbackGivesTheTestPatternsSizeAndColour) {
 // 4:2:0 YUV and back, so each channel may be off by a few counts (8-bit
 // quantisation in both conversions); 6 of 255 is that, not a neighbour colour.
 TEST(VideoSource, H264OverRtpOnLoopbackKeepsTheSizeAndTheColour) {
-  SKIP_UNLESS_ELEMENTS("videotestsrc", "x264enc", "rtph264pay", "udpsink", "udpsrc", "rtph264depay", "avdec_h264",
+  REQUIRE_ELEMENTS("videotestsrc", "x264enc", "rtph264pay", "udpsink", "udpsrc", "rtph264depay", "avdec_h264",
                        "videoconvert", "appsink");
   const int port = free_udp_port();
   VideoSource source("udpsrc port=" + std::to_string(port) +
@@ -147,7 +149,7 @@ TEST(VideoSource, H264OverRtpOnLoopbackKeepsTheSizeAndTheColour) {
 }
 
 TEST(VideoSource, TryPullNeverWaits) {
-  SKIP_UNLESS_ELEMENTS("udpsrc", "rtpvrawdepay", "videoconvert", "appsink");
+  REQUIRE_ELEMENTS("udpsrc", "rtpvrawdepay", "videoconvert", "appsink");
   VideoSource source(receiver(free_udp_port()));  // nothing is sent to it
   VideoFrame frame;
   const double t0 = now_s();
@@ -172,7 +174,7 @@ TEST(VideoSource, MissingElementIsNamedAndEmptySourceIsAnInputError) {
 }
 
 TEST(VideoSource, AUriIsPlayedThroughUridecodebinAndAMissingFileIsNamed) {
-  SKIP_UNLESS_ELEMENTS("uridecodebin", "filesrc", "videoconvert", "appsink");
+  REQUIRE_ELEMENTS("uridecodebin", "filesrc", "videoconvert", "appsink");
   // filesrc fails as the pipeline starts: the constructor says so, with the
   // pipeline (and so the URI) and GStreamer's reason.
   try {
