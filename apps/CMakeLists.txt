@@ -1,2 +1,3 @@
 add_subdirectory(reckon)
 add_subdirectory(reckon-uav)
+add_subdirectory(reckon-station)

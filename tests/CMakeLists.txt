@@ -66,3 +66,13 @@ add_test(NAME install_consumer
           ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CXX_COMPILER})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+
+# reckon-station end to end (issue 13): headless against reckon simulate, the
+# session database (resume, kill -9), reckon-uav over UDP with TIMESYNC and
+# relays, a silent link, garbage on the port, bad input.
+if(TARGET reckon-station)
+  add_test(NAME station_contracts
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/station_contracts.py
+            $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> $<TARGET_FILE:reckon-uav>)
+  set_tests_properties(station_contracts PROPERTIES TIMEOUT 600 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+endif()

@@ -1,6 +1,7 @@
 #include "sim/engine.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -219,7 +220,8 @@ struct Simulation::RunState {
   std::uint64_t seed;
   Rng turb, sensor, task, latency;
   TimeHistory* history = nullptr;
-  double stick_hold = 0, shown_hold = 0, thD_hold = 0, gust_now = 0;
+  double stick_hold = 0, shown_hold = 0, thD_hold = 0, gust_now = 0, thT_hold = 0;
+  int samples_done = 0;  // stick samples flown (all of them unless an observer ends the run)
   std::size_t plant_events = 0;
   double first_age = 0;  // the age assumed before the first sample arrives
   // Link statistics (LinkRunStats).
@@ -227,8 +229,9 @@ struct Simulation::RunState {
   int horizon_frames = 0, base_n = 0;  // frames after the first sample arrived; baseline samples
 };
 
-RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
+RunResult Simulation::run(std::uint64_t seed, TimeHistory* h, RunObserver* observer) {
   RunState s(seed);
+  observer_ = observer;
   begin_run(s, h);
   const double inv_tick = 1.0 / tick_hz_;
   const std::size_t n_events = event_ticks_.size();
@@ -239,6 +242,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
   for (;;) {
     const unsigned flags = event_flags_[ei];
     const double t = static_cast<double>(second * tick_hz_ + event_ticks_[ei]) * inv_tick;
+    if (observer_ && !observer_->before_events(t)) break;
     if (flags & 1u) on_telemetry(s, t);
     if (flags & 2u) on_display(s, t);
     if ((flags & 4u) && !on_stick(s, t, i++)) break;
@@ -249,6 +253,7 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h) {
       ++second;
     }
   }
+  observer_ = nullptr;
   return finish_run(s);
 }
 
@@ -284,6 +289,7 @@ void Simulation::begin_run(RunState& s, TimeHistory* h) {
 void Simulation::on_telemetry(RunState& s, double t) {
   double m[3];
   plant_.measure(s.sensor, m);
+  if (observer_) observer_->on_telemetry(t, m[0], m[1], m[2]);
   if (!link_) {
     down_alpha_.push(m[0]);
     down_q_.push(m[1]);
@@ -319,6 +325,7 @@ void Simulation::show_delayed_telemetry(RunState& s, double t) {
   }
   s.thD_hold = th;
   s.shown_hold = compensator_ ? compensate_frame({s.stick_hold, a, q, th}) : th;
+  if (observer_) report_frame(s, t, a, q, false);
 }
 
 // Display (30 Hz), active link: the receiver's newest sample; its latency
@@ -334,6 +341,7 @@ void Simulation::show_received_telemetry(RunState& s, double t) {
   const double out = compensator_ ? compensate_frame({s.stick_hold, held.alpha_rad, held.q_rad_s, held.theta_rad, frame.fresh})
                                   : held.theta_rad;
   if (!receiver_.lost()) s.shown_hold = out;  // link lost: the display freezes on the last good picture
+  if (observer_) report_frame(s, t, held.alpha_rad, held.q_rad_s, !frame.fresh);
 }
 
 // The samples arrived by t go to the receiver (which keeps the newest by
@@ -379,15 +387,49 @@ void Simulation::score_horizon(RunState& s, double t) {
   ++s.horizon_frames;
 }
 
-double Simulation::compensate_frame(const compensate::StationFrame& frame) { return compensator_->step(frame).theta_shown_rad; }
+double Simulation::compensate_frame(const compensate::StationFrame& frame) {
+  if (!observer_) {
+    last_output_ = compensator_->step(frame);
+    return last_output_.theta_shown_rad;
+  }
+  // An observed run times the step: the station's estimator-and-predictor time.
+  const auto t0 = std::chrono::steady_clock::now();
+  last_output_ = compensator_->step(frame);
+  compensator_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return last_output_.theta_shown_rad;
+}
+
+void Simulation::report_frame(RunState& s, double t, double alpha, double q, bool stale) {
+  FrameRecord f;
+  f.t_s = t;
+  f.theta_T_rad = s.thT_hold;
+  f.theta_D_rad = s.thD_hold;
+  f.theta_pred_rad = compensator_ ? last_output_.theta_pred_rad : s.thD_hold;
+  f.theta_shown_rad = s.shown_hold;
+  f.alpha_D_rad = alpha;
+  f.q_D_rad_s = q;
+  f.stick = s.stick_hold;
+  f.elevator_rad = plant_.elevator_rad();
+  f.theta_rad = plant_.theta();
+  f.horizon_s = link_ ? horizon_now() : shift_s_;
+  const Delays& d = config_.delays;
+  f.data_age_s = !link_ ? d.downlink_s + additional_eff_s_ : receiver_.has_sample() ? receiver_.age_s(t) : s.first_age;
+  f.compensator_s = compensator_ ? compensator_s_ : 0.0;
+  f.stale = stale;
+  f.link_lost = link_ && receiver_.lost();
+  observer_->on_frame(f);
+}
 
 // Stick (120 Hz): the pilot (or the open-loop stick) on the error shown;
 // the stick into the uplink; the sample's errors and history.
 bool Simulation::on_stick(RunState& s, double t, int i) {
   TimeHistory* h = s.history;
   const double thT = command_[static_cast<std::size_t>(i)] + forcing_.next(s.task);
-  const double stick = config_.open_loop ? config_.pilot.gain * thT : pilot_.step(thT - s.shown_hold);
+  const double model_stick = config_.open_loop ? config_.pilot.gain * thT : pilot_.step(thT - s.shown_hold);
+  const double stick = observer_ ? observer_->stick(t, model_stick) : model_stick;
   s.stick_hold = stick;
+  s.thT_hold = thT;
+  s.samples_done = i + 1;
   uplink_.push(stick);
   const double theta = plant_.theta();
   const auto k = static_cast<std::size_t>(i);
@@ -442,7 +484,7 @@ RunResult Simulation::finish_run(RunState& s) {
     const double dt = theta_hist_.dt_s();  // its grid t_k = k dt is the stick grid
     const long long cap = static_cast<long long>(theta_hist_.capacity());
     const double* th = th_.data();
-    for (int k = 0; k < n_samples_; ++k) {
+    for (int k = 0; k < s.samples_done; ++k) {
       const auto K = static_cast<std::size_t>(k);
       // Sample k is the newest when it is read (count k + 1).
       const double theta_lag = value_on_grid(locate_on_grid((t_[K] - lag) / dt, k + 1, cap, false), 0.0,
@@ -451,7 +493,7 @@ RunResult Simulation::finish_run(RunState& s) {
     }
   }
   RunResult r;
-  r.metrics = compute_metrics(t_, thT_, eT_, eD_, th_, steps_, config_.metrics, n_samples_);
+  r.metrics = compute_metrics(t_, thT_, eT_, eD_, th_, steps_, config_.metrics, s.samples_done);
   r.pilot_saturated = !config_.open_loop && pilot_.saturated();
   LinkRunStats& ls = r.link;
   if (link_) {

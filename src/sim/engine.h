@@ -133,6 +133,42 @@ struct LinkRunStats {
   double rms_baseline_error_rad = 0;
 };
 
+// One display frame as the run shows it, for a real-time driver (the
+// station records and draws it). Angles in rad, trim removed.
+struct FrameRecord {
+  double t_s = 0;
+  double theta_T_rad = 0;        // the task command at the latest stick sample
+  double theta_D_rad = 0;        // the delayed pitch of the frame
+  double theta_pred_rad = 0;     // the prediction before the washout (theta_D without a compensator)
+  double theta_shown_rad = 0;    // what the display shows (eq. 4.14-4.15)
+  double alpha_D_rad = 0, q_D_rad_s = 0;  // the delayed states the frame carried
+  double stick = 0;              // the stick held (the latest stick sample)
+  double elevator_rad = 0;       // the plant's elevator now (after limit and dead zone)
+  double theta_rad = 0;          // the aircraft's pitch now
+  double horizon_s = 0;          // the predictor's horizon (0 without one)
+  double data_age_s = 0;         // display time minus the shown sample's time stamp
+  double compensator_s = 0;      // wall time of the compensator's step (estimator + predictor)
+  bool stale = false, link_lost = false;
+};
+
+// A real-time driver of Simulation::run (the station, issue 13): called at
+// the run's events. The default methods leave the run exactly as it is
+// without an observer, so a pilot model flying through an observer gives
+// the batch run's numbers to the last bit.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  // Before the events at run time t_s (a real-time driver waits here for
+  // the wall clock). false ends the run after the samples so far.
+  virtual bool before_events(double /*t_s*/) { return true; }
+  // The stick flown at sample time t_s; model_stick is the pilot model's
+  // (or the open-loop stick's) output on the error shown.
+  virtual double stick(double /*t_s*/, double model_stick) { return model_stick; }
+  virtual void on_frame(const FrameRecord& /*frame*/) {}
+  // Each telemetry sample as the aircraft sends it (sensor noise included).
+  virtual void on_telemetry(double /*t_s*/, double /*alpha_rad*/, double /*q_rad_s*/, double /*theta_rad*/) {}
+};
+
 struct RunResult {
   RunMetrics metrics;
   bool pilot_saturated = false;
@@ -144,7 +180,12 @@ class Simulation {
   explicit Simulation(const LoopConfig& config);
   // One run; random streams from `seed` (use derive_seed). When `history` is
   // given it is filled (it is resized first: that allocates).
-  RunResult run(std::uint64_t seed, TimeHistory* history = nullptr);
+  // With an observer (a real-time driver) the run calls it at its events;
+  // the observer may end the run early (the metrics then cover the samples
+  // flown).
+  RunResult run(std::uint64_t seed, TimeHistory* history = nullptr, RunObserver* observer = nullptr);
+  // The added delay the run applies (N whole frames in frames mode).
+  double additional_effective_s() const { return additional_eff_s_; }
   const LoopConfig& config() const { return config_; }
   int tick_hz() const { return tick_hz_; }
   double rmste_shift_s() const { return shift_s_; }
@@ -181,6 +222,7 @@ class Simulation {
   RunResult finish_run(RunState& s);
   // The one call of the compensator's step (its output struct is read here).
   double compensate_frame(const compensate::StationFrame& frame);
+  void report_frame(RunState& s, double t, double alpha, double q, bool stale);
   double horizon_now() const { return compensator_ ? horizon_.horizon_s() : 0.0; }
 
   LoopConfig config_;
@@ -197,6 +239,9 @@ class Simulation {
   DiscreteTurbulence turbulence_;
   DiscreteForcing forcing_;  // the task's random command, if any
   std::unique_ptr<compensate::DiscreteCompensator> compensator_;
+  compensate::DisplayOutput last_output_;  // the compensator's last frame
+  RunObserver* observer_ = nullptr;        // the current run's (null: batch)
+  double compensator_s_ = 0;               // its last step's wall time (observed runs)
   DelayLine uplink_, down_alpha_, down_q_, down_theta_, theta_hist_;
   FrameDelay frame_alpha_, frame_q_, frame_theta_;
   std::vector<StepInfo> steps_;

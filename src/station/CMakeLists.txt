@@ -1,7 +1,7 @@
-# The ground station (issue 13). So far: the pilot's HUD (SDL2 window,
-# OpenGL 3.3, Dear ImGui from Debian's libimgui-dev, PNG through stb) and the
-# stick (SDL's game-controller and joystick APIs). Free of the simulation:
-# it draws a HudState and reads a stick; the real-time loop feeds it.
+# The ground station (issue 13): the pilot's HUD (SDL2 window, OpenGL 3.3,
+# Dear ImGui from Debian's libimgui-dev, PNG through stb), the stick (SDL's
+# game-controller and joystick APIs), the video, and the real-time loop that
+# drives sim's objects (in process) or a MAVLink vehicle over UDP.
 find_package(PkgConfig REQUIRED)
 # imgui's .pc requires stb (stb_rectpack/stb_truetype); stb also writes PNGs.
 pkg_check_modules(RECKON_STATION_UI REQUIRED IMPORTED_TARGET imgui sdl2 stb)
@@ -12,5 +12,8 @@ pkg_check_modules(RECKON_STATION_VIDEO REQUIRED IMPORTED_TARGET gstreamer-1.0 gs
 reckon_module(station
   SOURCES hud_state.cc hud_geometry.cc hud_draw.cc hud_renderer.cc image.cc
           stick_calibration.cc fallback_stick.cc stick_input.cc video_source.cc
-  DEPS reckon_common PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json)
+          station_options.cc station_experiment.cc station_recording.cc inprocess_flight.cc
+          pilot_display.cc remote_flight.cc station_run.cc stick_calibration_procedure.cc
+  DEPS reckon_common reckon_sim reckon_studies reckon_record reckon_link reckon_compensate
+       PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json Threads::Threads)
 add_subdirectory(test)

@@ -2,6 +2,7 @@
 // path is run for real through SDL's virtual joystick (SDL >= 2.0.14): the
 // test sets the device's axis, StickInput reads it through SDL's joystick
 // and game-controller APIs and applies the calibration.
+#include "station/stick_calibration_procedure.h"
 #include "station/stick_input.h"
 
 #include <SDL.h>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <vector>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -251,6 +253,37 @@ TEST(StickInput, WithoutAnyDeviceTheKeyboardStandsIn) {
   EXPECT_THROW(stick.save_calibration(), InputError);
   o.device_index = -1;
   EXPECT_THROW(StickInput{o}, InputError);
+}
+
+TEST_F(VirtualStick, TheCalibrationProcedureReadsTheThreeStopsAndSavesThem) {
+  StickOptions o;
+  o.calibration_path = temp_file("procedure.json");
+  o.device_index = index_;
+  StickInput stick(o);
+  ASSERT_TRUE(stick.device_connected()) << stick.status();
+  std::vector<std::string> prompts;
+  // The pilot moves the stick to what each prompt asks for.
+  const StickCalibration c = calibrate_stick(stick, [&](const std::string& prompt) {
+    prompts.push_back(prompt);
+    set_pitch_axis(prompt.find("centre") != std::string::npos ? -500 : prompt.find("aft") != std::string::npos ? 26000 : -31000);
+  }, 0.04, 0.02);
+  ASSERT_EQ(prompts.size(), 3u);
+  EXPECT_EQ(c.centre_counts, -500);
+  EXPECT_EQ(c.aft_counts, 26000);
+  EXPECT_EQ(c.forward_counts, -31000);
+  EXPECT_EQ(c.dead_zone, 0.04);
+  // Halfway aft: (13250 - (-500)) / 26500 = 0.5189; (0.5189 - 0.04) / 0.96.
+  set_pitch_axis(12750);
+  EXPECT_NEAR(stick.sample(0.0).stick, ((12750.0 + 500.0) / 26500.0 - 0.04) / 0.96, 1e-9);
+  const auto doc = nlohmann::json::parse(std::ifstream(o.calibration_path));
+  EXPECT_EQ(doc["devices"][stick.device_guid()]["forward_counts"], -31000);
+  // A stick that did not move between the stops is refused, naming the field.
+  try {
+    calibrate_stick(stick, [&](const std::string&) { set_pitch_axis(100); }, 0.03, 0.02);
+    ADD_FAILURE() << "a calibration without travel was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("counts"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

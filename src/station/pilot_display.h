@@ -1,0 +1,65 @@
+#pragma once
+// The pilot's window on the main thread (issue 13 items 3, 4, 8): takes the
+// loop's newest frame, draws it as the HUD (with the delayed out-front video
+// when there is one), records it with its render time, and keeps the frame
+// timing: render time, missed deadlines (a frame on screen after the next
+// one was due, or skipped), and the stick-to-display latency (the stick
+// sample's time stamp to the end of the frame's draw, after glFinish and
+// the swap).
+#include <atomic>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "station/display_frame.h"
+#include "station/frame_pipe.h"
+#include "station/frame_timing.h"
+#include "station/hud_renderer.h"
+#include "station/station_recording.h"
+#include "station/video_source.h"
+#include "station/frame_delay_buffer.h"
+
+namespace reckon::station {
+
+struct PilotDisplayOptions {
+  HudWindowOptions window;
+  std::string video;      // empty: the synthetic scene
+  int delay_frames = 0;   // the added delay in frames: the video goes through the same buffer
+  double frame_s = 1.0 / 30;
+};
+
+// The HUD for a frame (score_tracking_error on theta_T - theta_D).
+HudState hud_state_for(const DisplayFrame& f);
+
+class PilotDisplay {
+ public:
+  // DisplayUnavailable without a display; VideoUnavailable for a bad --video.
+  PilotDisplay(const PilotDisplayOptions& o, StationRecording* recording);
+  // Until the pipe is closed and drained, or the window is closed (which
+  // sets `stop` for the loop).
+  void run(FramePipe& pipe, std::atomic<bool>& stop);
+  // Draws one frame (also used headless for --screenshot).
+  double draw(const DisplayFrame& f);
+  void screenshot(const std::string& path) const { renderer_->screenshot(path); }
+  std::string gl_renderer() const { return renderer_->gl_renderer(); }
+  const TimingSeries& render_us() const { return render_us_; }
+  const TimingSeries& stick_to_display_ms() const { return stick_ms_; }
+  std::int64_t missed(int pass) const;
+  std::string video_status() const;
+
+ private:
+  PilotDisplayOptions o_;
+  StationRecording* recording_;
+  std::unique_ptr<HudRenderer> renderer_;
+  std::unique_ptr<VideoSource> video_;
+  std::unique_ptr<FrameDelayBuffer<double>> video_delay_;
+  VideoFrame incoming_;
+  bool have_video_ = false;
+  int video_w_ = 0, video_h_ = 0;
+  TimingSeries render_us_, stick_ms_;
+  std::map<int, std::int64_t> missed_;
+  int last_pass_ = 0;
+  std::int64_t last_index_ = -1;
+};
+
+}  // namespace reckon::station
