@@ -6,7 +6,7 @@
 # Only the standard library: the fuzzer (tests/link_fuzz) builds the codec
 # sources alone with clang.
 reckon_module(link_core
-  SOURCES crc.cc messages.cc typed_messages.cc frame.cc clock.cc latency.cc link_monitor.cc horizon_tracker.cc
+  SOURCES crc.cc messages.cc typed_messages.cc frame.cc clock.cc clock_sync.cc latency.cc link_monitor.cc horizon_tracker.cc
           delay_profile.cc link_emulator.cc
   DEPS reckon_common)
 reckon_module(link_udp SOURCES udp.cc relay.cc DEPS reckon_link_core)

@@ -12,12 +12,13 @@ double monotonic_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-std::uint32_t monotonic_ms32() {
+std::int64_t monotonic_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
-  const auto ms = static_cast<std::uint64_t>(ts.tv_sec) * 1000u + static_cast<std::uint64_t>(ts.tv_nsec) / 1000000u;
-  return static_cast<std::uint32_t>(ms);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + static_cast<std::int64_t>(ts.tv_nsec);
 }
+
+std::uint32_t monotonic_ms32() { return ms32_of_ns(monotonic_ns()); }
 
 double ms32_difference_s(std::uint32_t a, std::uint32_t b) {
   return 1e-3 * static_cast<double>(static_cast<std::int32_t>(a - b));

@@ -9,8 +9,13 @@ namespace reckon::link {
 
 // Seconds on the monotonic clock.
 double monotonic_s();
-// Milliseconds on the monotonic clock, wrapped to 32 bits as in time_boot_ms.
+// Nanoseconds on the monotonic clock (TIMESYNC's tc1/ts1).
+std::int64_t monotonic_ns();
+// Milliseconds on the monotonic clock, wrapped to 32 bits as in time_boot_ms:
+// ms32_of_ns(monotonic_ns()), so a TIMESYNC tc1 / 1e6 and a time_boot_ms
+// are the same clock (the stamp truncated to the millisecond below).
 std::uint32_t monotonic_ms32();
+constexpr std::uint32_t ms32_of_ns(std::int64_t ns) { return static_cast<std::uint32_t>(ns / 1000000); }
 // a - b in seconds for two 32-bit millisecond stamps, assuming |a - b| < 24 days.
 double ms32_difference_s(std::uint32_t a, std::uint32_t b);
 // Sleeps until the monotonic clock reads t_s (returns at once if past).

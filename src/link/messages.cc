@@ -30,6 +30,15 @@ std::vector<MessageDef> xml_table() {
                 {"s", T::i16, 1, true}, {"t", T::i16, 1, true}, {"aux1", T::i16, 1, true},
                 {"aux2", T::i16, 1, true}, {"aux3", T::i16, 1, true}, {"aux4", T::i16, 1, true},
                 {"aux5", T::i16, 1, true}, {"aux6", T::i16, 1, true}}});
+  // Clock synchronisation (tc1 = 0: a request; tc1 != 0: the answer, ts1
+  // echoed), both in ns. Checked against the generated C header of common.xml
+  // (c_library_v2 mavlink_msg_timesync.h): tc1 int64_t at offset 0, ts1
+  // int64_t at 8, extensions target_system and target_component uint8_t at
+  // 16 and 17, LEN 18, MIN_LEN 16, CRC 34; and the mavlink-dialects crate's
+  // Timesync {tc1: i64, ts1: i64, target_system: u8, target_component: u8}.
+  t.push_back({111, "TIMESYNC",
+               {{"tc1", T::i64}, {"ts1", T::i64}, {"target_system", T::u8, 1, true},
+                {"target_component", T::u8, 1, true}}});
   // Carries angle of attack as name "AOA" (rad).
   t.push_back({251, "NAMED_VALUE_FLOAT", {{"time_boot_ms", T::u32}, {"name", T::chr, 10}, {"value", T::f32}}});
   return t;
@@ -72,13 +81,13 @@ const FieldDef& require_field(const Message& m, std::string_view name) {
   return *f;
 }
 
-std::uint32_t load_le(const std::uint8_t* p, std::size_t n) {
-  std::uint32_t v = 0;
-  for (std::size_t i = 0; i < n; ++i) v |= static_cast<std::uint32_t>(p[i]) << (8 * i);
+std::uint64_t load_le(const std::uint8_t* p, std::size_t n) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(p[i]) << (8 * i);
   return v;
 }
 
-void store_le(std::uint8_t* p, std::size_t n, std::uint32_t v) {
+void store_le(std::uint8_t* p, std::size_t n, std::uint64_t v) {
   for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
@@ -91,6 +100,8 @@ void integer_range(FieldType t, double& lo, double& hi) {
     case T::i16: lo = -32768; hi = 32767; return;
     case T::u32: lo = 0; hi = 4294967295.0; return;
     case T::i32: lo = -2147483648.0; hi = 2147483647.0; return;
+    // 2^63 itself is a double but not an int64: set() checks value < -lo.
+    case T::i64: lo = -9223372036854775808.0; hi = 9223372036854775808.0; return;
     default: lo = hi = 0; return;
   }
 }
@@ -105,6 +116,7 @@ std::string_view type_name(FieldType t) {
     case T::i16: return "int16_t";
     case T::u32: return "uint32_t";
     case T::i32: return "int32_t";
+    case T::i64: return "int64_t";
     case T::f32: return "float";
     case T::chr: return "char";
   }
@@ -116,6 +128,7 @@ std::size_t type_size(FieldType t) {
     case T::u8: case T::i8: case T::chr: return 1;
     case T::u16: case T::i16: return 2;
     case T::u32: case T::i32: case T::f32: return 4;
+    case T::i64: return 8;
   }
   return 1;
 }
@@ -153,11 +166,12 @@ double Message::read(const FieldDef& f) const {
   switch (f.type) {
     case T::u8: return p[0];
     case T::i8: return static_cast<std::int8_t>(p[0]);
-    case T::u16: return load_le(p, 2);
+    case T::u16: return static_cast<double>(load_le(p, 2));
     case T::i16: return static_cast<std::int16_t>(load_le(p, 2));
-    case T::u32: return load_le(p, 4);
+    case T::u32: return static_cast<double>(load_le(p, 4));
     case T::i32: return static_cast<std::int32_t>(load_le(p, 4));
-    case T::f32: return std::bit_cast<float>(load_le(p, 4));
+    case T::i64: return static_cast<double>(static_cast<std::int64_t>(load_le(p, 8)));
+    case T::f32: return std::bit_cast<float>(static_cast<std::uint32_t>(load_le(p, 4)));
     case T::chr: return p[0];
   }
   return 0.0;
@@ -174,8 +188,26 @@ void Message::write(const FieldDef& f, double value) {
       return;
     case T::u32: store_le(p, 4, static_cast<std::uint32_t>(value)); return;
     case T::i32: store_le(p, 4, static_cast<std::uint32_t>(static_cast<std::int32_t>(value))); return;
+    case T::i64: store_le(p, 8, static_cast<std::uint64_t>(static_cast<std::int64_t>(value))); return;
     case T::f32: store_le(p, 4, std::bit_cast<std::uint32_t>(static_cast<float>(value))); return;
   }
+}
+
+std::int64_t Message::read_integer(const FieldDef& f) const {
+  RECKON_DEMAND(f.type != T::f32 && f.type != T::chr, "read_integer on a non-integer field");
+  const std::uint8_t* p = payload.data() + f.offset;
+  switch (f.type) {
+    case T::i8: return static_cast<std::int8_t>(p[0]);
+    case T::i16: return static_cast<std::int16_t>(load_le(p, 2));
+    case T::i32: return static_cast<std::int32_t>(load_le(p, 4));
+    case T::i64: return static_cast<std::int64_t>(load_le(p, 8));
+    default: return static_cast<std::int64_t>(load_le(p, type_size(f.type)));
+  }
+}
+
+void Message::write_integer(const FieldDef& f, std::int64_t value) {
+  RECKON_DEMAND(f.type != T::f32 && f.type != T::chr, "write_integer on a non-integer field");
+  store_le(payload.data() + f.offset, type_size(f.type), static_cast<std::uint64_t>(value));
 }
 
 double Message::get(std::string_view field) const {
@@ -195,7 +227,7 @@ void Message::set(std::string_view field, double value) {
   } else {
     double lo, hi;
     integer_range(f.type, lo, hi);
-    if (value != std::floor(value) || value < lo || value > hi)
+    if (value != std::floor(value) || value < lo || value > hi || (f.type == T::i64 && value >= hi))
       throw InputError(fname, format_number(value),
                        "must be an integer in [" + format_number(lo) + ", " + format_number(hi) + "] (" +
                            std::string(type_name(f.type)) + ")");

@@ -14,7 +14,7 @@ namespace reckon::link {
 
 inline constexpr std::size_t kMaxPayload = 255;
 
-enum class FieldType : std::uint8_t { u8, i8, u16, i16, u32, i32, f32, chr };
+enum class FieldType : std::uint8_t { u8, i8, u16, i16, u32, i32, i64, f32, chr };
 
 std::string_view type_name(FieldType t);  // "uint8_t", "float", "char", ...
 std::size_t type_size(FieldType t);
@@ -64,8 +64,12 @@ struct Message {
   void set_text(std::string_view field, std::string_view text);
 
   // Fast typed access by field definition (no name lookup, no checks).
+  // Through a double, an int64 field is exact only up to 2^53 (104 days of
+  // nanoseconds); read_integer/write_integer carry every int64 exactly.
   double read(const FieldDef& f) const;
   void write(const FieldDef& f, double value);
+  std::int64_t read_integer(const FieldDef& f) const;  // integer fields only
+  void write_integer(const FieldDef& f, std::int64_t value);
 };
 
 // "FIELD=VALUE,FIELD=VALUE" applied to m; char fields take text, the rest

@@ -15,6 +15,10 @@ T as(const Message& m, std::string_view field) {
   return static_cast<T>(m.get(field));
 }
 
+// Integers exactly (int64 does not survive a double).
+std::int64_t integer(const Message& m, std::string_view field) { return m.read_integer(*m.def->field(field)); }
+void set_integer(Message& m, std::string_view field, std::int64_t v) { m.write_integer(*m.def->field(field), v); }
+
 }  // namespace
 
 Message to_message(const Heartbeat& h) {
@@ -59,6 +63,15 @@ Message to_message(const NamedValueFloat& v) {
   return m;
 }
 
+Message to_message(const TimeSync& t) {
+  Message m("TIMESYNC");
+  set_integer(m, "tc1", t.tc1);
+  set_integer(m, "ts1", t.ts1);
+  set_integer(m, "target_system", t.target_system);
+  set_integer(m, "target_component", t.target_component);
+  return m;
+}
+
 Heartbeat to_heartbeat(const Message& m) {
   require(m, "HEARTBEAT");
   return {as<std::uint32_t>(m, "custom_mode"), as<std::uint8_t>(m, "type"), as<std::uint8_t>(m, "autopilot"),
@@ -82,6 +95,12 @@ ManualControl to_manual_control(const Message& m) {
 NamedValueFloat to_named_value_float(const Message& m) {
   require(m, "NAMED_VALUE_FLOAT");
   return {as<std::uint32_t>(m, "time_boot_ms"), m.get_text("name"), as<float>(m, "value")};
+}
+
+TimeSync to_timesync(const Message& m) {
+  require(m, "TIMESYNC");
+  return {integer(m, "tc1"), integer(m, "ts1"), static_cast<std::uint8_t>(integer(m, "target_system")),
+          static_cast<std::uint8_t>(integer(m, "target_component"))};
 }
 
 }  // namespace reckon::link

@@ -38,15 +38,28 @@ struct NamedValueFloat {
 
 inline constexpr const char* kAngleOfAttackName = "AOA";
 
+// TIMESYNC (111), both directions of one exchange. A request has tc1 = 0 and
+// ts1 = the requester's time; the answer carries tc1 = the responder's time
+// and ts1 echoed unchanged, targeted at the requester's sysid/compid. Times
+// in ns on each side's own clock (reckon: the monotonic clock, link/clock.h).
+struct TimeSync {
+  std::int64_t tc1 = 0;  // ns; 0 marks a request
+  std::int64_t ts1 = 0;  // ns
+  std::uint8_t target_system = 0;     // 0: broadcast
+  std::uint8_t target_component = 0;  // 0: broadcast
+};
+
 Message to_message(const Heartbeat& h);
 Message to_message(const Attitude& a);
 Message to_message(const ManualControl& c);
 Message to_message(const NamedValueFloat& v);  // throws InputError if name is too long
+Message to_message(const TimeSync& t);
 
 // Throw InputError if m is a different message.
 Heartbeat to_heartbeat(const Message& m);
 Attitude to_attitude(const Message& m);
 ManualControl to_manual_control(const Message& m);
 NamedValueFloat to_named_value_float(const Message& m);
+TimeSync to_timesync(const Message& m);
 
 }  // namespace reckon::link

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <algorithm>
 #include <cstring>
+#include <ctime>
 
 #include "common/error.h"
 #include "link/clock.h"
@@ -132,6 +133,16 @@ std::optional<Datagram> UdpSocket::receive(std::span<std::uint8_t> buffer) {
 bool UdpSocket::wait_readable(double timeout_s) const {
   pollfd p{fd_, POLLIN, 0};
   return ::poll(&p, 1, poll_ms(timeout_s)) > 0 && (p.revents & POLLIN);
+}
+
+bool UdpSocket::wait_readable_until(double deadline_s) const {
+  const double left = deadline_s - monotonic_s();
+  if (!(left > 0)) return false;
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(std::floor(left));
+  ts.tv_nsec = static_cast<long>((left - std::floor(left)) * 1e9);
+  pollfd p{fd_, POLLIN, 0};
+  return ::ppoll(&p, 1, &ts, nullptr) > 0 && (p.revents & POLLIN);
 }
 
 std::uint16_t UdpSocket::local_port() const {

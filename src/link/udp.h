@@ -57,6 +57,10 @@ class UdpSocket {
   std::optional<Datagram> receive(std::span<std::uint8_t> buffer);
   // Waits up to timeout_s for a datagram (poll); true if one is waiting.
   bool wait_readable(double timeout_s) const;
+  // Waits until a datagram is waiting (true) or the monotonic clock reaches
+  // deadline_s (false; also on a signal), timed to the nanosecond (ppoll),
+  // not poll's millisecond: a paced loop can wait on its socket.
+  bool wait_readable_until(double deadline_s) const;
   std::uint16_t local_port() const;
   int fd() const { return fd_; }
 

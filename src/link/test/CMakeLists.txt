@@ -1,6 +1,12 @@
 reckon_test(link_test
-  SOURCES codec_test.cc transport_test.cc emulation_test.cc receiver_test.cc
+  SOURCES codec_test.cc transport_test.cc emulation_test.cc receiver_test.cc clock_sync_test.cc
   DEPS reckon_link_core reckon_link_udp)
+# codec_test checks TIMESYNC frames against an independent Python encoder.
+if(TARGET link_test)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  target_compile_definitions(link_test PRIVATE RECKON_PYTHON="${Python3_EXECUTABLE}"
+                             RECKON_TIMESYNC_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/timesync_frame.py")
+endif()
 
 # Independent check against node-mavlink over loopback UDP (tests/link_node):
 # installs the pinned package into the build folder with npm ci when needed.

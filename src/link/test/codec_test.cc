@@ -2,6 +2,8 @@
 // the four test vectors) and the parser's drop accounting.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -239,4 +241,100 @@ TEST(Decode, FakeHeaderWithUnknownIdDoesNotSwallowTheNextFrame) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].def->name, "HEARTBEAT");
   EXPECT_EQ(p.dropped().unknown_id, 1u);
+}
+
+// ---- TIMESYNC (111) against an independent encoder -------------------------
+// timesync_frame.py builds the frame from the specification with its own
+// CRC-16/MCRF4XX (bitwise) and its own struct packing; it also asserts the
+// published CRC_EXTRA 34 (c_library_v2 mavlink_msg_timesync.h).
+
+namespace {
+
+Bytes python_timesync_frame(int seq, int sys, int comp, const TimeSync& t) {
+  const std::string cmd = std::string(RECKON_PYTHON) + " " + RECKON_TIMESYNC_SCRIPT + " " + std::to_string(seq) +
+                          " " + std::to_string(sys) + " " + std::to_string(comp) + " " + std::to_string(t.tc1) +
+                          " " + std::to_string(t.ts1) + " " + std::to_string(t.target_system) + " " +
+                          std::to_string(t.target_component);
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {};
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  if (pclose(p) != 0) return {};
+  return hex(out);
+}
+
+}  // namespace
+
+TEST(TimeSync, TableEntryMatchesThePublishedDefinition) {
+  const MessageDef& d = *find_message(111u);
+  EXPECT_EQ(d.name, "TIMESYNC");
+  EXPECT_EQ(d.crc_extra, 34);  // MAVLINK_MSG_ID_TIMESYNC_CRC
+  EXPECT_EQ(d.base_length, 16);  // MAVLINK_MSG_ID_TIMESYNC_MIN_LEN
+  EXPECT_EQ(d.length, 18);       // MAVLINK_MSG_ID_TIMESYNC_LEN
+  EXPECT_EQ(d.field("tc1")->offset, 0);
+  EXPECT_EQ(d.field("ts1")->offset, 8);
+  EXPECT_EQ(d.field("target_system")->offset, 16);
+  EXPECT_EQ(d.field("target_component")->offset, 17);
+  EXPECT_TRUE(d.field("target_system")->extension);
+  EXPECT_EQ(type_name(d.field("tc1")->type), "int64_t");
+}
+
+TEST(TimeSync, EncodesAsTheIndependentEncoderDoes) {
+  // Full payload: tc1 beyond 2^53 (an epoch-ns clock) must survive exactly;
+  // a negative ts1 exercises the sign.
+  const TimeSync reply{1234567890123456789, -987654321012345678, 255, 190};
+  const Bytes want = python_timesync_frame(7, 1, 1, reply);
+  ASSERT_EQ(want.size(), 12u + 18u) << "timesync_frame.py failed";
+  EXPECT_EQ(encode_frame(with_header(to_message(reply), 7, 1, 1)), want);
+  FrameParser p;
+  auto m = parse_all(p, want);
+  ASSERT_EQ(m.size(), 1u);
+  const TimeSync back = to_timesync(m[0]);
+  EXPECT_EQ(back.tc1, reply.tc1);
+  EXPECT_EQ(back.ts1, reply.ts1);
+  EXPECT_EQ(back.target_system, 255);
+  EXPECT_EQ(back.target_component, 190);
+}
+
+TEST(TimeSync, ZeroExtensionsAndHighBytesAreTruncatedAndZeroFilled) {
+  // A broadcast request: tc1 = 0, targets 0, ts1 < 2^32, so the payload's
+  // last 6 bytes are zero and go: 12 bytes are sent (8 of tc1 + 4 of ts1).
+  const TimeSync request{0, 123456789, 0, 0};
+  const Bytes want = python_timesync_frame(0, 255, 190, request);
+  ASSERT_EQ(want.size(), 12u + 12u) << "timesync_frame.py failed";
+  EXPECT_EQ(want[1], 12);
+  const Bytes got = encode_frame(with_header(to_message(request), 0, 255, 190));
+  EXPECT_EQ(got, want);
+  FrameParser p;
+  // A stale payload in the decode target must not leak into the zero-filled tail.
+  Message stale = to_message(TimeSync{-1, -1, 9, 9});
+  p.feed_datagram(got);
+  ASSERT_TRUE(p.next(stale));
+  const TimeSync back = to_timesync(stale);
+  EXPECT_EQ(back.tc1, 0);
+  EXPECT_EQ(back.ts1, 123456789);
+  EXPECT_EQ(back.target_system, 0);
+  EXPECT_EQ(back.target_component, 0);
+  // Without extensions (16 bytes, as a pre-extension sender sends it).
+  const TimeSync base_only{5, -6, 0, 0};
+  const Bytes base_frame = python_timesync_frame(1, 1, 1, base_only);
+  ASSERT_EQ(base_frame.size(), 12u + 16u);
+  EXPECT_EQ(encode_frame(with_header(to_message(base_only), 1, 1, 1)), base_frame);
+  auto m = parse_all(p, base_frame);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(to_timesync(m[0]).tc1, 5);
+  EXPECT_EQ(to_timesync(m[0]).ts1, -6);
+  EXPECT_EQ(to_timesync(m[0]).target_system, 0);
+}
+
+TEST(TimeSync, Int64FieldsThroughTheNumericInterface) {
+  Message m("TIMESYNC");
+  m.set("tc1", -9223372036854775808.0);  // -2^63: representable
+  EXPECT_EQ(to_timesync(m).tc1, std::numeric_limits<std::int64_t>::min());
+  EXPECT_THROW(m.set("tc1", 9223372036854775808.0), reckon::InputError);  // 2^63: not an int64
+  EXPECT_THROW(m.set("ts1", 0.5), reckon::InputError);
+  m.set("ts1", 4503599627370496.0);  // 2^52
+  EXPECT_EQ(m.get("ts1"), 4503599627370496.0);
+  EXPECT_THROW(to_timesync(Message("HEARTBEAT")), reckon::InputError);
 }
