@@ -3,6 +3,7 @@
 // thread: the newest frame only (a display that falls behind skips frames,
 // which then count as missed), under a mutex held for a copy of a few
 // hundred bytes.
+#include <chrono>
 #include <condition_variable>
 #include <mutex>
 
@@ -29,7 +30,32 @@ class FramePipe : public FrameSink {
     if (!has_new_) return false;
     out = frame_;
     has_new_ = false;
+    busy_ = true;
     return true;
+  }
+  // The consumer is done with the frame it took (drawn and recorded).
+  void done() {
+    {
+      std::lock_guard lock(m_);
+      busy_ = false;
+    }
+    drained_cv_.notify_all();
+  }
+  // The producer waits until every frame handed over has been taken and
+  // handled (before it ends a pass: the pass's last frames are recorded
+  // first). False after timeout_s, or when the consumer has stopped.
+  bool drain(double timeout_s) {
+    std::unique_lock lock(m_);
+    return drained_cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                                [&] { return (!has_new_ && !busy_) || consumer_gone_; }) && !consumer_gone_;
+  }
+  // The consumer will take no more frames (the window was closed).
+  void consumer_gone() {
+    {
+      std::lock_guard lock(m_);
+      consumer_gone_ = true;
+    }
+    drained_cv_.notify_all();
   }
   void close() {
     {
@@ -49,9 +75,9 @@ class FramePipe : public FrameSink {
 
  private:
   mutable std::mutex m_;
-  std::condition_variable cv_;
+  std::condition_variable cv_, drained_cv_;
   DisplayFrame frame_;
-  bool has_new_ = false, closed_ = false;
+  bool has_new_ = false, closed_ = false, busy_ = false, consumer_gone_ = false;
   long overwritten_ = 0;
 };
 

@@ -35,10 +35,11 @@ bool InProcessFlight::before_events(double t_s) {
 }
 
 double InProcessFlight::stick(double t_s, double model_stick) {
+  // The input's time stamp, for the stick-to-display latency (a model's
+  // stick is stamped when it is computed, as a device's when it is read).
+  if (o_.realtime) stick_wall_s_ = link::monotonic_s();
   if (!o_.stick) return model_stick;
-  const StickSample s = o_.stick->sample(t_s);
-  stick_wall_s_ = link::monotonic_s();
-  return s.stick - r_.trim;
+  return o_.stick->sample(t_s).stick - r_.trim;
 }
 
 void InProcessFlight::on_frame(const sim::FrameRecord& f) {

@@ -59,6 +59,10 @@ double PilotDisplay::draw(const DisplayFrame& f) {
 }
 
 void PilotDisplay::run(FramePipe& pipe, std::atomic<bool>& stop) {
+  struct Gone {
+    FramePipe& p;
+    ~Gone() { p.consumer_gone(); }
+  } gone{pipe};
   DisplayFrame f;
   for (;;) {
     if (!renderer_->poll_events()) stop = true;  // the pilot closed the window: end the run
@@ -76,6 +80,7 @@ void PilotDisplay::run(FramePipe& pipe, std::atomic<bool>& stop) {
     render_us_.add(render_s * 1e6);
     if (f.stick_wall_s > 0) stick_ms_.add((shown - f.stick_wall_s) * 1e3);
     if (recording_) (void)recording_->record_frame(f, render_s * 1e6, missed);
+    pipe.done();
   }
 }
 

@@ -22,6 +22,7 @@
 #include "station/pilot_display.h"
 #include "station/station_experiment.h"
 #include "station/station_recording.h"
+#include "station/stick_input.h"
 
 namespace reckon::station {
 
@@ -233,7 +234,7 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
     const double next_frame = t0_ + static_cast<double>(frame) * frame_s;
     const double next = std::min(next_stick, next_frame);
     double now = link::monotonic_s();
-    if (now < next) sock_.wait_readable(next - now);
+    if (now < next) sock_.wait_readable_until(next);
     now = link::monotonic_s();
     receive(now);
     if (clock_.due(now)) {
@@ -405,6 +406,7 @@ StationSummary run_remote(const StationOptions& o) {
       if (rec) rec->begin_pass();
       RemotePass rp(o, e, sock, vehicle, clock, stick.get(), &keep, rec ? &*rec : nullptr, !window, stop);
       PassSummary ps = rp.fly(pass, sum, estimator_us, loop_late_ms);
+      if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
       if (rec) {
         if (!ps.completed) rec->note("aborted", "the pass was stopped before its end");
         record::PassMetrics m;

@@ -156,6 +156,7 @@ StationSummary run_in_process(const StationOptions& o) {
       ps.completed = !(stop || g_interrupted);
       for (double v : r.estimator_us.values()) estimator_us.add(v);
       for (double v : r.loop_late_s.values()) loop_late_ms.add(v * 1e3);
+      if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
       if (rec) {
         if (!ps.completed) rec->note("aborted", "the pass was stopped before its end");
         record::PassMetrics m;

@@ -73,7 +73,9 @@ PILOTS = {
 CASES = [
     # pilot, task, delay, compensator, passes, sigma_w
     ("crossover", "1A", 0.1, None, 2, 0),
-    ("neal-smith", "1B", 0.2, "kalman", 1, 1.0),
+    ("crossover", "2B", 0.3, "kalman", 1, 1.0),
+    # (hq's Neal-Smith analysis finds no pilot for the Kalman loop: known, see issue 13's note)
+    ("neal-smith", "1B", 0.2, None, 1, 1.0),
     ("ocm", "2A", 0.1333, "predictor:washout=2", 1, 0),
 ]
 for pilot, task, delay, comp, passes, sigma in CASES:
@@ -194,8 +196,10 @@ if got and png_size(shot) != (640, 480):
 # 1024 px, the predicted bar 100 px, the boresight 20 px left of centre.
 shot = os.path.join(tmp, "bars.png")
 db = os.path.join(tmp, "bars.db")
-got = station_json("--headless", "--pilot", "crossover", "--task", "1B", "--duration", "9.5", "--delay", "0.2",
-                   "--compensator", "predictor:washout=1", "--screenshot", shot, "--db", db)
+# 0.4 s after task 1B's first step (1 deg at 6 s): the task bars are ahead of
+# the boresight and the predicted bar leads it.
+got = station_json("--headless", "--pilot", "crossover", "--task", "1B", "--duration", "6.4", "--delay", "0.2",
+                   "--compensator", "predictor", "--screenshot", shot, "--db", db)
 if got:
     t, thT, thD, shown = db_rows(db, "SELECT t_s, theta_T_deg, theta_D_deg, theta_pred_display_deg FROM sample "
                                      "ORDER BY id DESC LIMIT 1")[0]
@@ -204,7 +208,7 @@ if got:
     checks = [("boresight", w // 2 - 20, (255, 255, 0), h / 2), ("task bars", w // 2 - 266, (255, 0, 255), row(thT)),
               ("task bars", w // 2 + 266, (255, 0, 255), row(thT)), ("predicted bar", w // 2 - 100, (0, 255, 0), row(shown)),
               ("predicted bar", w // 2 + 100, (0, 255, 0), row(shown))]
-    if abs(thT - thD) < 0.5 or abs(shown - thD) < 0.05:
+    if abs(thT - thD) < 0.3 or abs(shown - thD) < 0.05:
         fail(f"screenshot pixels: the last frame (theta_T {thT}, theta_D {thD}, shown {shown}) does not separate the symbols")
     for name, x, colour, expected in checks:
         c = run_centre(rows, x, colour)

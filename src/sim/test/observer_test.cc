@@ -74,7 +74,9 @@ TEST(RunObserver, FramesAndTelemetryAreTheRunsOwn) {
     if (k >= h.t.size()) break;
     EXPECT_EQ(f.theta_D_rad, h.theta_D[k]) << j;
     EXPECT_EQ(f.theta_shown_rad, h.theta_shown[k]) << j;
-    if (k > 0) EXPECT_EQ(f.stick, h.stick[k - 1]) << j;  // the stick held before this tick
+    if (k > 0) {
+      EXPECT_EQ(f.stick, h.stick[k - 1]) << j;  // the stick held before this tick
+    }
     EXPECT_NEAR(f.horizon_s, sim.rmste_shift_s(), 1e-15);
     EXPECT_GE(f.compensator_s, 0.0);
   }
