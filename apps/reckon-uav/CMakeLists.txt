@@ -9,3 +9,10 @@ target_link_libraries(reckon-uav PRIVATE reckon_uav_plant reckon_link CLI11::CLI
 reckon_warnings(reckon-uav)
 
 reckon_test(uav_plant_test SOURCES uav_plant_test.cc DEPS reckon_uav_plant)
+# The binary itself over loopback UDP: TIMESYNC answers and the latency of
+# ATTITUDE through the offset ClockSync estimates (issue 13 item 2).
+reckon_test(uav_timesync_test SOURCES uav_timesync_test.cc DEPS reckon_link nlohmann_json::nlohmann_json)
+if(TARGET uav_timesync_test)
+  target_compile_definitions(uav_timesync_test PRIVATE RECKON_UAV_BINARY="$<TARGET_FILE:reckon-uav>")
+  add_dependencies(uav_timesync_test reckon-uav)
+endif()

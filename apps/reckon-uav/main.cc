@@ -1,7 +1,9 @@
 // reckon-uav: a simulated aircraft that speaks MAVLink v2 over UDP. It steps
 // an airframe from the catalogue in real time, sends ATTITUDE and the angle
-// of attack (NAMED_VALUE_FLOAT "AOA") at --rate, HEARTBEAT at 1 Hz, and flies
-// the pitch stick of the MANUAL_CONTROL messages it receives.
+// of attack (NAMED_VALUE_FLOAT "AOA") at --rate, HEARTBEAT at 1 Hz, flies
+// the pitch stick of the MANUAL_CONTROL messages it receives, and answers
+// TIMESYNC requests as they arrive (tc1 from the clock time_boot_ms comes
+// from, sent to --to like the telemetry so the round trip covers its path).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -15,6 +17,7 @@
 #include "common/error.h"
 #include "common/number.h"
 #include "link/clock.h"
+#include "link/clock_sync.h"
 #include "link/frame.h"
 #include "link/link_monitor.h"
 #include "link/typed_messages.h"
@@ -74,10 +77,12 @@ int run(const Args& a) {
   FrameParser parser;
   Message in("HEARTBEAT");
   std::uint8_t seq = 0;
+  const auto own_sysid = static_cast<std::uint8_t>(sysid);
+  constexpr std::uint8_t own_compid = 1;  // MAV_COMP_ID_AUTOPILOT1
   auto send = [&](Message m) {
     m.seq = seq++;
-    m.sysid = static_cast<std::uint8_t>(sysid);
-    m.compid = 1;  // MAV_COMP_ID_AUTOPILOT1
+    m.sysid = own_sysid;
+    m.compid = own_compid;
     sock.send_to(gcs, encode_frame(m));
   };
   Heartbeat hb;
@@ -86,21 +91,33 @@ int run(const Args& a) {
   hb.system_status = 4;
 
   const double dt = plant.dt_s(), start = monotonic_s();
-  std::uint64_t steps = 0, sent = 0, stick_msgs = 0, link_losses = 0;
+  std::uint64_t steps = 0, sent = 0, stick_msgs = 0, link_losses = 0, timesync_answered = 0;
   LinkState last_state = LinkState::waiting;
   std::vector<std::uint8_t> rx(kMaxDatagramBytes);
-  double next_heartbeat = start;
-  while (!g_stop) {
-    const double now = monotonic_s();
-    if (duration > 0 && now - start >= duration) break;
+  // Everything waiting on the socket: the stick is flown from the next step,
+  // a TIMESYNC request is answered at once, tc1 = now on the clock
+  // time_boot_ms is stamped from (monotonic_ns, link/clock.h).
+  auto receive_all = [&] {
     while (auto d = sock.receive(rx)) {
       parser.feed_datagram(d->bytes);
       while (parser.next(in))
         if (in.def->id == 69) {
           stick_link.on_sample(to_manual_control(in), d->rx_time_s);
           ++stick_msgs;
+        } else if (in.def->id == 111) {
+          if (auto answer = answer_timesync(in, monotonic_ns(), own_sysid, own_compid)) {
+            send(to_message(*answer));
+            ++sent;
+            ++timesync_answered;
+          }
         }
     }
+  };
+  double next_heartbeat = start;
+  while (!g_stop) {
+    const double now = monotonic_s();
+    if (duration > 0 && now - start >= duration) break;
+    receive_all();
     // Forward stick (x > 0) is nose down; x = INT16_MAX marks the axis
     // invalid. A silent ground station leaves the stick centred.
     const LinkState state = stick_link.update(now);
@@ -118,7 +135,7 @@ int run(const Args& a) {
     ++steps;
 
     const uav::Telemetry t = plant.telemetry();
-    const std::uint32_t ms = monotonic_ms32();
+    const std::uint32_t ms = ms32_of_ns(monotonic_ns());
     Attitude att;
     att.time_boot_ms = ms;
     att.pitch = static_cast<float>(t.theta_rad);
@@ -131,12 +148,19 @@ int run(const Args& a) {
       ++sent;
       next_heartbeat += 1.0;
     }
-    sleep_until_s(start + static_cast<double>(steps) * dt);
+    // Wait for the next step on the socket rather than asleep, so a request
+    // does not sit up to a step (7.7 ms at 130 Hz) before it is answered:
+    // that wait would count as uplink delay and bias the station's offset by
+    // half of it.
+    const double next_step = start + static_cast<double>(steps) * dt;
+    while (sock.wait_readable_until(next_step)) receive_all();
+    sleep_until_s(next_step);  // the rest, if a signal cut the wait short
   }
   if (a.json_out) {
     const nlohmann::json doc = {{"aircraft", aircraft.name},      {"rate_hz", rate},
                                 {"steps", steps},                 {"sent", sent},
                                 {"manual_control_received", stick_msgs}, {"link_losses", link_losses},
+                                {"timesync_answered", timesync_answered},
                                 {"duration_s", monotonic_s() - start},
                                 {"dropped_bad_crc", parser.dropped().bad_crc}};
     std::cout << doc.dump(1) << std::endl;

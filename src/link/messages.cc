@@ -34,8 +34,10 @@ std::vector<MessageDef> xml_table() {
   // echoed), both in ns. Checked against the generated C header of common.xml
   // (c_library_v2 mavlink_msg_timesync.h): tc1 int64_t at offset 0, ts1
   // int64_t at 8, extensions target_system and target_component uint8_t at
-  // 16 and 17, LEN 18, MIN_LEN 16, CRC 34; and the mavlink-dialects crate's
-  // Timesync {tc1: i64, ts1: i64, target_system: u8, target_component: u8}.
+  // 16 and 17, LEN 18, MIN_LEN 16, CRC 34; the mavlink-dialects crate's
+  // Timesync {tc1: i64, ts1: i64, target_system: u8, target_component: u8};
+  // node-mavlink 2.3.0's mavlink-mappings TimeSync (PAYLOAD_LENGTH 18,
+  // MAGIC_NUMBER 34), which tests/link_node exchanges it with.
   t.push_back({111, "TIMESYNC",
                {{"tc1", T::i64}, {"ts1", T::i64}, {"target_system", T::u8, 1, true},
                 {"target_component", T::u8, 1, true}}});

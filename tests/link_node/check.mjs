@@ -201,6 +201,25 @@ async function uavToNode() {
   await waitBound(uavPort)
   const tx = dgram.createSocket('udp4')
   const t0 = Date.now()
+  // TIMESYNC requests (tc1 = 0) addressed to system 1, and one to system 9,
+  // which reckon-uav must not answer.
+  const timesyncSent = []
+  const proto = new MavLinkProtocolV2(255, 190)
+  const timesyncRequest = (ts1, targetSystem) => {
+    const m = new common.TimeSync()
+    m.tc1 = 0n
+    m.ts1 = ts1
+    m.targetSystem = targetSystem
+    m.targetComponent = 0
+    return proto.serialize(m, 0)
+  }
+  const timesync = setInterval(() => {
+    if (timesyncSent.length >= 5) return
+    const ts1 = 9007199254740993n + BigInt(timesyncSent.length)  // beyond 2^53: exact only as int64
+    timesyncSent.push(ts1)
+    tx.send(timesyncRequest(ts1, 1), uavPort, '127.0.0.1')
+    if (timesyncSent.length === 3) tx.send(timesyncRequest(77n, 9), uavPort, '127.0.0.1')
+  }, 100)
   // Forward (nose-down) stick, x = +200 of 1000, from t = 1 s on.
   const stick = setInterval(() => {
     const x = Date.now() - t0 > 1000 ? 200 : 0
@@ -208,8 +227,21 @@ async function uavToNode() {
   }, 20)
   const code = await done
   clearInterval(stick)
+  clearInterval(timesync)
   tx.close()
   check(code === 0, `reckon-uav exits 0 ${uavErr.trim()}`)
+  const answers = rx.packets.filter(p => p.header.msgid === common.TimeSync.MSG_ID)
+    .map(p => ({ h: p.header, d: p.protocol.data(p.payload, common.TimeSync) }))
+  check(answers.length === 5, `node-mavlink decodes 5 TIMESYNC answers, none to the request for system 9 (${answers.length})`)
+  const attAll = rx.packets.map(decoded).filter(d => d && d.cls === common.Attitude).map(d => d.data.timeBootMs)
+  answers.forEach((a, i) => {
+    check(a.d.ts1 === timesyncSent[i] && a.d.targetSystem === 255 && a.d.targetComponent === 190 && a.h.sysid === 1,
+      `  TIMESYNC ${i}: ts1 ${timesyncSent[i]} echoed, target 255/190 (${a.d.ts1} ${a.d.targetSystem}/${a.d.targetComponent})`)
+    // tc1 is the clock of time_boot_ms: within a step (7.7 ms) of an ATTITUDE stamp.
+    const ms = Number(a.d.tc1 / 1000000n)
+    const near = Math.min(...attAll.map(t => Math.abs(t - ms)))
+    check(a.d.tc1 > 0n && near <= 10, `  TIMESYNC ${i}: tc1 / 1e6 = ${ms} ms, ${near} ms from an ATTITUDE time_boot_ms`)
+  })
   const att = rx.packets.map(decoded).filter(d => d && d.cls === common.Attitude).map(d => d.data)
   const aoa = rx.packets.map(decoded).filter(d => d && d.cls === common.NamedValueFloat && d.data.name === 'AOA')
   const hb = rx.packets.map(decoded).filter(d => d && d.cls === minimal.Heartbeat)
