@@ -58,6 +58,7 @@ TimeSync ClockSync::make_request(double now_s) {
 }
 
 bool ClockSync::on_reply(const TimeSync& reply, double rx_s) {
+  RECKON_DEMAND(std::isfinite(rx_s) && std::abs(rx_s) < 9e9, "on_reply: rx_s is not a clock reading");
   if (reply.tc1 == 0) {
     ++counts_.not_a_reply;
     return false;
