@@ -23,7 +23,12 @@
 //
 // A telemetry sample stamped t_v on the vehicle's clock and received at
 // t_rx is then `t_rx - to_local_s(t_v)` old: ATTITUDE's time_boot_ms maps
-// through boot_ms_to_local_s, which also undoes its 32-bit wrap.
+// through boot_ms_to_local_s, which also undoes its 32-bit wrap. Through the
+// (d_up - d_down)/2 limit, that latency reads d_down + (d_up - d_down)/2 =
+// rtt/2 whenever the answers travel the telemetry's path: a relay delaying
+// only the downlink by D shows D/2. Where both ends share one clock (a
+// vehicle on this host: CLOCK_MONOTONIC), the true offset is 0 and arrival
+// minus stamp is the one-way delay itself.
 //
 // Not modelled: the drift between the two clocks (tens of ppm for crystals,
 // under 1 ms over a 16-reply window at 2 Hz). A step of the vehicle clock
