@@ -95,6 +95,7 @@ class RemotePass {
   std::vector<double> stick_t_, stick_v_;        // the stick history (for the per-sample estimator input)
   std::vector<double> tel_t_, tel_theta_;        // the vehicle's pitch at its stamps (station clock, pass time)
   std::int64_t received_ = 0, released_ = 0;
+  std::uint8_t vehicle_sysid_ = 1;  // from its ATTITUDE, once one came
   double latency_sum_ = 0, age_at_release_sum_ = 0;
 };
 
@@ -102,7 +103,7 @@ void RemotePass::send_stick(double x_s) {
   link::ManualControl mc;
   // MANUAL_CONTROL x: forward stick positive, -1000..1000 (the pilot's aft-positive stick negated).
   mc.x = static_cast<std::int16_t>(std::lround(std::clamp(-x_s, -1.0, 1.0) * 1000.0));
-  mc.target = 1;
+  mc.target = vehicle_sysid_;
   link::Message m = link::to_message(mc);
   m.seq = seq_++;
   m.sysid = 255;  // a ground station
@@ -144,6 +145,7 @@ void RemotePass::receive(double now) {
     while (parser_.next(m)) {
       const std::uint32_t id = m.def->id;
       if (id == kAttitude) {
+        vehicle_sysid_ = m.sysid;
         on_attitude(link::to_attitude(m), d->rx_time_s);
       } else if (id == kNamedValueFloat) {
         const link::NamedValueFloat v = link::to_named_value_float(m);
@@ -238,7 +240,10 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
     now = link::monotonic_s();
     receive(now);
     if (clock_.due(now)) {
-      link::Message m = link::to_message(clock_.make_request(now));
+      link::TimeSync request = clock_.make_request(now);
+      request.target_system = vehicle_sysid_;  // the vehicle (reckon-uav answers requests addressed to it)
+      request.target_component = 1;            // MAV_COMP_ID_AUTOPILOT1
+      link::Message m = link::to_message(request);
       m.seq = seq_++;
       m.sysid = 255;
       m.compid = 190;

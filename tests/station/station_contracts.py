@@ -78,8 +78,8 @@ CASES = [
     ("neal-smith", "1B", 0.2, None, 1, 1.0),
     ("ocm", "2A", 0.1333, "predictor:washout=2", 1, 0),
 ]
-for pilot, task, delay, comp, passes, sigma in CASES:
-    db = os.path.join(tmp, f"eq-{pilot}.db")
+for case, (pilot, task, delay, comp, passes, sigma) in enumerate(CASES):
+    db = os.path.join(tmp, f"eq-{case}.db")
     args = ["--headless", "--aircraft", "utility-uav", "--pilot", pilot, "--task", task, "--delay", str(delay),
             "--passes", str(passes), "--db", db, "--seed", "7"]
     if comp:
@@ -94,7 +94,7 @@ for pilot, task, delay, comp, passes, sigma in CASES:
         toml += f'[compensator]\nspec = "{comp}"\n'
     if sigma:
         toml += f'[turbulence]\nmodel = "von_karman_5_1"\nsigma_w_ft_s = {sigma}\n'
-    ref = simulate_json(toml, f"eq-{pilot}.toml")
+    ref = simulate_json(toml, f"eq-{case}.toml")
     if not got or not ref:
         continue
     label = f"headless {pilot} {task} +{delay}s {comp}"
@@ -119,7 +119,7 @@ for pilot, task, delay, comp, passes, sigma in CASES:
     passes_db = db_rows(db, "SELECT id, status, rmste_deg FROM pass ORDER BY id") if True else []
     if len(passes_db) != passes or any(p[1] != "complete" for p in passes_db):
         fail(f"{label}: database passes {passes_db}")
-    for k, (pid, _, rmste) in enumerate(passes_db):
+    for k, (pid, _, rmste) in enumerate(passes_db[:passes]):
         if not close(rmste, got["per_pass"][k]["rmste_deg"], rtol=1e-12):
             fail(f"{label}: pass {pid} rmste_deg {rmste} != the summary's {got['per_pass'][k]['rmste_deg']}")
         ns = db_rows(db, "SELECT COUNT(*) FROM sample WHERE pass_id = ?", (pid,))[0][0]
@@ -130,7 +130,7 @@ for pilot, task, delay, comp, passes, sigma in CASES:
             fail(f"{label}: pass {pid}: {nt} telemetry rows, expected 45 s x 130 Hz = {45 * 130}")
 
 # Resume: a second run on the same file appends a pass to the same session.
-db = os.path.join(tmp, "eq-crossover.db")
+db = os.path.join(tmp, "eq-0.db")
 station_json("--headless", "--pilot", "crossover", "--db", db, "--duration", "5")
 rows = db_rows(db, "SELECT COUNT(*), COUNT(DISTINCT session_id) FROM pass")
 if rows[0] != (3, 1):
@@ -299,12 +299,43 @@ for proc in (uav, up, down):
     stop(proc)
 if got:
     lat = got["per_pass"][0]["measured_latency_s"]
-    if not (0.075 <= lat <= 0.095):
+    # The offset comes from the least-delayed TIMESYNC exchange; with 2 ms of
+    # jitter each way its asymmetry (d_up - d_down) / 2 can be a few ms
+    # (3 sigma of the difference: 6 ms), which shifts every latency by as much.
+    if not (0.069 <= lat <= 0.095):
         fail(f"relay 80 ms each way: measured latency {lat} s")
     if not (0.15 <= got["round_trip_s"] <= 0.19):
         fail(f"relay 80 ms each way: round trip {got['round_trip_s']} s")
     if not (6 * 130 * 0.9 <= got["telemetry_received"] <= 6 * 130):
         fail(f"relay with 2 % loss: telemetry_received {got['telemetry_received']}")
+
+# A link whose delay changes is followed as it changes: both relays ramp
+# from 20 to 150 ms over 8 s; the latency the station measures for each
+# frame (recorded with it) must follow the ramp.
+u_port, s_port, r_up, r_down = free_port(), free_port(), free_port(), free_port()
+uav = start(UAV, "--port", str(u_port), "--to", f"127.0.0.1:{r_down}")
+up = start(RECKON, "link", "relay", "--listen", str(r_up), "--forward", f"127.0.0.1:{u_port}", "--delay", "ramp:0.02:0.15:8")
+down = start(RECKON, "link", "relay", "--listen", str(r_down), "--forward", f"127.0.0.1:{s_port}", "--delay", "ramp:0.02:0.15:8")
+t_start = time.time()
+time.sleep(0.3)
+db = os.path.join(tmp, "ramp.db")
+got = station_json("--uav", f"127.0.0.1:{r_up}", "--port", str(s_port), "--headless", "--pilot", "crossover",
+                   "--duration", "7", "--compensator", "kalman", "--db", db, timeout=60)
+for proc in (uav, up, down):
+    stop(proc)
+if got:
+    rows = db_rows(db, "SELECT t_s, measured_latency_s FROM sample ORDER BY id")
+    lead = 0.3 + 0.05  # the station started ~0.3 s after the relays
+    worst = 0.0
+    for t, lat in rows:
+        if t < 1.5:
+            continue  # TIMESYNC settling
+        relay = 0.02 + 0.13 * min(1.0, (t + lead) / 8.0)
+        # The age of the newest sample: the relay's delay, plus up to one
+        # telemetry period and a frame's wait, minus the ramp's slope over it.
+        worst = max(worst, abs(lat - relay - 0.004))
+    if worst > 0.03:
+        fail(f"ramping link: the measured latency strays {worst:.3f} s from the relay's delay")
 
 # A vehicle that goes silent mid-pass: LINK LOST, then recovery.
 u_port, s_port = free_port(), free_port()
