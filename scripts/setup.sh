@@ -21,8 +21,9 @@ PACKAGES=(
   # and base (videotestsrc, videoconvert, appsink, uridecodebin) and good
   # (udpsrc/udpsink, the RTP payloaders) for the loopback test; libav
   # (avdec_h264) decodes a vehicle's H.264, ugly (x264enc) sends it in the test.
+  # tools (gst-launch-1.0) plays the camera in the station's end-to-end test.
   libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
-  gstreamer1.0-libav gstreamer1.0-plugins-ugly
+  gstreamer1.0-libav gstreamer1.0-plugins-ugly gstreamer1.0-tools
 )
 
 missing=()

@@ -255,6 +255,36 @@ def stop(proc):
         proc.kill()
 
 
+# The pilot's window with the out-front video (a real window: under Xvfb in
+# CI). GStreamer's videotestsrc paints (90, 60, 200); the picture fills the
+# window's height with its aspect kept, so the top corners of the centred
+# 4:3 picture in a 4:3 window are the video's, and the symbols stay on top.
+if os.environ.get("DISPLAY"):
+    # The vehicle's camera: a live 320x240 picture sent as raw RGB over RTP
+    # on loopback by gst-launch-1.0 (gstreamer1.0-tools), received by the
+    # station through udpsrc ! rtpvrawdepay.
+    shot, v_port = os.path.join(tmp, "video.png"), free_port()
+    camera = start("gst-launch-1.0", "-q", "videotestsrc", "is-live=true", "pattern=solid-color",
+                   "foreground-color=0xff5a3cc8", "!", "video/x-raw,format=RGB,width=320,height=240,framerate=30/1",
+                   "!", "rtpvrawpay", "!", "udpsink", "host=127.0.0.1", f"port={v_port}")
+    p = station("--pilot", "crossover", "--duration", "3", "--delay", "0.1", "--compensator", "kalman",
+                "--video", f'udpsrc port={v_port} caps="application/x-rtp,media=video,clock-rate=90000,'
+                           'encoding-name=RAW,sampling=RGB,depth=(string)8,width=(string)320,height=(string)240,'
+                           'payload=96" ! rtpvrawdepay',
+                "--screenshot", shot, "--json", timeout=60)
+    stop(camera)
+    if p.returncode != 0:
+        fail(f"--video: exit {p.returncode}: {p.stderr.strip()}")
+    else:
+        w, h, rows = png_rgb(shot)
+        for x, y in ((2, 2), (w - 3, 2), (w // 2, 10)):
+            if tuple(rows[y][3 * x:3 * x + 3]) != (90, 60, 200):
+                fail(f"--video: pixel ({x}, {y}) is {tuple(rows[y][3 * x:3 * x + 3])}, not the video's (90, 60, 200)")
+        if run_centre(rows, w // 2 - 20, (255, 255, 0)) is None:
+            fail("--video: no boresight over the video")
+elif os.environ.get("RECKON_REQUIRE_DISPLAY") == "1":
+    fail("RECKON_REQUIRE_DISPLAY=1 but no DISPLAY: the window and video test cannot run")
+
 # Direct: reckon-uav <-> station on loopback.
 u_port, s_port = free_port(), free_port()
 uav = start(UAV, "--port", str(u_port), "--to", f"127.0.0.1:{s_port}", "--noise-deg", "0")
