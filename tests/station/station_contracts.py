@@ -339,6 +339,34 @@ if got:
     if not (6 * 130 * 0.9 <= got["telemetry_received"] <= 6 * 130):
         fail(f"relay with 2 % loss: telemetry_received {got['telemetry_received']}")
 
+# The check of issue 13: reckon-uav through a relay with delay, jitter and
+# loss, the station killed with kill -9 in the middle of a pass and
+# restarted on the same database.
+u_port, s_port, r_down = free_port(), free_port(), free_port()
+uav = start(UAV, "--port", str(u_port), "--to", f"127.0.0.1:{r_down}")
+down = start(RECKON, "link", "relay", "--listen", str(r_down), "--forward", f"127.0.0.1:{s_port}", "--delay", "0.1",
+             "--jitter", "0.005", "--loss", "0.05", "--seed", "5")
+time.sleep(0.3)
+db = os.path.join(tmp, "uav-killed.db")
+uav_args = ["--uav", f"127.0.0.1:{u_port}", "--port", str(s_port), "--headless", "--pilot", "crossover",
+            "--compensator", "kalman", "--delay", "0.0333", "--db", db]
+st = subprocess.Popen([STATION, *uav_args, "--duration", "20"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+time.sleep(3.0)
+st.send_signal(signal.SIGKILL)
+st.wait()
+if db_rows(db, "PRAGMA integrity_check")[0][0] != "ok":
+    fail("uav, kill -9: integrity_check failed")
+ns, nt = db_rows(db, "SELECT (SELECT COUNT(*) FROM sample), (SELECT COUNT(*) FROM telemetry)")[0]
+# 3 s: ~90 frames and ~370 telemetry arrivals (5 % lost); at most ~1 s lost.
+if not (55 <= ns <= 95) or not (230 <= nt <= 400):
+    fail(f"uav, kill -9 after 3 s: {ns} frames and {nt} telemetry rows committed")
+got = station_json(*uav_args, "--duration", "2", timeout=60)
+for proc in (uav, down):
+    stop(proc)
+rows = db_rows(db, "SELECT status FROM pass ORDER BY id")
+if [r[0] for r in rows] != ["incomplete", "complete"]:
+    fail(f"uav, restart after kill -9: pass statuses {rows}")
+
 # A link whose delay changes is followed as it changes: both relays ramp
 # from 20 to 150 ms over 8 s; the latency the station measures for each
 # frame (recorded with it) must follow the ramp.
