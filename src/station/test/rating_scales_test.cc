@@ -75,3 +75,52 @@ TEST(Pio, EveryPathGivesItsRating) {
 
 }  // namespace
 }  // namespace reckon::station
+
+#include "station/rating_dialog.h"
+
+namespace reckon::station {
+namespace {
+
+void type(RatingDialog& d, const std::string& keys) {
+  for (char c : keys) d.key(c);
+}
+
+TEST(RatingDialog, KeysAloneWalkBothTreesAndTheComment) {
+  RatingDialog d;
+  // Controllable, adequate, not satisfactory -> 4-6; 5; no divergence on
+  // entering the loop, oscillations in tight control, not divergent -> 4.
+  type(d, "yyn");
+  EXPECT_EQ(d.step(), RatingDialog::Step::ch_rating);
+  EXPECT_NE(d.prompt().find("4-6"), std::string::npos) << d.prompt();
+  EXPECT_FALSE(d.key('2'));  // outside the branch: refused, still asked
+  EXPECT_EQ(d.step(), RatingDialog::Step::ch_rating);
+  type(d, "5nyn");
+  EXPECT_EQ(d.step(), RatingDialog::Step::comment);
+  type(d, "bobblz\bes at the step\n");
+  ASSERT_TRUE(d.done());
+  const RatingResult& r = d.result();
+  EXPECT_EQ(r.cooper_harper, 5);
+  EXPECT_EQ(r.pio_rating, 4);
+  EXPECT_EQ(r.comment, "bobbles at the step");
+}
+
+TEST(RatingDialog, UncontrollableIsTenAndBackspaceUndoesAnswers) {
+  RatingDialog d;
+  type(d, "n");
+  EXPECT_FALSE(d.key('9'));
+  type(d, "0y");  // CHR 10; divergent entering the loop: PIOR 6
+  EXPECT_EQ(d.step(), RatingDialog::Step::comment);
+  type(d, "\b\b");  // back over the PIO answer and the rating
+  EXPECT_EQ(d.step(), RatingDialog::Step::ch_rating);
+  type(d, "\b");
+  EXPECT_EQ(d.step(), RatingDialog::Step::ch_controllable);
+  type(d, "yyy2nnn\n");  // CHR 2, PIOR 1, no comment
+  ASSERT_TRUE(d.done());
+  EXPECT_EQ(d.result().cooper_harper, 2);
+  EXPECT_EQ(d.result().pio_rating, 1);
+  RatingDialog open;
+  EXPECT_THROW(open.result(), InputError);
+}
+
+}  // namespace
+}  // namespace reckon::station
