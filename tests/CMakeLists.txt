@@ -66,3 +66,9 @@ add_test(NAME install_consumer
           ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CXX_COMPILER})
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 900)
+# reckon record list|export|check and reckon stats --db (issues 13 and 14) on
+# a session written by SessionRecorder and one left by a SIGKILL.
+add_test(NAME cli_record_contracts
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/record_contracts.py $<TARGET_FILE:reckon>
+          $<TARGET_FILE:record_session_fixture> $<TARGET_FILE:record_crash_child>)
+set_tests_properties(cli_record_contracts PROPERTIES TIMEOUT 300)

@@ -1,5 +1,6 @@
 // reckon stats describe|ttest|chi2|rsm: the Appendix F analysis on any rating
-// table (CSV, or a table of a station session database).
+// table (CSV, or a table of an SQLite file), or on the passes of a station
+// session database (--db: its pass_summary, studies/session_table.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "stats/rsm.h"
 #include "stats/table.h"
 #include "stats/welch.h"
+#include "studies/session_table.h"
 #include "studies/stats_json.h"
 
 namespace reckon::cli {
@@ -28,13 +30,19 @@ using studies::key_value;
 namespace {
 
 struct Input {
-  std::string data, table = "ratings", value, exclude, fill;
+  std::string data, table = "ratings", db, value, exclude, fill;
   bool json = false;
+  // --db: the passes each file's pass_summary left out (filled by load()).
+  mutable std::vector<studies::ExcludedPasses> excluded;
 };
 
 void add_input(CLI::App* c, Input& in, bool value = true) {
-  c->add_option("--data", in.data, "CSV file, or a station session database (SQLite)")->required();
-  c->add_option("--table", in.table, "table of the session database to read")->capture_default_str();
+  auto* data = c->add_option("--data", in.data, "CSV file, or an SQLite file (with --table)");
+  auto* table = c->add_option("--table", in.table, "table of the SQLite --data file to read")->capture_default_str();
+  auto* db = c->add_option("--db", in.db,
+                           "a station session database: its rated, complete passes (columns as Table F.3: "
+                           "tau_d_ms, tau_d_true_ms, rp, group, task, chr, pior, rmste_deg, ...)");
+  db->excludes(data)->excludes(table);
   if (value) c->add_option("--value", in.value, "column to analyse (e.g. chr, pior, rmste_deg)")->required();
   c->add_option("--exclude", in.exclude, "leave out rows where COLUMN=VALUE[,VALUE...] (e.g. status=session_not_flown)");
   if (value)
@@ -43,9 +51,24 @@ void add_input(CLI::App* c, Input& in, bool value = true) {
   c->add_flag("--json", in.json, "print one JSON document");
 }
 
-// Reads --data (or another file) and applies --exclude and --fill.
+// The file the rows come from: --data, or --db.
+const std::string& source(const Input& in) {
+  if (in.data.empty() && in.db.empty())
+    throw InputError("data", "''", "give --data FILE (a CSV or SQLite table) or --db SESSION (a station session database)");
+  return in.db.empty() ? in.data : in.db;
+}
+
+// Reads --data or --db (or another file of the same kind) and applies
+// --exclude and --fill.
 st::Table load(const Input& in, const std::string& path) {
-  st::Table t = st::read_table(path, in.table);
+  st::Table t;
+  if (!in.db.empty()) {
+    studies::SessionPasses s = studies::read_session_passes(path);
+    in.excluded.push_back(s.excluded);
+    t = std::move(s.table);
+  } else {
+    t = st::read_table(path, in.table);
+  }
   if (!in.exclude.empty()) {
     const auto eq = in.exclude.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -93,8 +116,26 @@ struct DescribeArgs {
   double confidence = 0.90;
 };
 
+// With --db: where the rows came from and what was left out, for the JSON
+// document; prints the same as a line in the text output.
+void add_source(json& doc, const Input& in, const std::string& second = "") {
+  if (in.db.empty()) return;
+  doc["db"] = in.db;
+  doc["table"] = "pass_summary (rated, complete passes)";
+  if (!in.excluded.empty()) doc["excluded_passes"] = studies::excluded_json(in.excluded.front());
+  if (!second.empty() && in.excluded.size() > 1) doc["excluded_passes_data2"] = studies::excluded_json(in.excluded[1]);
+}
+
+void print_excluded(const Input& in) {
+  for (std::size_t i = 0; i < in.excluded.size(); ++i) {
+    const auto& e = in.excluded[i];
+    std::printf("%s passes left out: %zu voided, %zu incomplete, %zu open, %zu unrated\n",
+                i == 0 ? in.db.c_str() : "--data2", e.voided, e.incomplete, e.open, e.unrated);
+  }
+}
+
 void run_describe(const DescribeArgs& a) {
-  const st::Table t = load(a.in, a.in.data);
+  const st::Table t = load(a.in, source(a.in));
   const st::CiOptions ci{a.confidence, parse_t_values(a.t_values)};
   const auto samples = st::split_samples(t, a.in.value, st::split_list(a.by), st::parse_grouping(a.groups));
   json rows = json::array();
@@ -107,9 +148,12 @@ void run_describe(const DescribeArgs& a) {
     rows.push_back(r);
   }
   if (a.in.json) {
-    print_json({{"data", a.in.data}, {"value", a.in.value}, {"confidence", a.confidence},
-                {"t_values", a.t_values == "exact" ? "exact" : "printed-table"},
-                {"ci", "mean +/- t(1 - alpha/2, N - 1) * STD / sqrt(N)"}, {"rows", rows}});
+    json doc{{"data", a.in.data}, {"value", a.in.value}, {"confidence", a.confidence},
+             {"t_values", a.t_values == "exact" ? "exact" : "printed-table"},
+             {"ci", "mean +/- t(1 - alpha/2, N - 1) * STD / sqrt(N)"}, {"rows", rows}};
+    if (!a.in.db.empty()) doc.erase("data");
+    add_source(doc, a.in);
+    print_json(doc);
     return;
   }
   std::printf("%-8s %-22s %3s %10s %8s %8s %9s %10s %10s\n", "GROUP", "KEY", "N", "MEAN", "MIN", "MAX", "STD",
@@ -120,6 +164,7 @@ void run_describe(const DescribeArgs& a) {
                 d.n, fmt4(d.mean).c_str(), fmt4(d.min).c_str(), fmt4(d.max).c_str(), fmt4(d.std).c_str(),
                 fmt4(d.lower_ci).c_str(), fmt4(d.upper_ci).c_str(), d.undefined.empty() ? "" : ("  (" + d.undefined + ")").c_str());
   }
+  print_excluded(a.in);
 }
 
 // ---- two-sample selection shared by ttest and chi2 ---------------------------
@@ -132,7 +177,8 @@ struct CompareArgs {
 
 void add_compare(CLI::App* c, CompareArgs& a, bool by_required) {
   add_input(c, a.in);
-  c->add_option("--data2", a.data2, "second file: compare its rows (B) with those of --data (A)");
+  c->add_option("--data2", a.data2,
+                "second file: compare its rows (B) with those of --data or --db (A); with --db, another session database");
   c->add_option("--compare", a.compare,
                 "A against B within --data: 'rp' (Pilot = RP 1-3 against FTE = RP 4-6) or COLUMN=A,B");
   auto* by = c->add_option("--by", a.by, "compare at each level of these columns (e.g. tau_d_ms)");
@@ -159,7 +205,7 @@ st::Table filter(const st::Table& t, const std::string& col, const std::string& 
 }
 
 Comparison select_samples(const CompareArgs& a) {
-  const st::Table t = load(a.in, a.in.data);
+  const st::Table t = load(a.in, source(a.in));
   const auto by = st::split_list(a.by);
   std::vector<st::Sample> sa, sb;
   Comparison c;
@@ -168,7 +214,7 @@ Comparison select_samples(const CompareArgs& a) {
     const st::Table t2 = load(a.in, a.data2);
     sa = st::split_samples(t, a.in.value, by, st::Grouping::none);
     sb = st::split_samples(t2, a.in.value, by, st::Grouping::none);
-    c.label_a = a.in.data, c.label_b = a.data2;
+    c.label_a = source(a.in), c.label_b = a.data2;
   } else if (a.compare == "rp") {
     for (const auto& s : st::split_samples(t, a.in.value, by, st::Grouping::rp)) {
       if (s.group == "Pilot") sa.push_back(s);
@@ -215,8 +261,10 @@ void run_ttest(const CompareArgs& a) {
     rows.push_back(r);
   }
   if (a.in.json) {
-    print_json({{"test", "Welch t-test (unknown, unequal variances), two-sided"}, {"value", a.in.value},
-                {"a", c.label_a}, {"b", c.label_b}, {"alpha", a.alpha}, {"rows", rows}});
+    json doc{{"test", "Welch t-test (unknown, unequal variances), two-sided"}, {"value", a.in.value},
+             {"a", c.label_a}, {"b", c.label_b}, {"alpha", a.alpha}, {"rows", rows}};
+    add_source(doc, a.in, a.data2);
+    print_json(doc);
     return;
   }
   std::printf("Welch t-test of %s: A = %s, B = %s, alpha = %g (two-sided)\n", a.in.value.c_str(), c.label_a.c_str(),
@@ -230,6 +278,7 @@ void run_ttest(const CompareArgs& a) {
                 fmt4(w.p_value).c_str(), w.significant ? (*w.significant ? "yes" : "no") : "undefined",
                 w.note.empty() ? "" : ("  (" + w.note + ")").c_str());
   }
+  print_excluded(a.in);
 }
 
 void run_chi2(const CompareArgs& a) {
@@ -252,6 +301,7 @@ void run_chi2(const CompareArgs& a) {
            {"statistic", opt(r.statistic)}, {"df", opt(r.df)}, {"p_value", opt(r.p_value)},
            {"critical", opt(r.critical)}, {"significant", opt(r.significant)}, {"per_level", per}};
   if (!r.note.empty()) doc["note"] = r.note;
+  add_source(doc, a.in, a.data2);
   if (a.in.json) {
     print_json(doc);
     return;
@@ -262,6 +312,7 @@ void run_chi2(const CompareArgs& a) {
               fmt4(r.df).c_str(), fmt4(r.p_value).c_str(), a.alpha, fmt4(r.critical).c_str(),
               r.significant ? (*r.significant ? "significant difference" : "no significant difference") : "undefined");
   if (!r.note.empty()) std::printf("note: %s\n", r.note.c_str());
+  print_excluded(a.in);
 }
 
 // ---- rsm ----------------------------------------------------------------------
@@ -273,7 +324,7 @@ struct RsmArgs {
 };
 
 void run_rsm(const RsmArgs& a) {
-  const st::Table t = load(a.in, a.in.data);
+  const st::Table t = load(a.in, source(a.in));
   st::RsmOptions o;
   for (const auto& f : st::split_list(a.factors)) o.factors.push_back(st::parse_factor(f));
   for (const auto& f : st::split_list(a.blocks)) o.blocks.push_back(st::parse_factor(f));
@@ -295,6 +346,7 @@ void run_rsm(const RsmArgs& a) {
            {"codings", codings},     {"blocks", r.blocks},   {"aliased", r.aliased},
            {"steps", steps},         {"full", fit_json(r.full, a.alpha)}, {"best", fit_json(r.best, a.alpha)}};
   if (!r.note.empty()) doc["note"] = r.note;
+  add_source(doc, a.in);
   if (a.in.json) {
     print_json(doc);
     return;
@@ -314,6 +366,7 @@ void run_rsm(const RsmArgs& a) {
     std::printf("%-30s %10.4f %10s %8s %8s\n", term.name.c_str(), term.coefficient, fmt4(term.std_error).c_str(),
                 fmt4(term.t).c_str(), fmt4(term.p_value).c_str());
   if (!r.note.empty()) std::printf("note: %s\n", r.note.c_str());
+  print_excluded(a.in);
 }
 
 }  // namespace
@@ -329,7 +382,9 @@ void register_stats_commands(CLI::App& app) {
   auto* d = stats->add_subcommand("describe", "N, mean, min, max, std and the 90 % CI on the mean, per group");
   add_input(d, da->in);
   d->add_option("--by", da->by, "group by these columns, comma separated (e.g. tau_d_ms or session,tau_d_ms)");
-  d->add_option("--groups", da->groups, "'rp': rows RP (all), FTE (RP 4-6) and Pilot (RP 1-3), from column rp");
+  d->add_option("--groups", da->groups,
+                "'rp': rows RP (all), FTE (RP 4-6) and Pilot (RP 1-3), from column rp; 'role': the same rows from "
+                "column group (Pilot or FTE: a session database's recorded roles)");
   d->add_option("--confidence", da->confidence, "two-sided confidence level")->capture_default_str();
   d->add_option("--t-values", da->t_values, "printed-table (t to three decimals, as the thesis) or exact")
       ->capture_default_str();

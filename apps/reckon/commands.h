@@ -11,4 +11,5 @@ void register_hq_commands(CLI::App& app);     // hq bandwidth|neal-smith|ocm, re
 void register_design_commands(CLI::App& app);  // design lead-lag|velocity|predictor|kalman-predictor|washout|sensitivity
 void register_sim_commands(CLI::App& app);     // simulate, sweep [merge], reproduce sim
 void register_link_study_commands(CLI::App& app);  // reproduce link
+void register_record_commands(CLI::App& app);      // record list|export|check
 }  // namespace reckon::cli

@@ -64,34 +64,66 @@ void finish_writing(std::ofstream& out, const std::string& path) {
 
 }  // namespace exporting
 
-std::vector<std::string> export_session(const SessionReader& reader, ExportFormat format, ExportWhat what,
+namespace {
+
+void check_pass(const SessionReader& reader, const ExportOptions& options) {
+  if (!options.pass) return;
+  bool known = false;
+  std::string ids;
+  for (const auto& p : reader.passes()) {
+    known = known || p.id == *options.pass;
+    ids += (ids.empty() ? "" : ", ") + std::to_string(p.id);
+  }
+  if (!known)
+    throw InputError("pass", std::to_string(*options.pass),
+                     "no such pass in the session (its passes: " + (ids.empty() ? std::string("none") : ids) + ")");
+}
+
+}  // namespace
+
+std::vector<std::string> export_session(const std::string& db_path, ExportFormat format, ExportWhat what,
                                         const std::string& out_path) {
+  return export_session(*open_session_reader(db_path), format, what, out_path);
+}
+
+std::vector<std::string> export_session(const SessionReader& reader, ExportFormat format, ExportWhat what,
+                                        const std::string& out_path, const ExportOptions& options) {
+  check_pass(reader, options);
   if (out_path.empty()) throw InputError("out", "''", "an output path is needed");
   switch (format) {
-    case ExportFormat::csv: return exporting::write_csv(reader, what, out_path);
+    case ExportFormat::csv: return exporting::write_csv(reader, what, out_path, options.pass);
     case ExportFormat::json:
-      exporting::write_json(exporting::build_tables(reader, what), what, reader.schema_version(), out_path);
+      exporting::write_json(exporting::build_tables(reader, what, options.pass), what, reader.schema_version(),
+                            out_path);
       return {out_path};
-    case ExportFormat::mat: exporting::write_mat(exporting::build_tables(reader, what), out_path); return {out_path};
+    case ExportFormat::mat:
+      exporting::write_mat(exporting::build_tables(reader, what, options.pass), out_path);
+      return {out_path};
   }
   RECKON_DEMAND(false, "export: every ExportFormat is handled");
   return {};
 }
 
-std::vector<std::string> export_session(const std::string& db_path, ExportFormat format, ExportWhat what,
-                                        const std::string& out_path) {
-  std::unique_ptr<SessionReader> reader;
-  try {
-    reader = std::make_unique<SessionReader>(db_path);
-    if (reader->sessions().empty())
-      throw InputError("db", db_path, "not a reckon session database: it holds no session");
-  } catch (const RecordError& e) {
-    // SessionReader's own words when it recognised the file ("not a reckon
-    // session database (PRAGMA application_id = 0)"), SQLite's otherwise.
-    const std::string& d = e.detail();
-    throw InputError("db", db_path, d.rfind("not a reckon", 0) == 0 ? d : "not a reckon session database: " + d);
+std::vector<std::string> export_session_all(const SessionReader& reader, ExportFormat format,
+                                            const std::string& out_dir, const ExportOptions& options) {
+  if (out_dir.empty()) throw InputError("out", "''", "an output folder is needed");
+  check_pass(reader, options);  // before the folder is made
+  exporting::make_folder(out_dir, "an export of every --what");
+  std::vector<std::string> files;
+  for (auto what : {ExportWhat::passes, ExportWhat::ratings, ExportWhat::samples}) {
+    const std::string out = format == ExportFormat::csv
+                                ? out_dir
+                                : (std::filesystem::path(out_dir) /
+                                   (std::string(to_string(what)) + "." + std::string(to_string(format))))
+                                      .string();
+    for (auto& f : export_session(reader, format, what, out, options)) files.push_back(std::move(f));
   }
-  return export_session(*reader, format, what, out_path);
+  return files;
+}
+
+std::vector<std::string> export_session(const SessionReader& reader, ExportFormat format, ExportWhat what,
+                                        const std::string& out_path) {
+  return export_session(reader, format, what, out_path, ExportOptions{});
 }
 
 }  // namespace reckon::record

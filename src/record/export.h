@@ -4,6 +4,7 @@
 // docs/record.md ("Export") lists the tables and files each choice writes.
 // Every number is written so that it reads back exactly: CSV with %.17g,
 // JSON with nlohmann_json's shortest round-trip form, .mat as IEEE doubles.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,23 @@ ExportWhat parse_export_what(const std::string& field, const std::string& text);
 std::vector<std::string> export_session(const SessionReader& reader, ExportFormat format, ExportWhat what,
                                         const std::string& out_path);
 
-// The same, opening db_path read-only first. A file that is not a reckon
+// What to restrict an export to. pass: only that pass's rows of the pass,
+// rating, event, sample and telemetry tables (the session, pilot and
+// test_point tables stay whole); InputError("pass", id, ...) if the session
+// has no such pass.
+struct ExportOptions {
+  std::optional<PassId> pass;
+};
+std::vector<std::string> export_session(const SessionReader& reader, ExportFormat format, ExportWhat what,
+                                        const std::string& out_path, const ExportOptions& options);
+
+// Every `what` at once into the folder out_dir (created if missing; its
+// parent must exist): csv writes all its files there (they have distinct
+// names), json and mat write passes.EXT, ratings.EXT and samples.EXT.
+std::vector<std::string> export_session_all(const SessionReader& reader, ExportFormat format,
+                                            const std::string& out_dir, const ExportOptions& options = {});
+
+// The same, opening db_path read-only first (open_session_reader). A file that is not a reckon
 // session database (another SQLite file, not SQLite at all, no session in
 // it) is InputError("db", db_path, ...).
 std::vector<std::string> export_session(const std::string& db_path, ExportFormat format, ExportWhat what,

@@ -55,22 +55,23 @@ void write_table(const Table& t, const std::string& path) {
   finish_writing(out, path);
 }
 
-void make_folder(const std::string& folder) {
+}  // namespace
+
+void make_folder(const std::string& folder, const std::string& export_kind) {
   namespace fs = std::filesystem;
   const fs::path p(folder);
   std::error_code ec;
   if (fs::is_directory(p, ec)) return;
-  if (fs::exists(p, ec)) throw InputError("out", folder, "is a file; a CSV export writes a folder of files");
+  if (fs::exists(p, ec)) throw InputError("out", folder, "is a file; " + export_kind + " writes a folder of files");
   if (p.has_parent_path() && !fs::is_directory(p.parent_path(), ec))
     throw InputError("out", folder, "cannot be written: the folder " + p.parent_path().string() + " does not exist");
   if (!fs::create_directory(p, ec) && !fs::is_directory(p))
     throw InputError("out", folder, "cannot be written: " + ec.message());
 }
 
-}  // namespace
-
-std::vector<std::string> write_csv(const SessionReader& reader, ExportWhat what, const std::string& folder) {
-  make_folder(folder);
+std::vector<std::string> write_csv(const SessionReader& reader, ExportWhat what, const std::string& folder,
+                                   std::optional<PassId> only_pass) {
+  make_folder(folder, "a CSV export");
   const std::filesystem::path dir(folder);
   std::vector<std::string> files;
   const auto write = [&](const Table& t, const std::string& name) {
@@ -79,11 +80,13 @@ std::vector<std::string> write_csv(const SessionReader& reader, ExportWhat what,
     files.push_back(path);
   };
   if (what == ExportWhat::samples) {
-    for (const auto& p : reader.passes())
+    for (const auto& p : reader.passes()) {
+      if (only_pass && p.id != *only_pass) continue;
       for (const auto& t : build_tables(reader, what, p.id))
         write(t, "pass-" + std::to_string(p.id) + "-" + t.name + ".csv");
+    }
   } else {
-    for (const auto& t : build_tables(reader, what)) write(t, t.name + ".csv");
+    for (const auto& t : build_tables(reader, what, only_pass)) write(t, t.name + ".csv");
   }
   return files;
 }

@@ -128,7 +128,7 @@ Table test_point_table(const SessionReader& r) {
 
 // The pass's test point and pilot by their numbers (WXYZ, RP), as
 // pass_summary names them, rather than by row id.
-Table pass_table(const SessionReader& r) {
+Table pass_table(const SessionReader& r, std::optional<PassId> only_pass) {
   Builder b("pass");
   b.declare({{"id", I},
              {"test_point", I},
@@ -144,6 +144,7 @@ Table pass_table(const SessionReader& r) {
              {"percent_adequate", R},
              {"void_reason", T}});
   for (const auto& p : r.passes()) {
+    if (only_pass && p.id != *only_pass) continue;
     const auto m = [&](double PassMetrics::*f) -> std::optional<double> {
       if (!p.metrics) return std::nullopt;
       return (*p.metrics).*f;
@@ -165,10 +166,11 @@ Table pass_table(const SessionReader& r) {
   return b.take();
 }
 
-Table event_table(const SessionReader& r) {
+Table event_table(const SessionReader& r, std::optional<PassId> only_pass) {
   Builder b("event");
   b.declare({{"id", I}, {"pass_id", I}, {"time_unix_s", R}, {"t_s", R}, {"kind", T}, {"text", T}});
   for (const auto& e : r.events()) {
+    if (only_pass && e.pass != only_pass) continue;
     b.integer("id", e.id);
     b.integer("pass_id", e.pass);
     b.real("time_unix_s", e.time_unix_s);
@@ -181,7 +183,7 @@ Table event_table(const SessionReader& r) {
 
 // With the pass's test point and pilot numbers beside each rating, so the
 // file reads on its own as Table F.3's rows do.
-Table rating_table(const SessionReader& r) {
+Table rating_table(const SessionReader& r, std::optional<PassId> only_pass) {
   std::map<PassId, Pass> by_id;
   for (auto& p : r.passes()) by_id.emplace(p.id, p);
   Builder b("rating");
@@ -193,6 +195,7 @@ Table rating_table(const SessionReader& r) {
              {"comment", T},
              {"rated_unix_s", R}});
   for (const auto& g : r.ratings()) {
+    if (only_pass && g.pass != *only_pass) continue;
     const auto it = by_id.find(g.pass);
     RECKON_DEMAND(it != by_id.end(), "export: a rating's pass exists (foreign key)");
     b.integer("pass_id", g.pass);
@@ -267,13 +270,13 @@ std::vector<Table> build_tables(const SessionReader& reader, ExportWhat what, st
       out.push_back(session_table(reader));
       out.push_back(pilot_table(reader));
       out.push_back(test_point_table(reader));
-      out.push_back(pass_table(reader));
-      out.push_back(event_table(reader));
+      out.push_back(pass_table(reader, only_pass));
+      out.push_back(event_table(reader, only_pass));
       return out;
     }
     case ExportWhat::ratings: {
       std::vector<Table> out;
-      out.push_back(rating_table(reader));
+      out.push_back(rating_table(reader, only_pass));
       return out;
     }
   }

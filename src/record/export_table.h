@@ -35,8 +35,9 @@ struct Table {
 };
 
 // The tables of `what`. For samples, every pass's frames in one "sample"
-// table and arrivals in one "telemetry" table, each with a pass_id column;
-// `only_pass` restricts them to one pass (the CSV files are per pass).
+// table and arrivals in one "telemetry" table, each with a pass_id column.
+// `only_pass` restricts the tables that belong to passes (pass, rating,
+// event, sample, telemetry) to that pass (the CSV sample files are per pass).
 std::vector<Table> build_tables(const SessionReader& reader, ExportWhat what,
                                 std::optional<PassId> only_pass = std::nullopt);
 
@@ -46,8 +47,14 @@ std::ofstream open_for_writing(const std::string& path);
 // Closes `out`, throwing InputError("out", path, ...) if anything was lost.
 void finish_writing(std::ofstream& out, const std::string& path);
 
+// Makes `folder` if it is not one (its parent must exist); throws
+// InputError("out", folder, why) if it cannot (export_csv.cc); export_kind
+// says what needed a folder ("a CSV export").
+void make_folder(const std::string& folder, const std::string& export_kind);
+
 // The writers (export_csv.cc, export_json.cc, export_mat.cc).
-std::vector<std::string> write_csv(const SessionReader& reader, ExportWhat what, const std::string& folder);
+std::vector<std::string> write_csv(const SessionReader& reader, ExportWhat what, const std::string& folder,
+                                   std::optional<PassId> only_pass = std::nullopt);
 void write_json(const std::vector<Table>& tables, ExportWhat what, int schema_version, const std::string& path);
 void write_mat(const std::vector<Table>& tables, const std::string& path);
 

@@ -167,4 +167,50 @@ std::vector<TelemetryArrival> SessionReader::telemetry(PassId pass) const {
   return out;
 }
 
+std::vector<PassSummary> SessionReader::pass_summary() const {
+  sql::Statement q(*db_,
+                   "SELECT pass_id, test_point, kind, tau_d_ms, tau_d_true_ms, compensation, rp, \"group\", task, "
+                   "pior, chr, rmste_deg, rmsde_deg, pct_desired, pct_adequate, comment FROM pass_summary "
+                   "ORDER BY pass_id");
+  std::vector<PassSummary> out;
+  while (q.step()) {
+    PassSummary s;
+    s.pass_id = q.integer(0);
+    s.test_point = static_cast<int>(q.integer(1));
+    s.kind = parse_point_kind("pass_summary.kind", q.text(2));
+    s.tau_d_ms = q.real(3);
+    s.tau_d_true_ms = q.optional_real(4);
+    s.compensation = q.text(5);
+    s.rp = static_cast<int>(q.integer(6));
+    s.group = q.text(7);
+    s.task = parse_task("pass_summary.task", q.text(8));
+    s.pior = static_cast<int>(q.integer(9));
+    s.chr = static_cast<int>(q.integer(10));
+    s.rmste_deg = q.optional_real(11);
+    s.rmsde_deg = q.optional_real(12);
+    s.pct_desired = q.optional_real(13);
+    s.pct_adequate = q.optional_real(14);
+    s.comment = q.text(15);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::unique_ptr<SessionReader> open_session_reader(const std::string& db_path) {
+  try {
+    auto reader = std::make_unique<SessionReader>(db_path);
+    if (reader->sessions().empty())
+      throw InputError("db", db_path, "not a reckon session database: it holds no session");
+    return reader;
+  } catch (const RecordError& e) {
+    // SessionReader's own words when it recognised the file ("not a reckon
+    // session database (PRAGMA application_id = 0)", "schema version 2..."),
+    // SQLite's otherwise.
+    const std::string& d = e.detail();
+    if (d.rfind("not a reckon", 0) == 0 || d.rfind("schema version", 0) == 0) throw InputError("db", db_path, d);
+    if (e.sqlite_code() == SQLITE_CORRUPT) throw InputError("db", db_path, "damaged: " + d);
+    throw InputError("db", db_path, "not a reckon session database: " + d);
+  }
+}
+
 }  // namespace reckon::record

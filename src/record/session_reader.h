@@ -16,6 +16,23 @@ namespace sql {
 class Connection;
 }
 
+// One row of the pass_summary view (docs/record.md): a rated, complete pass
+// with the column names of the thesis's tables in data/thesis.
+struct PassSummary {
+  PassId pass_id = 0;
+  int test_point = 0;  // WXYZ
+  PointKind kind = PointKind::matrix;
+  double tau_d_ms = 0;                  // Table F.3's tau_d (planned), ms
+  std::optional<double> tau_d_true_ms;  // tau_d,true (achieved), ms
+  std::string compensation;
+  int rp = 0;              // research pilot number
+  std::string group;       // "Pilot" or "FTE" (the pilot's recorded role)
+  Task task = Task::t1A;
+  int pior = 0, chr = 0;   // PIO and Cooper-Harper ratings
+  std::optional<double> rmste_deg, rmsde_deg, pct_desired, pct_adequate;
+  std::string comment;
+};
+
 class SessionReader {
  public:
   // Throws InputError("db", path, ...) if it cannot be opened, RecordError
@@ -34,10 +51,19 @@ class SessionReader {
   std::vector<Event> events() const;               // in the order written
   std::vector<Sample> samples(PassId pass) const;  // in the order recorded
   std::vector<TelemetryArrival> telemetry(PassId pass) const;
+  // The pass_summary view, by pass id (the one definition of what the
+  // statistics read: rated, complete passes).
+  std::vector<PassSummary> pass_summary() const;
 
  private:
   std::unique_ptr<sql::Connection> db_;
 };
+
+// Opens db_path for reading as a session database. Every way it is not one
+// (no such file, not SQLite, another application's SQLite file, a newer
+// schema, no session in it) is InputError("db", db_path, why), so a command
+// line can report it as bad input.
+std::unique_ptr<SessionReader> open_session_reader(const std::string& db_path);
 
 namespace detail {
 // Shared by the reader and SessionRecorder::resume.

@@ -12,7 +12,9 @@ namespace reckon::stats {
 Grouping parse_grouping(const std::string& text) {
   if (text.empty() || text == "none") return Grouping::none;
   if (text == "rp" || text == "RP") return Grouping::rp;
-  throw InputError("groups", "'" + text + "'", "expected 'rp' (Pilot = RP 1-3, FTE = RP 4-6, RP = all)");
+  if (text == "role") return Grouping::role;
+  throw InputError("groups", "'" + text + "'",
+                   "expected 'rp' (Pilot = RP 1-3, FTE = RP 4-6, RP = all) or 'role' (column group: Pilot or FTE)");
 }
 
 std::string rp_group(double rp) {
@@ -65,6 +67,15 @@ std::vector<Sample> split_samples(const Table& table, const std::string& value_c
       throw InputError("groups", "rp", "needs a column 'rp' with research pilot numbers in " + table.source);
     rpc = table.column("rp");
   }
+  if (grouping == Grouping::role) {
+    if (!table.has_column("group"))
+      throw InputError("groups", "role", "needs a column 'group' (Pilot or FTE) in " + table.source);
+    rpc = table.column("group");
+    for (std::size_t r = 0; r < table.rows.size(); ++r)
+      if (table.text(r, rpc) != "Pilot" && table.text(r, rpc) != "FTE")
+        throw InputError(table.source + " row " + std::to_string(r + 2) + " column group",
+                         "'" + table.text(r, rpc) + "'", "expected Pilot or FTE");
+  }
 
   // Order of every key column's values.
   std::vector<std::map<std::string, std::size_t>> seen(kc.size());
@@ -86,8 +97,8 @@ std::vector<Sample> split_samples(const Table& table, const std::string& value_c
   }
   std::stable_sort(keys.begin(), keys.end(), key_less);
 
-  const std::vector<std::string> groups =
-      grouping == Grouping::rp ? std::vector<std::string>{"RP", "FTE", "Pilot"} : std::vector<std::string>{"all"};
+  const std::vector<std::string> groups = grouping == Grouping::none ? std::vector<std::string>{"all"}
+                                                                     : std::vector<std::string>{"RP", "FTE", "Pilot"};
   std::vector<Sample> out;
   for (const auto& g : groups) {
     for (const auto& key : keys) {
@@ -99,6 +110,7 @@ std::vector<Sample> split_samples(const Table& table, const std::string& value_c
         bool match = true;
         for (std::size_t k = 0; k < kc.size() && match; ++k) match = table.text(r, kc[k]) == key[k];
         if (!match) continue;
+        if (grouping == Grouping::role && g != "RP" && table.text(r, rpc) != g) continue;
         if (grouping == Grouping::rp && g != "RP") {
           auto rp = table.number(r, rpc);
           if (!rp) throw InputError(table.source + " row " + std::to_string(r + 2) + " column rp", "''", "empty");

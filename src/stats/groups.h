@@ -11,9 +11,11 @@ namespace reckon::stats {
 
 // The thesis's groups of research pilots (RP): Pilot = RP 1-3 (test pilots),
 // FTE = RP 4-6 (flight test engineers), RP = all six. Printed in that order:
-// RP, FTE, Pilot.
-enum class Grouping { none, rp };
-Grouping parse_grouping(const std::string& text);  // "", "none" or "rp"
+// RP, FTE, Pilot. rp takes the group from the pilot's number (the thesis's
+// numbering); role from a column `group` holding Pilot or FTE (a session
+// database records each pilot's role, so any numbering works).
+enum class Grouping { none, rp, role };
+Grouping parse_grouping(const std::string& text);  // "", "none", "rp" or "role"
 // "Pilot" for 1-3, "FTE" for 4-6; throws InputError for any other number.
 std::string rp_group(double rp_number);
 

@@ -15,3 +15,10 @@ reckon_test(record_export_test
 reckon_test(record_alloc_test
   SOURCES alloc_test.cc
   DEPS reckon_record)
+# A small session written as a station writes one, for the command-line
+# tests of `reckon record` and `reckon stats --db` (tests/cli/record_contracts.py).
+if(RECKON_BUILD_TESTS)
+  add_executable(record_session_fixture session_fixture.cc)
+  target_link_libraries(record_session_fixture PRIVATE reckon_record)
+  reckon_warnings(record_session_fixture)
+endif()

@@ -59,6 +59,31 @@ TEST(Groups, ResearchPilotGroupsAndMissingCells) {
   EXPECT_THROW(split_samples(parse_csv("x,chr\n1,2\n", "f"), "chr", {}, Grouping::rp), InputError);
 }
 
+// role: the group a session recorded, whatever the pilot's number (RP 7 is
+// an FTE here; RP 2 a pilot).
+TEST(Groups, RecordedRoles) {
+  const Table t = parse_csv("rp,group,tau,chr\n7,FTE,33,6\n2,Pilot,33,4\n8,FTE,33,5\n", "inline");
+  const auto s = split_samples(t, "chr", {"tau"}, Grouping::role);
+  ASSERT_EQ(s.size(), 3u);  // RP, FTE, Pilot at 33
+  EXPECT_EQ(s[0].group, "RP");
+  EXPECT_EQ(s[0].values, (std::vector<double>{6, 4, 5}));
+  EXPECT_EQ(s[1].group, "FTE");
+  EXPECT_EQ(s[1].values, (std::vector<double>{6, 5}));
+  EXPECT_EQ(s[2].group, "Pilot");
+  EXPECT_EQ(s[2].values, (std::vector<double>{4}));
+  EXPECT_EQ(parse_grouping("role"), Grouping::role);
+  // rp would refuse RP 7; role refuses a group that is neither.
+  EXPECT_THROW(split_samples(t, "chr", {}, Grouping::rp), InputError);
+  try {
+    split_samples(parse_csv("group,chr\nPilot,2\nTP,3\n", "f"), "chr", {}, Grouping::role);
+    ADD_FAILURE() << "a group 'TP' was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "f row 3 column group");
+    EXPECT_EQ(e.value(), "'TP'");
+  }
+  EXPECT_THROW(split_samples(parse_csv("rp,chr\n1,2\n", "f"), "chr", {}, Grouping::role), InputError);
+}
+
 TEST(Sqlite, ReadsASessionTable) {
   const auto path = std::filesystem::temp_directory_path() / "reckon_stats_test.db";
   std::filesystem::remove(path);
