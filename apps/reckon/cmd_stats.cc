@@ -34,6 +34,7 @@ struct Input {
   bool json = false;
   // --db: the passes each file's pass_summary left out (filled by load()).
   mutable std::vector<studies::ExcludedPasses> excluded;
+  mutable std::vector<std::size_t> unrated;  // complete passes analysed without a rating
 };
 
 void add_input(CLI::App* c, Input& in, bool value = true) {
@@ -65,6 +66,7 @@ st::Table load(const Input& in, const std::string& path) {
   if (!in.db.empty()) {
     studies::SessionPasses s = studies::read_session_passes(path);
     in.excluded.push_back(s.excluded);
+    in.unrated.push_back(s.unrated);
     t = std::move(s.table);
   } else {
     t = st::read_table(path, in.table);
@@ -121,16 +123,17 @@ struct DescribeArgs {
 void add_source(json& doc, const Input& in, const std::string& second = "") {
   if (in.db.empty()) return;
   doc["db"] = in.db;
-  doc["table"] = "pass_summary (rated, complete passes)";
+  doc["table"] = "pass_summary (complete passes; unrated ones with empty rating cells)";
   if (!in.excluded.empty()) doc["excluded_passes"] = studies::excluded_json(in.excluded.front());
+  if (!in.unrated.empty()) doc["unrated_passes"] = in.unrated.front();
   if (!second.empty() && in.excluded.size() > 1) doc["excluded_passes_data2"] = studies::excluded_json(in.excluded[1]);
 }
 
 void print_excluded(const Input& in) {
   for (std::size_t i = 0; i < in.excluded.size(); ++i) {
     const auto& e = in.excluded[i];
-    std::printf("%s passes left out: %zu voided, %zu incomplete, %zu open, %zu unrated\n",
-                i == 0 ? in.db.c_str() : "--data2", e.voided, e.incomplete, e.open, e.unrated);
+    std::printf("%s passes left out: %zu voided, %zu incomplete, %zu open; %zu unrated pass(es) in, without ratings\n",
+                i == 0 ? in.db.c_str() : "--data2", e.voided, e.incomplete, e.open, in.unrated[i]);
   }
 }
 

@@ -1,6 +1,8 @@
 #include "studies/session_table.h"
 
+#include <algorithm>
 #include <charconv>
+#include <map>
 #include <optional>
 #include <set>
 #include <string_view>
@@ -42,23 +44,48 @@ SessionPasses read_session_passes(const std::string& db_path) {
     RECKON_DEMAND(t.rows.back().size() == t.columns.size(), "session table: one cell per column");
   }
 
+  // The complete passes the view leaves out because they have no rating:
+  // the same columns from their pass, test point and pilot, the rating cells
+  // empty.
   std::set<record::PassId> rated;
   for (const auto& r : reader->ratings()) rated.insert(r.pass);
+  std::map<int, record::TestPoint> points;
+  for (const auto& tp : reader->test_points()) points[tp.number] = tp;
+  std::map<int, record::Pilot> pilots;
+  for (const auto& pl : reader->pilots()) pilots[pl.number] = pl;
   for (const auto& p : reader->passes()) {
     switch (p.status) {
       case record::PassStatus::voided: ++out.excluded.voided; break;
       case record::PassStatus::incomplete: ++out.excluded.incomplete; break;
       case record::PassStatus::open: ++out.excluded.open; break;
-      case record::PassStatus::complete:
-        if (!rated.count(p.id)) ++out.excluded.unrated;
+      case record::PassStatus::complete: {
+        if (rated.count(p.id)) break;
+        ++out.unrated;
+        const record::TestPoint& tp = points.at(p.test_point_number);
+        const record::Pilot& pl = pilots.at(p.pilot_number);
+        const auto metric = [&](double record::PassMetrics::*f) {
+          return p.metrics ? cell((*p.metrics).*f) : std::string();
+        };
+        const std::optional<double> true_ms =
+            p.metrics ? std::optional<double>(p.metrics->achieved_delay_s * 1000.0) : std::nullopt;
+        t.rows.push_back({std::to_string(p.id), std::to_string(tp.number), cell(record::to_string(tp.kind)),
+                          cell(p.planned_delay_s * 1000.0), cell(true_ms), tp.compensation, std::to_string(pl.number),
+                          pl.role == record::PilotRole::pilot ? "Pilot" : "FTE", cell(record::to_string(tp.task)), "",
+                          "", metric(&record::PassMetrics::rmste_deg), metric(&record::PassMetrics::rmsde_deg),
+                          metric(&record::PassMetrics::percent_desired), metric(&record::PassMetrics::percent_adequate),
+                          ""});
         break;
+      }
     }
   }
+  // In the order flown (pass ids grow as passes begin).
+  std::stable_sort(t.rows.begin(), t.rows.end(),
+                   [](const auto& a, const auto& b) { return std::stoll(a[0]) < std::stoll(b[0]); });
   return out;
 }
 
 nlohmann::json excluded_json(const ExcludedPasses& e) {
-  return {{"voided", e.voided}, {"incomplete", e.incomplete}, {"open", e.open}, {"unrated", e.unrated}};
+  return {{"voided", e.voided}, {"incomplete", e.incomplete}, {"open", e.open}};
 }
 
 }  // namespace reckon::studies

@@ -19,12 +19,16 @@ struct ExcludedPasses {
   std::size_t voided = 0;      // thrown out by the conductor
   std::size_t incomplete = 0;  // interrupted (a station killed during it, marked by resume)
   std::size_t open = 0;        // still being flown (a station writing now, or killed and not yet resumed)
-  std::size_t unrated = 0;     // complete, but no rating recorded
 };
 
 struct SessionPasses {
-  stats::Table table;  // the pass_summary columns, one row per analysed pass
+  // The pass_summary columns, one row per complete pass in the order flown.
+  // A pass never rated (a headless pass flown by a pilot model) is analysed
+  // too, with empty pior, chr and comment cells: an analysis of a rating
+  // skips it (the statistics skip empty cells), one of RMSTE counts it.
+  stats::Table table;
   ExcludedPasses excluded;
+  std::size_t unrated = 0;  // of the rows, those without a rating
 };
 
 // Reads db_path (read-only; a running station may be writing it). Numbers
@@ -33,7 +37,7 @@ struct SessionPasses {
 // InputError("db", db_path, ...) if it is not a session database.
 SessionPasses read_session_passes(const std::string& db_path);
 
-// {"voided": n, "incomplete": m, "open": k, "unrated": u}
+// {"voided": n, "incomplete": m, "open": k}
 nlohmann::json excluded_json(const ExcludedPasses& e);
 
 }  // namespace reckon::studies

@@ -208,15 +208,22 @@ check("integrity_check: ok" in p.stdout and f"committed: {ns} samples" in p.stdo
 # The view's rows (sqlite3) against what the statistics saw.
 view = rows(db, 'SELECT tau_d_ms, chr FROM pass_summary')
 s = run_json("stats", "describe", "--db", db, "--value", "chr", "--by", "tau_d_ms")
-check(s.get("excluded_passes") == {"voided": 1, "incomplete": 1, "open": 0, "unrated": 1},
-      f"excluded_passes: {s.get('excluded_passes')}")
+check(s.get("excluded_passes") == {"voided": 1, "incomplete": 1, "open": 0} and s.get("unrated_passes") == 1,
+      f"excluded_passes: {s.get('excluded_passes')}, unrated_passes {s.get('unrated_passes')}")
 for r in s.get("rows", []):
     vals = [c for t, c in view if t == r["key"]["tau_d_ms"]]
     check(r["n"] == len(vals) and contract.close(r["mean"], statistics.mean(vals), 1e-12)
           and contract.close(r["std"], statistics.stdev(vals), 1e-12), f"describe --db {r} vs {vals}")
 check(sum(r["n"] for r in s.get("rows", [])) == len(view) == 4, f"describe --db: {len(view)} rated complete passes")
 p = run("stats", "describe", "--db", db, "--value", "rmste_deg", "--by", "rp")
-check("passes left out: 1 voided, 1 incomplete, 0 open, 1 unrated" in p.stdout, f"describe --db text: {p.stdout!r}")
+check("passes left out: 1 voided, 1 incomplete, 0 open; 1 unrated pass(es) in, without ratings" in p.stdout,
+      f"describe --db text: {p.stdout!r}")
+# RMSTE counts the unrated complete pass too (sqlite3: every complete pass).
+s = run_json("stats", "describe", "--db", db, "--value", "rmste_deg")
+done = rows(db, "SELECT rmste_deg FROM pass WHERE status = 'complete'")
+check(s.get("rows") and s["rows"][0]["n"] == len(done) == 5
+      and contract.close(s["rows"][0]["mean"], statistics.mean(v for v, in done), 1e-12),
+      f"describe --db rmste_deg: {s.get('rows')} vs the complete passes {done}")
 
 # ---- bad input ------------------------------------------------------------------
 missing = os.path.join(tmp, "no-such.db")

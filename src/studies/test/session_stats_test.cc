@@ -121,6 +121,15 @@ class SessionStats : public ::testing::Test {
           << ',' << (f.rp <= 3 ? "Pilot" : "FTE") << ',' << f.task << ',' << f.pior << ',' << f.chr << ','
           << g17(f.m.rmste_deg) << ',' << g17(f.m.rmsde_deg) << ',' << g17(f.m.percent_desired) << ','
           << g17(f.m.percent_adequate) << '\n';
+    // The unrated complete pass: its metrics, no rating.
+    out << "1111," << g17(unrated_delay_ms()) << ",200,1,Pilot,1A,,,8,8,1,2\n";
+  }
+
+  // Test point 1111's planned delay (the unrated pass flew it).
+  static double unrated_delay_ms() {
+    for (const auto& f : kRated)
+      if (f.point == 1111) return f.delay_s * 1000.0;
+    return -1;
   }
 
   // Runs reckon with `args` and returns its one JSON document (stderr to a file).
@@ -151,8 +160,14 @@ TEST_F(SessionStats, TableHoldsTheRatedCompletePassesExactly) {
   EXPECT_EQ(s.excluded.voided, 1u);
   EXPECT_EQ(s.excluded.incomplete, 1u);
   EXPECT_EQ(s.excluded.open, 0u);
-  EXPECT_EQ(s.excluded.unrated, 1u);
-  ASSERT_EQ(s.table.rows.size(), kRated.size());
+  EXPECT_EQ(s.unrated, 1u);
+  ASSERT_EQ(s.table.rows.size(), kRated.size() + 1);
+  // The unrated pass (flown after the rated ones): its metrics, empty ratings.
+  const std::size_t u = kRated.size();
+  EXPECT_EQ(s.table.text(u, s.table.column("chr")), "");
+  EXPECT_EQ(s.table.text(u, s.table.column("pior")), "");
+  EXPECT_EQ(*s.table.number(u, s.table.column("rmste_deg")), 8.0);
+  EXPECT_EQ(*s.table.number(u, s.table.column("tau_d_ms")), unrated_delay_ms());
   const auto col = [&](const char* c) { return s.table.column(c); };
   for (std::size_t i = 0; i < kRated.size(); ++i) {
     const Flown& f = kRated[i];
@@ -180,7 +195,8 @@ TEST_F(SessionStats, TableHoldsTheRatedCompletePassesExactly) {
 TEST_F(SessionStats, DescribeByHand) {
   // CHR at 33 ms: 3, 4, 4; at 100 ms: 5, 7, 6 (the voided CHR 10 left out).
   const json d = reckon("stats describe --db '" + db + "' --value chr --by tau_d_ms --json");
-  EXPECT_EQ(d["excluded_passes"], json({{"voided", 1}, {"incomplete", 1}, {"open", 0}, {"unrated", 1}}));
+  EXPECT_EQ(d["excluded_passes"], json({{"voided", 1}, {"incomplete", 1}, {"open", 0}}));
+  EXPECT_EQ(d["unrated_passes"], 1);
   EXPECT_EQ(d["db"], db);
   ASSERT_EQ(d["rows"].size(), 2u);
   const json& a = d["rows"][0];
@@ -253,7 +269,8 @@ TEST_F(SessionStats, EveryAnalysisMatchesTheEquivalentCsv) {
     json from_csv = reckon(a + " --data '" + csv + "' --json");
     // Where the rows came from differs; nothing else may.
     EXPECT_EQ(from_db["excluded_passes"]["voided"], 1);
-    for (const char* k : {"db", "data", "table", "excluded_passes"}) {
+    EXPECT_EQ(from_db["unrated_passes"], 1);
+    for (const char* k : {"db", "data", "table", "excluded_passes", "unrated_passes"}) {
       from_db.erase(k);
       from_csv.erase(k);
     }
