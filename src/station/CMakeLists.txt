@@ -1,7 +1,8 @@
 # The ground station (issue 13). So far: the pilot's HUD (SDL2 window,
-# OpenGL 3.3, Dear ImGui from Debian's libimgui-dev, PNG through stb) and the
-# stick (SDL's game-controller and joystick APIs). Free of the simulation:
-# it draws a HudState and reads a stick; the real-time loop feeds it.
+# OpenGL 3.3, Dear ImGui from Debian's libimgui-dev, PNG through stb), the
+# stick (SDL's game-controller and joystick APIs), the conductor's panel (a
+# second window; link_core for the link's state) and the event routing.
+# Free of the simulation: it draws what the real-time loop gives it.
 find_package(PkgConfig REQUIRED)
 # imgui's .pc requires stb (stb_rectpack/stb_truetype); stb also writes PNGs.
 pkg_check_modules(RECKON_STATION_UI REQUIRED IMPORTED_TARGET imgui sdl2 stb)
@@ -10,7 +11,8 @@ find_package(OpenGL REQUIRED)
 pkg_check_modules(RECKON_STATION_VIDEO REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0 gstreamer-video-1.0)
 
 reckon_module(station
-  SOURCES hud_state.cc hud_geometry.cc hud_draw.cc hud_renderer.cc image.cc
+  SOURCES hud_state.cc hud_geometry.cc hud_draw.cc gl_window.cc hud_renderer.cc image.cc
+          conductor_text.cc conductor_panel.cc event_pump.cc
           stick_calibration.cc fallback_stick.cc stick_input.cc video_source.cc
-  DEPS reckon_common PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json)
+  DEPS reckon_common reckon_link_core PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json)
 add_subdirectory(test)

@@ -10,6 +10,7 @@
 // ground, horizon) moved by theta_D, the boresight, the task bars and their
 // desired/adequate bands, the predicted-pitch steering bar, LINK LOST and a
 // message, at the places layout_hud() gives, in hud_palette.h's colours.
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,8 @@
 #include "station/hud_geometry.h"
 #include "station/hud_state.h"
 #include "station/image.h"
+
+union SDL_Event;
 
 namespace reckon::station {
 
@@ -59,8 +62,17 @@ class HudRenderer {
   // read_frame() as a PNG; InputError when the path cannot be written.
   void screenshot(const std::string& path) const;
 
-  // Handles the window's events (close, resize); false once the window has
-  // been closed. The stick does not need it: StickInput polls its device.
+  // Events. With the conductor's panel open, SDL's one event queue is read
+  // by EventPump (event_pump.h), which gives each event to the window it
+  // belongs to through handle_event(). handle_event() resizes the frame
+  // with the window and returns true when the event asks to close this
+  // window; open() is false from then on.
+  std::uint32_t window_id() const;
+  bool handle_event(const SDL_Event& event);
+  bool open() const;
+  // A station with only this window: reads the whole queue through
+  // handle_event() and returns open() (false also after SDL_QUIT). The
+  // stick does not need it: StickInput polls its device.
   bool poll_events();
 
   const HudGeometry& geometry() const;
