@@ -197,7 +197,7 @@ bool ConductorPanel::handle_event(const SDL_Event& e) {
     w.hide();
     return true;
   }
-  // A panel dragged tiny keeps a drawable minimum.
+  // A window dragged below 64 px keeps its last size.
   if (e.window.event == SDL_WINDOWEVENT_SIZE_CHANGED && e.window.data1 >= 64 && e.window.data2 >= 64)
     w.resize(e.window.data1, e.window.data2);
   return false;

@@ -24,6 +24,7 @@
 
 #include "station/conductor_text.h"
 #include "station/conductor_view.h"
+#include "station/gl_window.h"  // DisplayUnavailable
 #include "station/hud_palette.h"
 #include "station/image.h"
 
@@ -58,7 +59,7 @@ inline constexpr Rgb kAlarm{255, 40, 40};  // the only red on the panel
 
 class ConductorPanel {
  public:
-  // DisplayUnavailable (hud_renderer.h) without a display or GL; InputError
+  // DisplayUnavailable (gl_window.h) without a display or GL; InputError
   // for options, or for a `display` the machine does not have.
   explicit ConductorPanel(const ConductorPanelOptions& options = {});
   ~ConductorPanel();

@@ -13,14 +13,13 @@
 #include <vector>
 
 #include "common/error.h"
-#include "station/hud_renderer.h"  // DisplayUnavailable
 
 namespace reckon::station {
 namespace {
 
 [[noreturn]] void unavailable(const std::string& what) {
   throw DisplayUnavailable(what + ": " + SDL_GetError() +
-                           " (a HUD needs an X display with OpenGL 3.3; under CI .ci/run starts Xvfb)");
+                           " (a station window needs an X display with OpenGL 3.3; under CI .ci/run starts Xvfb)");
 }
 
 bool forced_driver() {

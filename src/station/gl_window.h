@@ -14,6 +14,7 @@
 // contexts current (make_current()).
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "station/image.h"
@@ -21,6 +22,13 @@
 union SDL_Event;
 
 namespace reckon::station {
+
+// No window or OpenGL context could be made here (no X display, no GL
+// driver). The message carries SDL's reason.
+class DisplayUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct GlWindowOptions {
   int width_px = 1024;
@@ -38,8 +46,8 @@ struct GlWindowOptions {
 
 class GlWindow {
  public:
-  // DisplayUnavailable (hud_renderer.h) when no window or context can be
-  // made; InputError naming `display` when there is no such monitor.
+  // DisplayUnavailable when no window or context can be made; InputError
+  // naming "<title> display" when there is no such monitor.
   explicit GlWindow(const GlWindowOptions& options);
   ~GlWindow();
   GlWindow(const GlWindow&) = delete;

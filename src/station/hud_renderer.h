@@ -12,9 +12,9 @@
 // message, at the places layout_hud() gives, in hud_palette.h's colours.
 #include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
+#include "station/gl_window.h"  // DisplayUnavailable
 #include "station/hud_geometry.h"
 #include "station/hud_state.h"
 #include "station/image.h"
@@ -22,13 +22,6 @@
 union SDL_Event;
 
 namespace reckon::station {
-
-// No window or OpenGL context could be made here (no X display, no GL
-// driver). The message carries SDL's reason.
-class DisplayUnavailable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct HudWindowOptions {
   int width_px = 1024;
@@ -42,7 +35,8 @@ struct HudWindowOptions {
 
 class HudRenderer {
  public:
-  // DisplayUnavailable when there is no display or GL; InputError for options.
+  // DisplayUnavailable (gl_window.h) when there is no display or GL;
+  // InputError for options.
   explicit HudRenderer(const HudWindowOptions& options = {});
   ~HudRenderer();
   HudRenderer(const HudRenderer&) = delete;
