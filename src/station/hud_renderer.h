@@ -10,22 +10,18 @@
 // ground, horizon) moved by theta_D, the boresight, the task bars and their
 // desired/adequate bands, the predicted-pitch steering bar, LINK LOST and a
 // message, at the places layout_hud() gives, in hud_palette.h's colours.
+#include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
+#include "station/gl_window.h"  // DisplayUnavailable
 #include "station/hud_geometry.h"
 #include "station/hud_state.h"
 #include "station/image.h"
 
-namespace reckon::station {
+union SDL_Event;
 
-// No window or OpenGL context could be made here (no X display, no GL
-// driver). The message carries SDL's reason.
-class DisplayUnavailable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace reckon::station {
 
 struct HudWindowOptions {
   int width_px = 1024;
@@ -39,7 +35,8 @@ struct HudWindowOptions {
 
 class HudRenderer {
  public:
-  // DisplayUnavailable when there is no display or GL; InputError for options.
+  // DisplayUnavailable (gl_window.h) when there is no display or GL;
+  // InputError for options.
   explicit HudRenderer(const HudWindowOptions& options = {});
   ~HudRenderer();
   HudRenderer(const HudRenderer&) = delete;
@@ -59,8 +56,17 @@ class HudRenderer {
   // read_frame() as a PNG; InputError when the path cannot be written.
   void screenshot(const std::string& path) const;
 
-  // Handles the window's events (close, resize); false once the window has
-  // been closed. The stick does not need it: StickInput polls its device.
+  // Events. With the conductor's panel open, SDL's one event queue is read
+  // by EventPump (event_pump.h), which gives each event to the window it
+  // belongs to through handle_event(). handle_event() resizes the frame
+  // with the window and returns true when the event asks to close this
+  // window; open() is false from then on.
+  std::uint32_t window_id() const;
+  bool handle_event(const SDL_Event& event);
+  bool open() const;
+  // A station with only this window: reads the whole queue through
+  // handle_event() and returns open() (false also after SDL_QUIT). The
+  // stick does not need it: StickInput polls its device.
   bool poll_events();
 
   const HudGeometry& geometry() const;
