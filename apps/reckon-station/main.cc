@@ -23,7 +23,7 @@ struct Args {
   station::StationOptions o;
   std::string port = "14550", telemetry_hz = "130", delay = "0", sigma_w = "0", duration = "0", seed = "1",
               passes = "1", rate = "30", stick_hz = "120", pilot_number = "1", pilot_hours = "0", test_point = "0",
-              width = "1024", height = "768";
+              width = "1024", height = "768", conductor_display = "0";
   bool json = false, calibrate = false;
 };
 
@@ -89,6 +89,7 @@ int run(Args& a) {
   o.test_point = whole("--test-point", a.test_point);
   o.width_px = whole("--width", a.width);
   o.height_px = whole("--height", a.height);
+  o.conductor_display = whole("--conductor-display", a.conductor_display);
   station::install_interrupt_handlers();
   const station::StationSummary s = station::run_station(o);
   if (a.json) std::cout << station::summary_json(s).dump(1) << std::endl;
@@ -134,6 +135,9 @@ int main(int argc, char** argv) {
   app.add_option("--video", o.video, "out-front video: a GStreamer URI or pipeline (default: the synthetic scene)");
   app.add_option("--width", a.width, "window width, px (1024)");
   app.add_option("--height", a.height, "window height, px (768)");
+  app.add_flag("--no-conductor", [&o](std::int64_t) { o.conductor_panel = false; }, "no conductor's panel (it opens beside the pilot's window by default; F1 hides and shows it)");
+  app.add_option("--conductor-display", a.conductor_display, "the monitor the conductor's panel opens on (0)");
+  app.add_option("--panel-screenshot", o.panel_screenshot, "write the conductor's panel's last frame as a PNG");
   app.add_option("--stick-calibration", o.stick_calibration, "stick calibration file (default ~/.config/reckon/sticks.json)");
   app.add_flag("--calibrate-stick", a.calibrate, "calibrate the joystick (centre, full aft, full forward) and save it");
   app.add_flag("--json", a.json, "print one JSON document");

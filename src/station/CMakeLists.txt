@@ -1,15 +1,8 @@
-<<<<<<< HEAD
 # The ground station (issue 13): the pilot's HUD (SDL2 window, OpenGL 3.3,
 # Dear ImGui from Debian's libimgui-dev, PNG through stb), the stick (SDL's
-# game-controller and joystick APIs), the video, and the real-time loop that
-# drives sim's objects (in process) or a MAVLink vehicle over UDP.
-=======
-# The ground station (issue 13). So far: the pilot's HUD (SDL2 window,
-# OpenGL 3.3, Dear ImGui from Debian's libimgui-dev, PNG through stb), the
-# stick (SDL's game-controller and joystick APIs), the conductor's panel (a
-# second window; link_core for the link's state) and the event routing.
-# Free of the simulation: it draws what the real-time loop gives it.
->>>>>>> conductor
+# game-controller and joystick APIs), the conductor's panel (a second window)
+# and the event routing, the video, and the real-time loop that drives sim's
+# objects (in process) or a MAVLink vehicle over UDP.
 find_package(PkgConfig REQUIRED)
 # imgui's .pc requires stb (stb_rectpack/stb_truetype); stb also writes PNGs.
 pkg_check_modules(RECKON_STATION_UI REQUIRED IMPORTED_TARGET imgui sdl2 stb)
@@ -21,13 +14,9 @@ reckon_module(station
   SOURCES hud_state.cc hud_geometry.cc hud_draw.cc gl_window.cc hud_renderer.cc image.cc
           conductor_text.cc conductor_panel.cc event_pump.cc
           stick_calibration.cc fallback_stick.cc stick_input.cc video_source.cc
-<<<<<<< HEAD
           station_options.cc station_experiment.cc station_recording.cc inprocess_flight.cc
           pilot_display.cc remote_flight.cc station_run.cc stick_calibration_procedure.cc
           rating_scales.cc rating_dialog.cc
   DEPS reckon_common reckon_sim reckon_studies reckon_record reckon_link reckon_compensate
        PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json Threads::Threads)
-=======
-  DEPS reckon_common reckon_link_core PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json)
->>>>>>> conductor
 add_subdirectory(test)

@@ -4,6 +4,7 @@
 // recorder when there is no window. Angles in rad with the trim removed,
 // times in s; the pass clock starts at 0 at the pass's first event.
 #include <cstdint>
+#include <limits>
 
 namespace reckon::station {
 
@@ -24,6 +25,13 @@ struct DisplayFrame {
   double estimator_us = 0;      // estimator-and-predictor time of this frame
   double loop_late_s = 0;       // how late the loop thread reached the frame's time (real time)
   double stick_wall_s = 0;      // monotonic time of the stick sample this frame carries (0: a model's)
+  double pass_duration_s = 0;   // the pass's planned length
+  // A remote vehicle's link (NaN / 0 for the in-process aircraft).
+  double clock_offset_s = std::numeric_limits<double>::quiet_NaN();
+  double round_trip_s = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t telemetry_received = 0, garbage_dropped = 0;
+  int link_losses = 0;
+  bool remote = false;
   bool stale = false;           // no fresh telemetry this frame
   bool link_lost = false;
   bool show_predicted_bar = false;

@@ -17,15 +17,18 @@ InProcessPassResult InProcessFlight::fly(std::uint64_t run_seed) {
   const auto frames = static_cast<std::size_t>(duration / frame_s_) + 2;
   r_.estimator_us.reserve(frames);
   r_.loop_late_s.reserve(frames);
+  pass_duration_s_ = duration;
   if (o_.stick) r_.trim = o_.stick->trim_shot(0.0);  // Appendix C.4.2: the stick held at the start is trim
   start_wall_s_ = link::monotonic_s();
   r_.run = sim_.run(run_seed, nullptr, this);
+  r_.aborted = o_.abort && o_.abort->load();
   r_.achieved_delay_s = sim_.additional_effective_s();
   return std::move(r_);
 }
 
 bool InProcessFlight::before_events(double t_s) {
   if (o_.stop && o_.stop->load(std::memory_order_relaxed)) return false;
+  if (o_.abort && o_.abort->load(std::memory_order_relaxed)) return false;
   if (o_.realtime) {
     const double due = start_wall_s_ + t_s;
     link::sleep_until_s(due);
@@ -44,6 +47,7 @@ double InProcessFlight::stick(double t_s, double model_stick) {
 
 void InProcessFlight::on_frame(const sim::FrameRecord& f) {
   DisplayFrame d;
+  d.pass = o_.pass;
   d.index = r_.frames++;
   d.t_s = f.t_s;
   d.due_wall_s = o_.realtime ? start_wall_s_ + f.t_s : 0.0;
@@ -63,6 +67,7 @@ void InProcessFlight::on_frame(const sim::FrameRecord& f) {
   d.stale = f.stale;
   d.link_lost = f.link_lost;
   d.show_predicted_bar = o_.show_predicted_bar;
+  d.pass_duration_s = pass_duration_s_;
   if (f.link_lost) r_.link_lost_s += frame_s_;
   if (o_.realtime && now_late_s_ > frame_s_) ++r_.late_frames;
   r_.estimator_us.add(d.estimator_us);

@@ -19,12 +19,14 @@ namespace reckon::station {
 
 struct InProcessPassOptions {
   bool realtime = false;
+  int pass = 1;                       // its number in the run
   StickInput* stick = nullptr;        // a person flies; null: the pilot model
   FrameSink* sink = nullptr;          // the display (or null)
   StationRecording* recording = nullptr;  // records frames itself when there is no display
   bool record_frames_here = false;     // true without a display thread
   bool show_predicted_bar = false;
-  const std::atomic<bool>* stop = nullptr;  // set: the pass ends at the next event
+  const std::atomic<bool>* stop = nullptr;   // set: the pass ends at the next event (the run ends)
+  const std::atomic<bool>* abort = nullptr;  // set: the pass ends at the next event (the conductor's Esc)
 };
 
 struct InProcessPassResult {
@@ -34,6 +36,7 @@ struct InProcessPassResult {
   double achieved_delay_s = 0;   // the added delay the frames achieved (N x frame)
   double link_lost_s = 0;
   double trim = 0;
+  bool aborted = false;  // the conductor ended it
   TimingSeries estimator_us, loop_late_s;
 };
 
@@ -52,6 +55,7 @@ class InProcessFlight : public sim::RunObserver {
   sim::Simulation& sim_;
   InProcessPassOptions o_;
   InProcessPassResult r_;
+  double pass_duration_s_ = 0;
   double start_wall_s_ = 0, frame_s_ = 0, stick_wall_s_ = 0, downlink_s_ = 0, now_late_s_ = 0;
 };
 

@@ -1,5 +1,8 @@
 #include "station/pilot_display.h"
 
+#include <cmath>
+
+#include "common/error.h"
 #include "link/clock.h"
 
 namespace reckon::station {
@@ -20,11 +23,22 @@ HudState hud_state_for(const DisplayFrame& f) {
 
 PilotDisplay::PilotDisplay(const PilotDisplayOptions& o, StationRecording* recording) : o_(o), recording_(recording) {
   renderer_ = std::make_unique<HudRenderer>(o_.window);
+  if (o_.conductor_panel) panel_ = std::make_unique<ConductorPanel>(o_.panel);
+  view_.configuration = o_.configuration;
+  view_.stick.source = o_.stick_source;
+  view_.stick.device_name = o_.stick_device;
+  view_.stick.status = o_.stick_status;
+  estimator_all_.reserve(1 << 16);
   if (!o_.video.empty()) {
     video_ = std::make_unique<VideoSource>(o_.video);
   }
   render_us_.reserve(1 << 16);
   stick_ms_.reserve(1 << 16);
+}
+
+void PilotDisplay::panel_screenshot(const std::string& path) const {
+  if (!panel_) throw InputError("--panel-screenshot", path, "there is no conductor's panel (--headless or --no-conductor)");
+  panel_->screenshot(path);
 }
 
 std::int64_t PilotDisplay::missed(int pass) const {
@@ -58,14 +72,90 @@ double PilotDisplay::draw(const DisplayFrame& f) {
   return link::monotonic_s() - t0;
 }
 
-void PilotDisplay::run(FramePipe& pipe, std::atomic<bool>& stop) {
+// The conductor's view of a frame: configuration, pass, link, timing,
+// stick, recorder, the live score (RMS of theta_T - theta_D so far, as the
+// pilot sees it, and the time inside the bands), warnings.
+void PilotDisplay::show_conductor(const DisplayFrame& f, double render_us, bool missed) {
+  if (!panel_) return;
+  ++frames_;
+  if (missed) ++missed_all_;
+  estimator_all_.add(f.estimator_us);
+  const double e = f.theta_T_rad - f.theta_D_rad;
+  err2_sum_ += e * e;
+  ++scored_;
+  const TrackingScore sc = score_tracking_error(e, TaskBands{});
+  if (sc == TrackingScore::desired) ++desired_;
+  if (sc != TrackingScore::outside) ++adequate_;
+  ConductorView& v = view_;
+  v.pass.pass_number = f.pass;
+  v.pass.t_s = f.t_s;
+  v.pass.duration_s = f.pass_duration_s;
+  v.pass.phase = PassPhase::running;
+  if (f.remote) {
+    v.link.state = f.link_lost ? (f.telemetry_received > 0 ? link::LinkState::lost : link::LinkState::waiting)
+                               : link::LinkState::alive;
+    v.link.latency_s = f.latency_s;
+    if (std::isfinite(f.clock_offset_s)) v.link.clock_offset_s = f.clock_offset_s;
+    if (std::isfinite(f.round_trip_s)) v.link.round_trip_s = f.round_trip_s;
+    v.link.packets_received = static_cast<std::uint64_t>(f.telemetry_received);
+    v.link.garbage_dropped = static_cast<std::uint64_t>(f.garbage_dropped);
+    v.link.losses = f.link_losses;
+  }
+  v.link.horizon_s = f.horizon_s;
+  v.timing.frames = frames_;
+  v.timing.missed_frames = missed_all_;
+  v.timing.estimator_predictor.last_us = f.estimator_us;
+  v.timing.render.last_us = render_us;
+  v.stick.x_s = f.stick;
+  v.score.rmste_deg = std::sqrt(err2_sum_ / static_cast<double>(scored_)) * 180.0 / M_PI;
+  v.score.desired_percent = 100.0 * static_cast<double>(desired_) / static_cast<double>(scored_);
+  v.score.adequate_percent = 100.0 * static_cast<double>(adequate_) / static_cast<double>(scored_);
+  if (recording_) {
+    const record::RecorderStatus st = recording_->status();
+    v.recorder.path = recording_->path();
+    v.recorder.committed_samples = st.committed_samples;
+    v.recorder.queued_samples = static_cast<std::int64_t>(st.queued_samples);
+    v.recorder.dropped_samples = st.dropped_samples;
+    v.recorder.writing = st.writing;
+    v.recorder.last_error = st.last_error;
+  }
+  v.warnings.clear();
+  if (!o_.stick_status.empty() && o_.stick_source != "game controller" && o_.stick_source != "joystick")
+    v.warnings.push_back("stick: " + o_.stick_status);
+  if (f.remote && f.telemetry_received == 0 && f.t_s > 2.0) v.warnings.push_back("no telemetry from the vehicle yet");
+  if (recording_ && !v.recorder.writing) v.warnings.push_back("database not writing: " + v.recorder.last_error);
+  if (video_ && !video_->status().empty()) v.warnings.push_back("video: " + video_->status());
+  // The panel is drawn at its refresh rate, in the slack before the pilot's
+  // next frame is due: a panel frame costs about as much as a HUD frame in
+  // software GL, and the pilot's deadline comes first. Starved for a second,
+  // it is drawn anyway. Summaries are sorted copies: only when it draws.
+  const double now = link::monotonic_s();
+  const bool due = panel_->frames_drawn() == 0 || now - last_panel_s_ >= 1.0 / o_.panel.refresh_hz;
+  const bool slack = f.due_wall_s <= 0 || f.due_wall_s + o_.frame_s - now > 1.2 * panel_draw_s_;
+  if (due && (slack || now - last_panel_s_ > 1.0)) {
+    const TimingSummary es = estimator_all_.summary(), rs = render_us_.summary();
+    v.timing.estimator_predictor.median_us = es.median;
+    v.timing.estimator_predictor.max_us = es.max;
+    v.timing.render.median_us = rs.median;
+    v.timing.render.max_us = rs.max;
+    last_panel_s_ = now;
+    panel_->draw(v);
+    panel_draw_s_ = link::monotonic_s() - now;
+  }
+}
+
+void PilotDisplay::run(FramePipe& pipe, std::atomic<bool>& stop, std::atomic<bool>& abort_pass) {
   struct Gone {
     FramePipe& p;
     ~Gone() { p.consumer_gone(); }
   } gone{pipe};
+  EventPump pump(*renderer_, panel_.get());
   DisplayFrame f;
   for (;;) {
-    if (!renderer_->poll_events()) stop = true;  // the pilot closed the window: end the run
+    for (const ConductorCommand c : pump.pump()) {
+      if (c == ConductorCommand::abort) abort_pass = true;  // Esc: this pass ends, the run goes on
+      if (c == ConductorCommand::end_run) stop = true;      // the pilot's window was closed
+    }
     if (!pipe.take(f, 0.01)) {
       if (pipe.closed()) break;
       continue;
@@ -80,6 +170,7 @@ void PilotDisplay::run(FramePipe& pipe, std::atomic<bool>& stop) {
     render_us_.add(render_s * 1e6);
     if (f.stick_wall_s > 0) stick_ms_.add((shown - f.stick_wall_s) * 1e3);
     if (recording_) (void)recording_->record_frame(f, render_s * 1e6, missed);
+    show_conductor(f, render_s * 1e6, missed);
     pipe.done();
   }
 }

@@ -14,6 +14,8 @@
 #include "station/display_frame.h"
 #include "station/frame_pipe.h"
 #include "station/frame_timing.h"
+#include "station/conductor_panel.h"
+#include "station/event_pump.h"
 #include "station/hud_renderer.h"
 #include "station/station_recording.h"
 #include "station/video_source.h"
@@ -23,6 +25,10 @@ namespace reckon::station {
 
 struct PilotDisplayOptions {
   HudWindowOptions window;
+  bool conductor_panel = true;           // the conductor's window beside the pilot's
+  ConductorPanelOptions panel;
+  ConductorConfiguration configuration;  // what the panel shows of the setup
+  std::string stick_source, stick_device, stick_status;  // as the run started
   std::string video;      // empty: the synthetic scene
   int delay_frames = 0;   // the added delay in frames: the video goes through the same buffer
   double frame_s = 1.0 / 30;
@@ -36,11 +42,14 @@ class PilotDisplay {
   // DisplayUnavailable without a display; VideoUnavailable for a bad --video.
   PilotDisplay(const PilotDisplayOptions& o, StationRecording* recording);
   // Until the pipe is closed and drained, or the window is closed (which
-  // sets `stop` for the loop).
-  void run(FramePipe& pipe, std::atomic<bool>& stop);
+  // sets `stop` for the loop). The conductor's Esc sets `abort_pass` (the
+  // pass ends, the run goes on); closing the pilot's window ends the run.
+  void run(FramePipe& pipe, std::atomic<bool>& stop, std::atomic<bool>& abort_pass);
   // Draws one frame (also used headless for --screenshot).
   double draw(const DisplayFrame& f);
   void screenshot(const std::string& path) const { renderer_->screenshot(path); }
+  // The conductor's panel's last frame; InputError without a panel.
+  void panel_screenshot(const std::string& path) const;
   std::string gl_renderer() const { return renderer_->gl_renderer(); }
   const TimingSeries& render_us() const { return render_us_; }
   const TimingSeries& stick_to_display_ms() const { return stick_ms_; }
@@ -50,7 +59,15 @@ class PilotDisplay {
  private:
   PilotDisplayOptions o_;
   StationRecording* recording_;
+  void show_conductor(const DisplayFrame& f, double render_us, bool missed);
+
   std::unique_ptr<HudRenderer> renderer_;
+  std::unique_ptr<ConductorPanel> panel_;
+  ConductorView view_;
+  TimingSeries estimator_all_;
+  double err2_sum_ = 0;
+  double last_panel_s_ = 0, panel_draw_s_ = 0;
+  std::int64_t scored_ = 0, desired_ = 0, adequate_ = 0, frames_ = 0, missed_all_ = 0;
   std::unique_ptr<VideoSource> video_;
   std::unique_ptr<FrameDelayBuffer<double>> video_delay_;
   VideoFrame incoming_;

@@ -55,8 +55,8 @@ class RemotePass {
  public:
   RemotePass(const StationOptions& o, const sim::Experiment& e, link::UdpSocket& sock, const link::Endpoint& vehicle,
              link::ClockSync& clock, StickInput* stick, FrameSink* sink, StationRecording* rec, bool record_here,
-             const std::atomic<bool>& stop)
-      : o_(o), e_(e), sock_(sock), vehicle_(vehicle), clock_(clock), stick_(stick), sink_(sink), rec_(rec),
+             const std::atomic<bool>& stop, const std::atomic<bool>& abort)
+      : abort_(abort), o_(o), e_(e), sock_(sock), vehicle_(vehicle), clock_(clock), stick_(stick), sink_(sink), rec_(rec),
         record_here_(record_here), stop_(stop) {}
 
   PassSummary fly(int pass, StationSummary& sum, TimingSeries& estimator_us, TimingSeries& loop_late_ms);
@@ -69,6 +69,7 @@ class RemotePass {
   void release(double now);
   double pass_t(double wall) const { return wall - t0_; }
 
+  const std::atomic<bool>& abort_;
   const StationOptions& o_;
   const sim::Experiment& e_;
   link::UdpSocket& sock_;
@@ -231,7 +232,7 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
   double lost_s = 0, age_sum = 0, stick_wall = 0;
   std::int64_t age_n = 0;
   const bool show_bar = c.compensator.active();
-  while (k_stick < n_stick && !stop_ && !interrupted()) {
+  while (k_stick < n_stick && !stop_ && !abort_ && !interrupted()) {
     const double next_stick = t0_ + static_cast<double>(k_stick) * dt_stick;
     const double next_frame = t0_ + static_cast<double>(frame) * frame_s;
     const double next = std::min(next_stick, next_frame);
@@ -281,6 +282,16 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
       d.stale = !f.fresh;
       d.link_lost = lost;
       d.show_predicted_bar = show_bar;
+      d.pass_duration_s = duration;
+      d.remote = true;
+      if (clock_.synced()) {
+        d.clock_offset_s = clock_.offset_s();
+        d.round_trip_s = clock_.round_trip_s();
+      }
+      d.telemetry_received = received_;
+      d.garbage_dropped = static_cast<std::int64_t>(parser_.dropped().bad_crc + parser_.dropped().truncated +
+                                                    parser_.dropped().bad_flags);
+      d.link_losses = receiver_.losses();
       if (receiver_.has_sample() && !receiver_.lost()) {
         age_sum += d.latency_s;
         ++age_n;
@@ -370,6 +381,13 @@ StationSummary run_remote(const StationOptions& o) {
 
   std::optional<StationRecording> rec;
   if (!o.db.empty()) rec.emplace(recording_plan(o, e.compensator_spec, sum.planned_delay_s, e.seed, settings_json(o)));
+  std::unique_ptr<StickInput> stick;
+  if (o.pilot.empty()) {
+    StickOptions so;
+    if (!o.stick_calibration.empty()) so.calibration_path = o.stick_calibration;
+    stick = std::make_unique<StickInput>(so);
+    if (!stick->device_connected()) sum.warnings.push_back("stick: " + stick->status());
+  }
   std::unique_ptr<PilotDisplay> display;
   if (window) {
     PilotDisplayOptions d;
@@ -379,18 +397,21 @@ StationSummary run_remote(const StationOptions& o) {
     d.video = o.video;
     d.delay_frames = static_cast<int>(std::lround(e.config.delays.additional_effective_s(e.config.rates.display_hz) / frame_s));
     d.frame_s = frame_s;
+    d.conductor_panel = o.conductor_panel;
+    d.panel.display = o.conductor_display;
+    d.configuration = conductor_configuration(o, e);
+    if (stick) {
+      d.stick_source = std::string(to_string(stick->source()));
+      d.stick_device = stick->device_name();
+      d.stick_status = stick->status();
+    } else {
+      d.stick_source = "pilot model (" + o.pilot + ")";
+    }
     display = std::make_unique<PilotDisplay>(d, rec ? &*rec : nullptr);
     sum.gl_renderer = display->gl_renderer();
   }
-  std::unique_ptr<StickInput> stick;
-  if (o.pilot.empty()) {
-    StickOptions so;
-    if (!o.stick_calibration.empty()) so.calibration_path = o.stick_calibration;
-    stick = std::make_unique<StickInput>(so);
-    if (!stick->device_connected()) sum.warnings.push_back("stick: " + stick->status());
-  }
   FramePipe pipe;
-  std::atomic<bool> stop{false};
+  std::atomic<bool> stop{false}, abort_pass{false};
   TimingSeries estimator_us, loop_late_ms;
   estimator_us.reserve(1 << 16);
   loop_late_ms.reserve(1 << 16);
@@ -409,7 +430,7 @@ StationSummary run_remote(const StationOptions& o) {
   auto fly = [&] {
     for (int pass = 1; pass <= o.passes && !stop && !interrupted(); ++pass) {
       if (rec) rec->begin_pass();
-      RemotePass rp(o, e, sock, vehicle, clock, stick.get(), &keep, rec ? &*rec : nullptr, !window, stop);
+      RemotePass rp(o, e, sock, vehicle, clock, stick.get(), &keep, rec ? &*rec : nullptr, !window, stop, abort_pass);
       PassSummary ps = rp.fly(pass, sum, estimator_us, loop_late_ms);
       if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
       if (rec) {
@@ -423,6 +444,7 @@ StationSummary run_remote(const StationOptions& o) {
         rec->end_pass(m);
       }
       sum.passes.push_back(ps);
+      abort_pass = false;
     }
   };
   if (window) {
@@ -437,7 +459,7 @@ StationSummary run_remote(const StationOptions& o) {
       pipe.close();
     });
     try {
-      display->run(pipe, stop);
+      display->run(pipe, stop, abort_pass);
     } catch (...) {
       stop = true;
       loop.join();
@@ -449,6 +471,7 @@ StationSummary run_remote(const StationOptions& o) {
     sum.render_us = display->render_us().summary();
     sum.stick_to_display_ms = display->stick_to_display_ms().summary();
     if (!o.screenshot.empty()) display->screenshot(o.screenshot);
+    if (!o.panel_screenshot.empty()) display->panel_screenshot(o.panel_screenshot);
   } else {
     fly();
     if (!o.screenshot.empty()) {

@@ -27,6 +27,10 @@ void StationOptions::validate() const {
   if (!(pilot_experience_hours >= 0 && pilot_experience_hours < 1e5))
     throw InputError("--pilot-hours", format_number(pilot_experience_hours), "must be >= 0");
   if (test_point != 0 && (test_point < 1000 || test_point > 9999)) throw InputError("--test-point", std::to_string(test_point), "must be WXYZ, 1000-9999");
+  if (conductor_display < 0 || conductor_display > 64)
+    throw InputError("--conductor-display", std::to_string(conductor_display), "must be a monitor index 0..64");
+  if (!panel_screenshot.empty() && (headless || !conductor_panel))
+    throw InputError("--panel-screenshot", panel_screenshot, "needs the conductor's panel (not --headless, not --no-conductor)");
   if (width_px < 64 || width_px > 8192) throw InputError("--width", std::to_string(width_px), "must be 64..8192 px");
   if (height_px < 64 || height_px > 8192) throw InputError("--height", std::to_string(height_px), "must be 64..8192 px");
 }

@@ -41,6 +41,8 @@ struct StationOptions {
   std::string video;       // GStreamer URI or pipeline for the out-front view
   int width_px = 1024, height_px = 768;
   bool conductor_panel = true;  // the conductor's window (not headless)
+  int conductor_display = 0;    // the monitor it opens on (SDL's index)
+  std::string panel_screenshot;  // PNG of the conductor's panel's last frame
   std::string stick_calibration;  // calibration file; empty: the default
   std::string data_dir;           // data folder (tasks); empty: the default
 

@@ -61,6 +61,17 @@ RecordingPlan recording_plan(const StationOptions& o, const std::string& compens
   return p;
 }
 
+ConductorConfiguration conductor_configuration(const StationOptions& o, const sim::Experiment& e) {
+  ConductorConfiguration c;
+  c.aircraft = o.model_file.empty() ? e.aircraft_name : o.model_file;
+  c.uav_endpoint = o.uav;
+  c.compensator = e.compensator_spec;
+  c.task = o.experiment_file.empty() ? o.task : e.config.task.name;
+  c.planned_added_delay_s = e.config.delays.additional_effective_s(e.config.rates.display_hz);
+  c.display_rate_hz = e.config.rates.display_hz;
+  return c;
+}
+
 nlohmann::json settings_json(const StationOptions& o) {
   return {{"aircraft", o.uav.empty() ? (o.model_file.empty() ? o.aircraft : o.model_file) : ""},
           {"uav", o.uav},
@@ -99,6 +110,13 @@ StationSummary run_in_process(const StationOptions& o) {
   std::optional<StationRecording> rec;
   if (!o.db.empty()) rec.emplace(recording_plan(o, e.compensator_spec, sum.planned_delay_s, e.seed, settings_json(o)));
 
+  std::unique_ptr<StickInput> stick;
+  if (o.pilot.empty()) {
+    StickOptions so;
+    if (!o.stick_calibration.empty()) so.calibration_path = o.stick_calibration;
+    stick = std::make_unique<StickInput>(so);
+    if (!stick->device_connected()) sum.warnings.push_back("stick: " + stick->status());
+  }
   std::unique_ptr<PilotDisplay> display;
   if (window) {
     PilotDisplayOptions d;
@@ -109,20 +127,23 @@ StationSummary run_in_process(const StationOptions& o) {
     d.video = o.video;
     d.delay_frames = static_cast<int>(std::lround(sim.additional_effective_s() / frame_s));
     d.frame_s = frame_s;
+    d.conductor_panel = o.conductor_panel;
+    d.panel.display = o.conductor_display;
+    d.configuration = conductor_configuration(o, e);
+    if (stick) {
+      d.stick_source = std::string(to_string(stick->source()));
+      d.stick_device = stick->device_name();
+      d.stick_status = stick->status();
+    } else {
+      d.stick_source = "pilot model (" + o.pilot + ")";
+    }
     display = std::make_unique<PilotDisplay>(d, rec ? &*rec : nullptr);
     sum.gl_renderer = display->gl_renderer();
-  }
-  std::unique_ptr<StickInput> stick;
-  if (o.pilot.empty()) {
-    StickOptions so;
-    if (!o.stick_calibration.empty()) so.calibration_path = o.stick_calibration;
-    stick = std::make_unique<StickInput>(so);
-    if (!stick->device_connected()) sum.warnings.push_back("stick: " + stick->status());
   }
 
   FramePipe pipe;
   LastFrame last;
-  std::atomic<bool> stop{false};
+  std::atomic<bool> stop{false}, abort_pass{false};
   TimingSeries estimator_us, loop_late_ms;
   const bool show_bar = !e.compensator_spec.empty() && e.compensator_spec != "none";
 
@@ -130,12 +151,14 @@ StationSummary run_in_process(const StationOptions& o) {
     for (int pass = 1; pass <= o.passes && !stop && !g_interrupted; ++pass) {
       InProcessPassOptions po;
       po.realtime = realtime;
+      po.pass = pass;
       po.stick = stick.get();
       po.sink = window ? static_cast<FrameSink*>(&pipe) : static_cast<FrameSink*>(&last);
       po.recording = rec ? &*rec : nullptr;
       po.record_frames_here = !window;
       po.show_predicted_bar = show_bar;
       po.stop = &stop;
+      po.abort = &abort_pass;
       if (rec) rec->begin_pass();
       InProcessFlight flight(sim, po);
       // Pass k flies run k-1 of `reckon simulate`'s single point.
@@ -153,7 +176,7 @@ StationSummary run_in_process(const StationOptions& o) {
       ps.achieved_delay_s = r.achieved_delay_s;
       ps.measured_latency_s = e.config.delays.downlink_s;
       ps.link_lost_s = r.link_lost_s;
-      ps.completed = !(stop || g_interrupted);
+      ps.completed = !(stop || g_interrupted || abort_pass);
       for (double v : r.estimator_us.values()) estimator_us.add(v);
       for (double v : r.loop_late_s.values()) loop_late_ms.add(v * 1e3);
       if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
@@ -168,6 +191,7 @@ StationSummary run_in_process(const StationOptions& o) {
         rec->end_pass(m);
       }
       sum.passes.push_back(ps);
+      abort_pass = false;
     }
   };
 
@@ -183,7 +207,7 @@ StationSummary run_in_process(const StationOptions& o) {
       pipe.close();
     });
     try {
-      display->run(pipe, stop);
+      display->run(pipe, stop, abort_pass);
     } catch (...) {
       stop = true;
       loop.join();
@@ -198,6 +222,7 @@ StationSummary run_in_process(const StationOptions& o) {
       display->screenshot(o.screenshot);
       sum.screenshot = o.screenshot;
     }
+    if (!o.panel_screenshot.empty()) display->panel_screenshot(o.panel_screenshot);
   } else {
     fly_passes();
     if (!o.screenshot.empty() && last.any) {

@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/experiment.h"
+#include "station/conductor_view.h"
 #include "station/frame_timing.h"
 #include "station/station_options.h"
 
@@ -67,5 +69,6 @@ struct RecordingPlan;
 RecordingPlan recording_plan(const StationOptions& o, const std::string& compensation, double planned_delay_s,
                              std::uint64_t seed, const nlohmann::json& settings);
 nlohmann::json settings_json(const StationOptions& o);
+ConductorConfiguration conductor_configuration(const StationOptions& o, const sim::Experiment& e);
 
 }  // namespace reckon::station
