@@ -341,6 +341,7 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
   ps.percent_desired = m.pct_desired;
   ps.percent_adequate = m.pct_adequate;
   ps.pio = m.pio;
+  ps.diverged = m.diverged;
   ps.frames = frame;
   ps.missed_frames = late;
   ps.planned_delay_s = c.delays.additional_s;
@@ -441,7 +442,7 @@ StationSummary run_remote(const StationOptions& o) {
         m.rmsde_deg = ps.rmsde_deg;
         m.percent_desired = ps.percent_desired;
         m.percent_adequate = ps.percent_adequate;
-        rec->end_pass(m);
+        rec->finish_pass(m);
       }
       sum.passes.push_back(ps);
       abort_pass = false;

@@ -65,6 +65,16 @@ void StationRecording::end_pass(const record::PassMetrics& m) {
   pass_ = 0;
 }
 
+void StationRecording::void_pass(const std::string& reason) {
+  recorder_->void_pass(pass_, reason);
+  pass_ = 0;
+}
+
+void StationRecording::finish_pass(const record::PassMetrics& m) {
+  if (std::isfinite(m.rmste_deg) && std::isfinite(m.rmsde_deg)) return end_pass(m);
+  void_pass("diverged: RMSTE " + std::to_string(m.rmste_deg) + " deg (|theta| passed 90 deg or a value was not finite)");
+}
+
 void StationRecording::note(const std::string& kind, const std::string& text) {
   record::Event e;
   e.kind = kind;

@@ -31,6 +31,11 @@ class StationRecording {
   bool record_frame(const DisplayFrame& f, double render_us, bool missed);
   bool record_telemetry(double arrival_t_s, double sender_time_s, double alpha_rad, double q_rad_s, double theta_rad);
   void end_pass(const record::PassMetrics& m);
+  // Ends the open pass as voided (a pass that diverged has no finite
+  // metrics: it is thrown out, to be re-flown).
+  void void_pass(const std::string& reason);
+  // end_pass, or void_pass when the metrics are not finite.
+  void finish_pass(const record::PassMetrics& m);
   void note(const std::string& kind, const std::string& text);
   record::RecorderStatus status() const { return recorder_->status(); }
   record::PassId pass() const { return pass_; }

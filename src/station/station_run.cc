@@ -170,6 +170,7 @@ StationSummary run_in_process(const StationOptions& o) {
       ps.percent_desired = r.run.metrics.pct_desired;
       ps.percent_adequate = r.run.metrics.pct_adequate;
       ps.pio = r.run.metrics.pio;
+      ps.diverged = r.run.metrics.diverged;
       ps.frames = r.frames;
       ps.missed_frames = r.late_frames;
       ps.planned_delay_s = sum.planned_delay_s;
@@ -188,7 +189,7 @@ StationSummary run_in_process(const StationOptions& o) {
         m.rmsde_deg = ps.rmsde_deg;
         m.percent_desired = ps.percent_desired;
         m.percent_adequate = ps.percent_adequate;
-        rec->end_pass(m);
+        rec->finish_pass(m);
       }
       sum.passes.push_back(ps);
       abort_pass = false;
@@ -277,6 +278,7 @@ nlohmann::json summary_json(const StationSummary& s) {
                       {"percent_desired", p.percent_desired},
                       {"percent_adequate", p.percent_adequate},
                       {"pio", p.pio},
+                      {"diverged", p.diverged},
                       {"frames", p.frames},
                       {"missed_frames", p.missed_frames},
                       {"planned_delay_s", p.planned_delay_s},

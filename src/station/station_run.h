@@ -30,6 +30,7 @@ struct PassSummary {
   double planned_delay_s = 0, achieved_delay_s = 0, link_lost_s = 0;
   double measured_latency_s = 0;  // the link's own latency (in process: the fixed downlink)
   bool pio = false, completed = true;
+  bool diverged = false;  // |theta| passed 90 deg: no finite metrics, the pass is voided in the database
 };
 
 struct StationSummary {
