@@ -62,7 +62,7 @@ class RemotePass {
   PassSummary fly(int pass, StationSummary& sum, TimingSeries& estimator_us, TimingSeries& loop_late_ms);
 
  private:
-  void receive(double now);
+  void receive();
   void on_attitude(const link::Attitude& a, double rx);
   void push_sample(double rx);
   void send_stick(double x_s);
@@ -138,8 +138,7 @@ void RemotePass::push_sample(double rx) {
   }
 }
 
-void RemotePass::receive(double now) {
-  (void)now;
+void RemotePass::receive() {
   link::Message m("HEARTBEAT");
   while (auto d = sock_.receive(rx_buf_)) {
     parser_.feed_datagram(d->bytes);
@@ -229,8 +228,7 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
   t0_ = link::monotonic_s();
   std::size_t k_stick = 0;
   std::int64_t frame = 0, late = 0;
-  double lost_s = 0, age_sum = 0, stick_wall = 0;
-  std::int64_t age_n = 0;
+  double lost_s = 0, stick_wall = 0;
   const bool show_bar = c.compensator.active();
   while (k_stick < n_stick && !stop_ && !abort_ && !interrupted()) {
     const double next_stick = t0_ + static_cast<double>(k_stick) * dt_stick;
@@ -239,7 +237,7 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
     double now = link::monotonic_s();
     if (now < next) sock_.wait_readable_until(next);
     now = link::monotonic_s();
-    receive(now);
+    receive();
     if (clock_.due(now)) {
       link::TimeSync request = clock_.make_request(now);
       request.target_system = vehicle_sysid_;  // the vehicle (reckon-uav answers requests addressed to it)
@@ -256,7 +254,6 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
       release(now);
       const double estimator_s = link::monotonic_s() - w0;
       const auto f = receiver_.on_frame(now);
-      (void)f;
       const bool lost = receiver_.lost() || !receiver_.has_sample();
       const Sample x = receiver_.has_sample() ? receiver_.newest() : Sample{};
       if (!receiver_.lost()) shown_ = comp_ ? out_.theta_shown_rad : x.theta_rad;
@@ -292,10 +289,6 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
       d.garbage_dropped = static_cast<std::int64_t>(parser_.dropped().bad_crc + parser_.dropped().truncated +
                                                     parser_.dropped().bad_flags);
       d.link_losses = receiver_.losses();
-      if (receiver_.has_sample() && !receiver_.lost()) {
-        age_sum += d.latency_s;
-        ++age_n;
-      }
       estimator_us.add(d.estimator_us);
       loop_late_ms.add(d.loop_late_s * 1e3);
       if (d.loop_late_s > frame_s) ++late;
@@ -350,8 +343,6 @@ PassSummary RemotePass::fly(int pass, StationSummary& sum, TimingSeries& estimat
   // beside the link's latency alone.
   ps.achieved_delay_s = released_ > 0 ? age_at_release_sum_ / static_cast<double>(released_) : 0.0;
   ps.measured_latency_s = released_ > 0 ? latency_sum_ / static_cast<double>(released_) : 0.0;
-  (void)age_sum;
-  (void)age_n;
   ps.link_lost_s = lost_s;
   ps.completed = k_stick >= n_stick;
   sum.telemetry_received += received_;
