@@ -3,6 +3,7 @@
 // 6): what the loop thread hands to the display thread, or straight to the
 // recorder when there is no window. Angles in rad with the trim removed,
 // times in s; the pass clock starts at 0 at the pass's first event.
+#include <atomic>
 #include <cstdint>
 #include <limits>
 
@@ -35,6 +36,14 @@ struct DisplayFrame {
   bool stale = false;           // no fresh telemetry this frame
   bool link_lost = false;
   bool show_predicted_bar = false;
+};
+
+// The conductor's commands from the display thread to the loop thread.
+struct StationControls {
+  std::atomic<bool> stop{false};          // end the run (the pilot's window was closed)
+  std::atomic<bool> abort_pass{false};    // Esc: end this pass, go on with the next
+  std::atomic<bool> paused{false};        // Space: hold the in-process pass (the clock stops)
+  std::atomic<bool> trim_request{false};  // T: a new trim shot at the next stick sample
 };
 
 // Where the loop hands its frames.

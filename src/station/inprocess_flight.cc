@@ -30,6 +30,14 @@ bool InProcessFlight::before_events(double t_s) {
   if (o_.stop && o_.stop->load(std::memory_order_relaxed)) return false;
   if (o_.abort && o_.abort->load(std::memory_order_relaxed)) return false;
   if (o_.realtime) {
+    // The conductor's pause: the run waits and its clock moves on by the
+    // time held, so the pass resumes where it stopped.
+    if (o_.paused && o_.paused->load(std::memory_order_relaxed)) {
+      const double held_from = link::monotonic_s();
+      while (o_.paused->load(std::memory_order_relaxed) && !(o_.stop && o_.stop->load()) && !(o_.abort && o_.abort->load()))
+        link::sleep_until_s(link::monotonic_s() + 0.01);
+      start_wall_s_ += link::monotonic_s() - held_from;
+    }
     const double due = start_wall_s_ + t_s;
     link::sleep_until_s(due);
     now_late_s_ = std::max(0.0, link::monotonic_s() - due);
@@ -42,6 +50,7 @@ double InProcessFlight::stick(double t_s, double model_stick) {
   // stick is stamped when it is computed, as a device's when it is read).
   if (o_.realtime) stick_wall_s_ = link::monotonic_s();
   if (!o_.stick) return model_stick;
+  if (o_.trim_request && o_.trim_request->exchange(false)) r_.trim = o_.stick->trim_shot(t_s);  // the conductor's T
   return o_.stick->sample(t_s).stick - r_.trim;
 }
 

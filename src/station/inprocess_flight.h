@@ -27,6 +27,8 @@ struct InProcessPassOptions {
   bool show_predicted_bar = false;
   const std::atomic<bool>* stop = nullptr;   // set: the pass ends at the next event (the run ends)
   const std::atomic<bool>* abort = nullptr;  // set: the pass ends at the next event (the conductor's Esc)
+  const std::atomic<bool>* paused = nullptr;  // set: the pass holds (real time: its clock stops)
+  std::atomic<bool>* trim_request = nullptr;  // set: a trim shot at the next stick sample (cleared)
 };
 
 struct InProcessPassResult {

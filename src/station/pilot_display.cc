@@ -144,7 +144,7 @@ void PilotDisplay::show_conductor(const DisplayFrame& f, double render_us, bool 
   }
 }
 
-void PilotDisplay::run(FramePipe& pipe, std::atomic<bool>& stop, std::atomic<bool>& abort_pass) {
+void PilotDisplay::run(FramePipe& pipe, StationControls& controls) {
   struct Gone {
     FramePipe& p;
     ~Gone() { p.consumer_gone(); }
@@ -153,8 +153,10 @@ void PilotDisplay::run(FramePipe& pipe, std::atomic<bool>& stop, std::atomic<boo
   DisplayFrame f;
   for (;;) {
     for (const ConductorCommand c : pump.pump()) {
-      if (c == ConductorCommand::abort) abort_pass = true;  // Esc: this pass ends, the run goes on
-      if (c == ConductorCommand::end_run) stop = true;      // the pilot's window was closed
+      if (c == ConductorCommand::abort) controls.abort_pass = true;  // Esc: this pass ends, the run goes on
+      if (c == ConductorCommand::end_run) controls.stop = true;      // the pilot's window was closed
+      if (c == ConductorCommand::start_pause) controls.paused = !controls.paused;
+      if (c == ConductorCommand::trim_shot) controls.trim_request = true;
     }
     if (!pipe.take(f, 0.01)) {
       if (pipe.closed()) break;

@@ -43,8 +43,9 @@ class PilotDisplay {
   PilotDisplay(const PilotDisplayOptions& o, StationRecording* recording);
   // Until the pipe is closed and drained, or the window is closed (which
   // sets `stop` for the loop). The conductor's Esc sets `abort_pass` (the
-  // pass ends, the run goes on); closing the pilot's window ends the run.
-  void run(FramePipe& pipe, std::atomic<bool>& stop, std::atomic<bool>& abort_pass);
+  // pass ends, the run goes on), Space toggles `paused`, T asks for a trim
+  // shot; closing the pilot's window ends the run.
+  void run(FramePipe& pipe, StationControls& controls);
   // Draws one frame (also used headless for --screenshot).
   double draw(const DisplayFrame& f);
   void screenshot(const std::string& path) const { renderer_->screenshot(path); }

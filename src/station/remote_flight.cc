@@ -403,7 +403,9 @@ StationSummary run_remote(const StationOptions& o) {
     sum.gl_renderer = display->gl_renderer();
   }
   FramePipe pipe;
-  std::atomic<bool> stop{false}, abort_pass{false};
+  StationControls controls;  // a remote vehicle flies on: no pause, the trim is taken at each pass's start
+  std::atomic<bool>& stop = controls.stop;
+  std::atomic<bool>& abort_pass = controls.abort_pass;
   TimingSeries estimator_us, loop_late_ms;
   estimator_us.reserve(1 << 16);
   loop_late_ms.reserve(1 << 16);
@@ -451,7 +453,7 @@ StationSummary run_remote(const StationOptions& o) {
       pipe.close();
     });
     try {
-      display->run(pipe, stop, abort_pass);
+      display->run(pipe, controls);
     } catch (...) {
       stop = true;
       loop.join();

@@ -143,7 +143,9 @@ StationSummary run_in_process(const StationOptions& o) {
 
   FramePipe pipe;
   LastFrame last;
-  std::atomic<bool> stop{false}, abort_pass{false};
+  StationControls controls;
+  std::atomic<bool>& stop = controls.stop;
+  std::atomic<bool>& abort_pass = controls.abort_pass;
   TimingSeries estimator_us, loop_late_ms;
   const bool show_bar = !e.compensator_spec.empty() && e.compensator_spec != "none";
 
@@ -159,6 +161,8 @@ StationSummary run_in_process(const StationOptions& o) {
       po.show_predicted_bar = show_bar;
       po.stop = &stop;
       po.abort = &abort_pass;
+      po.paused = &controls.paused;
+      po.trim_request = &controls.trim_request;
       if (rec) rec->begin_pass();
       InProcessFlight flight(sim, po);
       // Pass k flies run k-1 of `reckon simulate`'s single point.
@@ -208,7 +212,7 @@ StationSummary run_in_process(const StationOptions& o) {
       pipe.close();
     });
     try {
-      display->run(pipe, stop, abort_pass);
+      display->run(pipe, controls);
     } catch (...) {
       stop = true;
       loop.join();
