@@ -75,10 +75,15 @@ double PilotDisplay::draw(const DisplayFrame& f) {
 // The conductor's view of a frame: configuration, pass, link, timing,
 // stick, recorder, the live score (RMS of theta_T - theta_D so far, as the
 // pilot sees it, and the time inside the bands), warnings.
-void PilotDisplay::show_conductor(const DisplayFrame& f, double render_us, bool missed) {
+void PilotDisplay::show_conductor(const DisplayFrame& f, double render_us, std::int64_t missed) {
   if (!panel_) return;
+  if (f.pass != score_pass_) {  // the live score is the pass's own
+    score_pass_ = f.pass;
+    err2_sum_ = 0;
+    scored_ = desired_ = adequate_ = 0;
+  }
   ++frames_;
-  if (missed) ++missed_all_;
+  missed_all_ += missed;
   estimator_all_.add(f.estimator_us);
   const double e = f.theta_T_rad - f.theta_D_rad;
   err2_sum_ += e * e;
@@ -160,19 +165,23 @@ void PilotDisplay::run(FramePipe& pipe, StationControls& controls) {
     }
     if (!pipe.take(f, 0.01)) {
       if (pipe.closed()) break;
+      if (panel_ && controls.paused) {  // no frames while held: the panel says so
+        view_.pass.phase = PassPhase::paused;
+        panel_->draw_if_due(view_, link::monotonic_s());
+      }
       continue;
     }
     const double render_s = draw(f);
     const double shown = link::monotonic_s();
     bool missed = f.due_wall_s > 0 && shown > f.due_wall_s + o_.frame_s;
-    if (f.pass == last_pass_ && f.index > last_index_ + 1) missed_[f.pass] += f.index - last_index_ - 1;  // skipped frames
-    if (missed) ++missed_[f.pass];
+    const std::int64_t skipped = f.pass == last_pass_ && f.index > last_index_ + 1 ? f.index - last_index_ - 1 : 0;
+    missed_[f.pass] += skipped + (missed ? 1 : 0);
     last_pass_ = f.pass;
     last_index_ = f.index;
     render_us_.add(render_s * 1e6);
     if (f.stick_wall_s > 0) stick_ms_.add((shown - f.stick_wall_s) * 1e3);
     if (recording_) (void)recording_->record_frame(f, render_s * 1e6, missed);
-    show_conductor(f, render_s * 1e6, missed);
+    show_conductor(f, render_s * 1e6, skipped + (missed ? 1 : 0));
     pipe.done();
   }
 }

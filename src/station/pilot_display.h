@@ -60,7 +60,8 @@ class PilotDisplay {
  private:
   PilotDisplayOptions o_;
   StationRecording* recording_;
-  void show_conductor(const DisplayFrame& f, double render_us, bool missed);
+  // `missed`: frames missed up to this one (skipped ones and this one if late).
+  void show_conductor(const DisplayFrame& f, double render_us, std::int64_t missed);
 
   std::unique_ptr<HudRenderer> renderer_;
   std::unique_ptr<ConductorPanel> panel_;
@@ -68,6 +69,7 @@ class PilotDisplay {
   TimingSeries estimator_all_;
   double err2_sum_ = 0;
   double last_panel_s_ = 0, panel_draw_s_ = 0;
+  int score_pass_ = 0;
   std::int64_t scored_ = 0, desired_ = 0, adequate_ = 0, frames_ = 0, missed_all_ = 0;
   std::unique_ptr<VideoSource> video_;
   std::unique_ptr<FrameDelayBuffer<double>> video_delay_;
