@@ -19,6 +19,7 @@
 #include "sim/pilot.h"
 #include "sim/random.h"
 #include "station/frame_pipe.h"
+#include "station/pass_runner.h"
 #include "station/pilot_display.h"
 #include "station/station_experiment.h"
 #include "station/station_recording.h"
@@ -360,7 +361,6 @@ StationSummary run_remote(const StationOptions& o) {
   link::UdpSocket sock("--port", "0.0.0.0", static_cast<std::uint16_t>(o.port));
   link::ClockSync clock;
   const bool window = !o.headless;
-  const double frame_s = 1.0 / e.config.rates.display_hz;
 
   StationSummary sum;
   sum.source = "uav " + o.uav;
@@ -373,35 +373,8 @@ StationSummary run_remote(const StationOptions& o) {
 
   std::optional<StationRecording> rec;
   if (!o.db.empty()) rec.emplace(recording_plan(o, e.compensator_spec, sum.planned_delay_s, e.seed, settings_json(o)));
-  std::unique_ptr<StickInput> stick;
-  if (o.pilot.empty()) {
-    StickOptions so;
-    if (!o.stick_calibration.empty()) so.calibration_path = o.stick_calibration;
-    stick = std::make_unique<StickInput>(so);
-    if (!stick->device_connected()) sum.warnings.push_back("stick: " + stick->status());
-  }
-  std::unique_ptr<PilotDisplay> display;
-  if (window) {
-    PilotDisplayOptions d;
-    d.window.width_px = o.width_px;
-    d.window.height_px = o.height_px;
-    d.window.visible = true;
-    d.video = o.video;
-    d.delay_frames = static_cast<int>(std::lround(e.config.delays.additional_effective_s(e.config.rates.display_hz) / frame_s));
-    d.frame_s = frame_s;
-    d.conductor_panel = o.conductor_panel;
-    d.panel.display = o.conductor_display;
-    d.configuration = conductor_configuration(o, e);
-    if (stick) {
-      d.stick_source = std::string(to_string(stick->source()));
-      d.stick_device = stick->device_name();
-      d.stick_status = stick->status();
-    } else {
-      d.stick_source = "pilot model (" + o.pilot + ")";
-    }
-    display = std::make_unique<PilotDisplay>(d, rec ? &*rec : nullptr);
-    sum.gl_renderer = display->gl_renderer();
-  }
+  std::unique_ptr<StickInput> stick = make_person_stick(o, sum.warnings);
+  std::unique_ptr<PilotDisplay> display = make_pilot_display(o, e, stick.get(), rec ? &*rec : nullptr);
   FramePipe pipe;
   StationControls controls;  // a remote vehicle flies on: no pause, the trim is taken at each pass's start
   std::atomic<bool>& stop = controls.stop;
@@ -409,76 +382,20 @@ StationSummary run_remote(const StationOptions& o) {
   TimingSeries estimator_us, loop_late_ms;
   estimator_us.reserve(1 << 16);
   loop_late_ms.reserve(1 << 16);
-  DisplayFrame last;
-  struct Keep : FrameSink {
-    DisplayFrame* f;
-    FrameSink* next;
-    void on_frame(const DisplayFrame& d) override {
-      *f = d;
-      if (next) next->on_frame(d);
-    }
-  } keep;
-  keep.f = &last;
-  keep.next = window ? &pipe : nullptr;
+  LastFrame last(window ? &pipe : nullptr);
 
   auto fly = [&] {
     for (int pass = 1; pass <= o.passes && !stop && !interrupted(); ++pass) {
       if (rec) rec->begin_pass();
-      RemotePass rp(o, e, sock, vehicle, clock, stick.get(), &keep, rec ? &*rec : nullptr, !window, stop, abort_pass);
+      RemotePass rp(o, e, sock, vehicle, clock, stick.get(), &last, rec ? &*rec : nullptr, !window, stop, abort_pass);
       PassSummary ps = rp.fly(pass, sum, estimator_us, loop_late_ms);
       if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
-      if (rec) {
-        if (!ps.completed) rec->note("aborted", "the pass was stopped before its end");
-        record::PassMetrics m;
-        m.achieved_delay_s = ps.achieved_delay_s;
-        m.rmste_deg = ps.rmste_deg;
-        m.rmsde_deg = ps.rmsde_deg;
-        m.percent_desired = ps.percent_desired;
-        m.percent_adequate = ps.percent_adequate;
-        rec->finish_pass(m);
-      }
+      if (rec) record_pass_end(*rec, ps);
       sum.passes.push_back(ps);
       abort_pass = false;
     }
   };
-  if (window) {
-    std::exception_ptr failure;
-    std::thread loop([&] {
-      try {
-        fly();
-      } catch (...) {
-        failure = std::current_exception();
-        stop = true;
-      }
-      pipe.close();
-    });
-    try {
-      display->run(pipe, controls);
-    } catch (...) {
-      stop = true;
-      loop.join();
-      throw;
-    }
-    loop.join();
-    if (failure) std::rethrow_exception(failure);
-    for (std::size_t k = 0; k < sum.passes.size(); ++k) sum.passes[k].missed_frames += display->missed(static_cast<int>(k) + 1);
-    sum.render_us = display->render_us().summary();
-    sum.stick_to_display_ms = display->stick_to_display_ms().summary();
-    if (!o.screenshot.empty()) display->screenshot(o.screenshot);
-    if (!o.panel_screenshot.empty()) display->panel_screenshot(o.panel_screenshot);
-  } else {
-    fly();
-    if (!o.screenshot.empty()) {
-      PilotDisplayOptions d;
-      d.window.width_px = o.width_px;
-      d.window.height_px = o.height_px;
-      PilotDisplay offscreen(d, nullptr);
-      offscreen.draw(last);
-      offscreen.screenshot(o.screenshot);
-      sum.gl_renderer = offscreen.gl_renderer();
-    }
-  }
-  if (!o.screenshot.empty()) sum.screenshot = o.screenshot;
+  run_passes(o, display.get(), pipe, controls, fly, last, sum);
   sum.estimator_us = estimator_us.summary();
   sum.loop_late_ms = loop_late_ms.summary();
   if (clock.synced()) {

@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "sim/random.h"
 #include "station/inprocess_flight.h"
+#include "station/pass_runner.h"
 #include "station/pilot_display.h"
 #include "station/remote_flight.h"
 #include "station/station_experiment.h"
@@ -22,16 +23,6 @@ constexpr double kDeg = 180.0 / M_PI;
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted = true; }
 
-// The newest frame, for a headless --screenshot.
-class LastFrame : public FrameSink {
- public:
-  void on_frame(const DisplayFrame& f) override {
-    frame = f;
-    any = true;
-  }
-  DisplayFrame frame;
-  bool any = false;
-};
 
 record::Task record_task(const std::string& t) { return record::parse_task("--task", t); }
 
@@ -95,7 +86,6 @@ StationSummary run_in_process(const StationOptions& o) {
   sim::Simulation sim(e.config);
   const bool window = !o.headless;
   const bool realtime = window || o.realtime;
-  const double frame_s = 1.0 / e.config.rates.display_hz;
 
   StationSummary sum;
   sum.source = "in-process " + e.aircraft_name;
@@ -110,39 +100,11 @@ StationSummary run_in_process(const StationOptions& o) {
   std::optional<StationRecording> rec;
   if (!o.db.empty()) rec.emplace(recording_plan(o, e.compensator_spec, sum.planned_delay_s, e.seed, settings_json(o)));
 
-  std::unique_ptr<StickInput> stick;
-  if (o.pilot.empty()) {
-    StickOptions so;
-    if (!o.stick_calibration.empty()) so.calibration_path = o.stick_calibration;
-    stick = std::make_unique<StickInput>(so);
-    if (!stick->device_connected()) sum.warnings.push_back("stick: " + stick->status());
-  }
-  std::unique_ptr<PilotDisplay> display;
-  if (window) {
-    PilotDisplayOptions d;
-    d.window.width_px = o.width_px;
-    d.window.height_px = o.height_px;
-    d.window.visible = true;
-    d.window.title = "reckon station";
-    d.video = o.video;
-    d.delay_frames = static_cast<int>(std::lround(sim.additional_effective_s() / frame_s));
-    d.frame_s = frame_s;
-    d.conductor_panel = o.conductor_panel;
-    d.panel.display = o.conductor_display;
-    d.configuration = conductor_configuration(o, e);
-    if (stick) {
-      d.stick_source = std::string(to_string(stick->source()));
-      d.stick_device = stick->device_name();
-      d.stick_status = stick->status();
-    } else {
-      d.stick_source = "pilot model (" + o.pilot + ")";
-    }
-    display = std::make_unique<PilotDisplay>(d, rec ? &*rec : nullptr);
-    sum.gl_renderer = display->gl_renderer();
-  }
+  std::unique_ptr<StickInput> stick = make_person_stick(o, sum.warnings);
+  std::unique_ptr<PilotDisplay> display = make_pilot_display(o, e, stick.get(), rec ? &*rec : nullptr);
 
   FramePipe pipe;
-  LastFrame last;
+  LastFrame last(window ? &pipe : nullptr);
   StationControls controls;
   std::atomic<bool>& stop = controls.stop;
   std::atomic<bool>& abort_pass = controls.abort_pass;
@@ -155,7 +117,7 @@ StationSummary run_in_process(const StationOptions& o) {
       po.realtime = realtime;
       po.pass = pass;
       po.stick = stick.get();
-      po.sink = window ? static_cast<FrameSink*>(&pipe) : static_cast<FrameSink*>(&last);
+      po.sink = &last;
       po.recording = rec ? &*rec : nullptr;
       po.record_frames_here = !window;
       po.show_predicted_bar = show_bar;
@@ -185,66 +147,13 @@ StationSummary run_in_process(const StationOptions& o) {
       for (double v : r.estimator_us.values()) estimator_us.add(v);
       for (double v : r.loop_late_s.values()) loop_late_ms.add(v * 1e3);
       if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
-      if (rec) {
-        if (!ps.completed) rec->note("aborted", "the pass was stopped before its end");
-        record::PassMetrics m;
-        m.achieved_delay_s = ps.achieved_delay_s;
-        m.rmste_deg = ps.rmste_deg;
-        m.rmsde_deg = ps.rmsde_deg;
-        m.percent_desired = ps.percent_desired;
-        m.percent_adequate = ps.percent_adequate;
-        rec->finish_pass(m);
-      }
+      if (rec) record_pass_end(*rec, ps);
       sum.passes.push_back(ps);
       abort_pass = false;
     }
   };
 
-  if (window) {
-    std::exception_ptr failure;
-    std::thread loop([&] {
-      try {
-        fly_passes();
-      } catch (...) {
-        failure = std::current_exception();
-        stop = true;
-      }
-      pipe.close();
-    });
-    try {
-      display->run(pipe, controls);
-    } catch (...) {
-      stop = true;
-      loop.join();
-      throw;
-    }
-    loop.join();
-    if (failure) std::rethrow_exception(failure);
-    for (auto& p : sum.passes) p.missed_frames += display->missed(static_cast<int>(&p - sum.passes.data()) + 1);
-    sum.render_us = display->render_us().summary();
-    sum.stick_to_display_ms = display->stick_to_display_ms().summary();
-    if (!o.screenshot.empty()) {
-      display->screenshot(o.screenshot);
-      sum.screenshot = o.screenshot;
-    }
-    if (!o.panel_screenshot.empty()) display->panel_screenshot(o.panel_screenshot);
-  } else {
-    fly_passes();
-    if (!o.screenshot.empty() && last.any) {
-      PilotDisplayOptions d;
-      d.window.width_px = o.width_px;
-      d.window.height_px = o.height_px;
-      d.window.visible = false;
-      PilotDisplay offscreen(d, nullptr);
-      const double render_s = offscreen.draw(last.frame);
-      TimingSeries one;
-      one.add(render_s * 1e6);
-      sum.render_us = one.summary();
-      offscreen.screenshot(o.screenshot);
-      sum.screenshot = o.screenshot;
-      sum.gl_renderer = offscreen.gl_renderer();
-    }
-  }
+  run_passes(o, display.get(), pipe, controls, fly_passes, last, sum);
   sum.estimator_us = estimator_us.summary();
   sum.loop_late_ms = loop_late_ms.summary();
   if (rec) {
