@@ -115,29 +115,32 @@ void PilotDisplay::show_conductor(const DisplayFrame& f, double render_us, std::
   v.score.rmste_deg = std::sqrt(err2_sum_ / static_cast<double>(scored_)) * 180.0 / M_PI;
   v.score.desired_percent = 100.0 * static_cast<double>(desired_) / static_cast<double>(scored_);
   v.score.adequate_percent = 100.0 * static_cast<double>(adequate_) / static_cast<double>(scored_);
-  if (recording_) {
-    const record::RecorderStatus st = recording_->status();
-    v.recorder.path = recording_->path();
-    v.recorder.committed_samples = st.committed_samples;
-    v.recorder.queued_samples = static_cast<std::int64_t>(st.queued_samples);
-    v.recorder.dropped_samples = st.dropped_samples;
-    v.recorder.writing = st.writing;
-    v.recorder.last_error = st.last_error;
-  }
-  v.warnings.clear();
-  if (!o_.stick_status.empty() && o_.stick_source != "game controller" && o_.stick_source != "joystick")
-    v.warnings.push_back("stick: " + o_.stick_status);
-  if (f.remote && f.telemetry_received == 0 && f.t_s > 2.0) v.warnings.push_back("no telemetry from the vehicle yet");
-  if (recording_ && !v.recorder.writing) v.warnings.push_back("database not writing: " + v.recorder.last_error);
-  if (video_ && !video_->status().empty()) v.warnings.push_back("video: " + video_->status());
   // The panel is drawn at its refresh rate, in the slack before the pilot's
   // next frame is due: a panel frame costs about as much as a HUD frame in
   // software GL, and the pilot's deadline comes first. Starved for a second,
-  // it is drawn anyway. Summaries are sorted copies: only when it draws.
+  // it is drawn anyway. Summaries (sorted copies), the recorder's status and
+  // the warnings are made only when it draws.
   const double now = link::monotonic_s();
   const bool due = panel_->frames_drawn() == 0 || now - last_panel_s_ >= 1.0 / o_.panel.refresh_hz;
   const bool slack = f.due_wall_s <= 0 || f.due_wall_s + o_.frame_s - now > 1.2 * panel_draw_s_;
   if (due && (slack || now - last_panel_s_ > 1.0)) {
+    // The recorder's status takes the database lock, which a commit holds
+    // through its fsync: asked only when the panel draws, not per frame.
+    if (recording_) {
+      const record::RecorderStatus st = recording_->status();
+      v.recorder.path = recording_->path();
+      v.recorder.committed_samples = st.committed_samples;
+      v.recorder.queued_samples = static_cast<std::int64_t>(st.queued_samples);
+      v.recorder.dropped_samples = st.dropped_samples;
+      v.recorder.writing = st.writing;
+      v.recorder.last_error = st.last_error;
+    }
+    v.warnings.clear();
+    if (!o_.stick_status.empty() && o_.stick_source != "game controller" && o_.stick_source != "joystick")
+      v.warnings.push_back("stick: " + o_.stick_status);
+    if (f.remote && f.telemetry_received == 0 && f.t_s > 2.0) v.warnings.push_back("no telemetry from the vehicle yet");
+    if (recording_ && !v.recorder.writing) v.warnings.push_back("database not writing: " + v.recorder.last_error);
+    if (video_ && !video_->status().empty()) v.warnings.push_back("video: " + video_->status());
     const TimingSummary es = estimator_all_.summary(), rs = render_us_.summary();
     v.timing.estimator_predictor.median_us = es.median;
     v.timing.estimator_predictor.max_us = es.max;
