@@ -1,0 +1,7 @@
+# conduct: the test conduct of an evaluation (issue 14): session files, the
+# randomised test matrices with warm-up, worst-case and reset points, WXYZ
+# numbering, the delay build-up and its tau_d,max rule, where a session
+# stands in its database (resume), and the ratings a pilot model can give.
+reckon_module(conduct
+  SOURCES pass_rating.cc
+  DEPS reckon_record reckon_common)

@@ -1,0 +1,1 @@
+#include "conduct/pass_rating.h"
