@@ -1,5 +1,5 @@
 // JSON export: one document,
-//   {"format": "reckon-session-export", "schema_version": 1, "what": "passes",
+//   {"format": "reckon-session-export", "schema_version": 2, "what": "passes",
 //    "tables": {"pass": {"units": {"rmste_deg": "deg", ...},
 //                        "columns": {"rmste_deg": [2.2455, ...], ...}}, ...}}
 // column-oriented like the .mat file; a NULL is null. nlohmann_json prints

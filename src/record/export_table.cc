@@ -92,6 +92,13 @@ Table session_table(const SessionReader& r) {
   return t;
 }
 
+// 0 marks "none" in the rows (an unnumbered point, a point for any pilot);
+// the files leave the cell empty, as the database holds NULL.
+std::optional<std::int64_t> number_or_empty(int n) {
+  if (n == 0) return std::nullopt;
+  return n;
+}
+
 Table pilot_table(const SessionReader& r) {
   Builder b("pilot");
   b.declare({{"number", I}, {"experience_hours", R}, {"role", T}});
@@ -106,6 +113,8 @@ Table pilot_table(const SessionReader& r) {
 Table test_point_table(const SessionReader& r) {
   Builder b("test_point");
   b.declare({{"number", I},
+             {"label", T},
+             {"pilot_number", I},
              {"added_delay_s", R},
              {"compensation", T},
              {"compensated_delay_s", R},
@@ -114,7 +123,9 @@ Table test_point_table(const SessionReader& r) {
              {"kind", T},
              {"perturbation_json", T}});
   for (const auto& p : r.test_points()) {
-    b.integer("number", p.number);
+    b.integer("number", number_or_empty(p.number));
+    b.text("label", p.effective_label());
+    b.integer("pilot_number", number_or_empty(p.pilot_number));
     b.real("added_delay_s", p.added_delay_s);
     b.text("compensation", p.compensation);
     b.real("compensated_delay_s", p.compensated_delay_s);
@@ -132,6 +143,7 @@ Table pass_table(const SessionReader& r, std::optional<PassId> only_pass) {
   Builder b("pass");
   b.declare({{"id", I},
              {"test_point", I},
+             {"point", T},
              {"pilot", I},
              {"start_unix_s", R},
              {"end_unix_s", R},
@@ -150,7 +162,8 @@ Table pass_table(const SessionReader& r, std::optional<PassId> only_pass) {
       return (*p.metrics).*f;
     };
     b.integer("id", p.id);
-    b.integer("test_point", p.test_point_number);
+    b.integer("test_point", number_or_empty(p.test_point_number));
+    b.text("point", p.test_point_label);
     b.integer("pilot", p.pilot_number);
     b.real("start_unix_s", p.start_unix_s);
     b.real("end_unix_s", p.end_unix_s);
@@ -189,6 +202,7 @@ Table rating_table(const SessionReader& r, std::optional<PassId> only_pass) {
   Builder b("rating");
   b.declare({{"pass_id", I},
              {"test_point", I},
+             {"point", T},
              {"pilot", I},
              {"cooper_harper", I},
              {"pio", I},
@@ -199,7 +213,8 @@ Table rating_table(const SessionReader& r, std::optional<PassId> only_pass) {
     const auto it = by_id.find(g.pass);
     RECKON_DEMAND(it != by_id.end(), "export: a rating's pass exists (foreign key)");
     b.integer("pass_id", g.pass);
-    b.integer("test_point", it->second.test_point_number);
+    b.integer("test_point", number_or_empty(it->second.test_point_number));
+    b.text("point", it->second.test_point_label);
     b.integer("pilot", it->second.pilot_number);
     b.integer("cooper_harper", g.cooper_harper);
     b.integer("pio", g.pio);

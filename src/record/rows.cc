@@ -105,9 +105,16 @@ void Pilot::validate() const {
 
 void TestPoint::validate() const {
   const int w = number / 1000, x = number / 100 % 10, y = number / 10 % 10;
-  if (number < 1000 || number > 9999 || w == 0 || x == 0 || y == 0)
+  const bool unnumbered_kind = kind == PointKind::warmup || kind == PointKind::worst_case || kind == PointKind::reset;
+  if (number == 0 && !unnumbered_kind)
+    throw InputError("test_point.number", "0", "may be 0 only for a warmup, worst_case or reset point");
+  if (number == 0 && label.empty())
+    throw InputError("test_point.label", "''", "must name a point that has no number");
+  if (number != 0 && (number < 1000 || number > 9999 || w == 0 || x == 0 || y == 0))
     throw InputError("test_point.number", std::to_string(number),
                      "must be WXYZ (objective, MOP, pilot, order): four digits, W, X and Y non-zero");
+  if (pilot_number < 0 || pilot_number > 9)
+    throw InputError("test_point.pilot_number", std::to_string(pilot_number), "must be a pilot number 1-9, or 0 (any)");
   non_negative("test_point.added_delay_s", added_delay_s);
   if (compensation.empty()) throw InputError("test_point.compensation", "''", "must name a spec, or 'none'");
   if (compensated_delay_s) non_negative("test_point.compensated_delay_s", *compensated_delay_s);

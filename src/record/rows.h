@@ -61,8 +61,13 @@ struct Pilot {
 
 struct TestPoint {
   // WXYZ (Section 5.5): W objective, X measure of performance, Y research
-  // pilot, Z order; 1000-9999 with W, X, Y non-zero.
+  // pilot, Z order; 1000-9999 with W, X, Y non-zero. 0 for the points the
+  // thesis did not number (warm-up, worst case, reset): they have a label.
   int number = 0;
+  // Unique in the session: the number as text, or e.g. "121R2" (objective 1,
+  // MOP 2, RP 1, the second reset point); empty: the number as text.
+  std::string label;
+  int pilot_number = 0;               // the pilot it is planned for; 0: any
   double added_delay_s = 0;           // tau_d, on top of the baseline delay
   std::string compensation = "none";  // the compensator spec, "none" when off
   // Table D.5's tau_comp when the predictor compensates a delay other than
@@ -72,6 +77,7 @@ struct TestPoint {
   int planned_order = 0;  // position in the pilot's planned order, >= 1
   PointKind kind = PointKind::matrix;
   std::string perturbation_json = "{}";  // e.g. Table D.4 {"Cm_alpha": -0.2}, a JSON object
+  std::string effective_label() const { return label.empty() ? std::to_string(number) : label; }
   void validate() const;
 };
 
@@ -87,7 +93,8 @@ struct PassMetrics {
 
 struct Pass {
   PassId id = 0;
-  int test_point_number = 0;
+  int test_point_number = 0;    // 0: an unnumbered point
+  std::string test_point_label;  // the point's label (unique in the session)
   int pilot_number = 0;
   double start_unix_s = 0;
   std::optional<double> end_unix_s;

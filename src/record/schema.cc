@@ -5,10 +5,11 @@
 namespace reckon::record {
 namespace {
 
-// Version 1. Column units are in the names (docs/record.md); CHECK
+// Version 2 (version 1 had no test_point.label or .pilot_number, and every
+// point had a number). Column units are in the names (docs/record.md); CHECK
 // constraints repeat the validate() rules so that a row written by any other
 // tool is held to them too.
-constexpr const char* kSchemaV1 = R"sql(
+constexpr const char* kSchemaV2 = R"sql(
 CREATE TABLE schema_version (
   version INTEGER PRIMARY KEY,
   applied_unix_s REAL NOT NULL,
@@ -33,7 +34,9 @@ CREATE TABLE pilot (
 CREATE TABLE test_point (
   id INTEGER PRIMARY KEY,
   session_id INTEGER NOT NULL REFERENCES session(id),
-  number INTEGER NOT NULL CHECK (number BETWEEN 1000 AND 9999),
+  number INTEGER CHECK (number BETWEEN 1000 AND 9999),
+  label TEXT NOT NULL CHECK (length(label) > 0),
+  pilot_number INTEGER CHECK (pilot_number BETWEEN 1 AND 9),
   added_delay_s REAL NOT NULL CHECK (added_delay_s >= 0),
   compensation TEXT NOT NULL,
   compensated_delay_s REAL CHECK (compensated_delay_s >= 0),
@@ -41,7 +44,9 @@ CREATE TABLE test_point (
   planned_order INTEGER NOT NULL CHECK (planned_order >= 1),
   kind TEXT NOT NULL CHECK (kind IN ('matrix', 'warmup', 'worst_case', 'reset', 'buildup')),
   perturbation_json TEXT NOT NULL CHECK (json_valid(perturbation_json)),
-  UNIQUE (session_id, number)
+  CHECK (number IS NOT NULL OR kind IN ('warmup', 'worst_case', 'reset')),
+  UNIQUE (session_id, number),
+  UNIQUE (session_id, label)
 );
 CREATE TABLE pass (
   id INTEGER PRIMARY KEY,
@@ -109,7 +114,7 @@ CREATE TABLE event (
 -- Appendix E/F tables in data/thesis (delays in ms there), so that the
 -- statistics read a session as they read those tables.
 CREATE VIEW pass_summary AS
-SELECT p.id AS pass_id, tp.number AS test_point, tp.kind AS kind,
+SELECT p.id AS pass_id, coalesce(tp.number, 0) AS test_point, tp.label AS point, tp.kind AS kind,
        p.planned_delay_s * 1000.0 AS tau_d_ms, p.achieved_delay_s * 1000.0 AS tau_d_true_ms,
        tp.compensation AS compensation, pl.number AS rp,
        CASE pl.role WHEN 'pilot' THEN 'Pilot' ELSE 'FTE' END AS "group",
@@ -120,6 +125,40 @@ FROM pass p JOIN test_point tp ON tp.id = p.test_point_id JOIN pilot pl ON pl.id
      JOIN rating r ON r.pass_id = p.id
 WHERE p.status = 'complete';
 )sql";
+
+// Version 1 -> 2: test_point rebuilt with a label (its number as text) and an
+// empty pilot_number, the view remade on it (SQLite cannot alter a CHECK).
+constexpr const char* kMigrateV1toV2 = R"sql(
+DROP VIEW pass_summary;
+CREATE TABLE test_point_v2 (
+  id INTEGER PRIMARY KEY,
+  session_id INTEGER NOT NULL REFERENCES session(id),
+  number INTEGER CHECK (number BETWEEN 1000 AND 9999),
+  label TEXT NOT NULL CHECK (length(label) > 0),
+  pilot_number INTEGER CHECK (pilot_number BETWEEN 1 AND 9),
+  added_delay_s REAL NOT NULL CHECK (added_delay_s >= 0),
+  compensation TEXT NOT NULL,
+  compensated_delay_s REAL CHECK (compensated_delay_s >= 0),
+  task TEXT NOT NULL CHECK (task IN ('1A', '1B', '2A', '2B')),
+  planned_order INTEGER NOT NULL CHECK (planned_order >= 1),
+  kind TEXT NOT NULL CHECK (kind IN ('matrix', 'warmup', 'worst_case', 'reset', 'buildup')),
+  perturbation_json TEXT NOT NULL CHECK (json_valid(perturbation_json)),
+  CHECK (number IS NOT NULL OR kind IN ('warmup', 'worst_case', 'reset')),
+  UNIQUE (session_id, number),
+  UNIQUE (session_id, label)
+);
+INSERT INTO test_point_v2 (id, session_id, number, label, pilot_number, added_delay_s, compensation,
+                           compensated_delay_s, task, planned_order, kind, perturbation_json)
+  SELECT id, session_id, number, CAST(number AS TEXT), NULL, added_delay_s, compensation,
+         compensated_delay_s, task, planned_order, kind, perturbation_json FROM test_point;
+DROP TABLE test_point;
+ALTER TABLE test_point_v2 RENAME TO test_point;
+)sql";
+
+std::string view_sql() {
+  const std::string all = kSchemaV2;
+  return all.substr(all.find("CREATE VIEW pass_summary"));
+}
 
 bool is_empty(sql::Connection& db) { return db.query_int("SELECT count(*) FROM sqlite_schema") == 0; }
 
@@ -136,7 +175,7 @@ void create_or_check_schema(sql::Connection& db, const std::string& station_vers
   if (is_empty(db)) {
     db.exec("BEGIN IMMEDIATE");
     try {
-      db.exec(kSchemaV1);
+      db.exec(kSchemaV2);
       sql::Statement v(db, "INSERT INTO schema_version VALUES (?, ?, ?)");
       v.bind(1, kSchemaVersion).bind(2, now_unix_s()).bind(3, station_version).run();
       db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
@@ -150,6 +189,21 @@ void create_or_check_schema(sql::Connection& db, const std::string& station_vers
   }
   check_identity(db);
   const auto v = db.query_int("PRAGMA user_version");
+  if (v == 1) {
+    db.exec("BEGIN IMMEDIATE");
+    try {
+      db.exec(kMigrateV1toV2);
+      db.exec(view_sql());
+      sql::Statement sv(db, "INSERT INTO schema_version VALUES (?, ?, ?)");
+      sv.bind(1, kSchemaVersion).bind(2, now_unix_s()).bind(3, station_version).run();
+      db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
+      db.exec("COMMIT");
+    } catch (...) {
+      db.rollback_quietly();
+      throw;
+    }
+    return;
+  }
   if (v != kSchemaVersion)
     throw RecordError(db.path(), 0,
                       "schema version " + std::to_string(v) + ", this build writes version " +
@@ -160,9 +214,13 @@ void check_schema_readable(sql::Connection& db) {
   if (is_empty(db)) throw RecordError(db.path(), 0, "empty: not a reckon session database");
   check_identity(db);
   const auto v = db.query_int("PRAGMA user_version");
-  if (v < 1 || v > kSchemaVersion)
+  if (v == 1)
     throw RecordError(db.path(), 0,
-                      "schema version " + std::to_string(v) + ", this build reads 1-" + std::to_string(kSchemaVersion));
+                      "schema version 1 (an older reckon): a station or recorder opening it for writing upgrades it "
+                      "to version " + std::to_string(kSchemaVersion));
+  if (v != kSchemaVersion)
+    throw RecordError(db.path(), 0,
+                      "schema version " + std::to_string(v) + ", this build reads " + std::to_string(kSchemaVersion));
 }
 
 }  // namespace reckon::record

@@ -56,7 +56,8 @@ std::vector<Pilot> SessionReader::pilots() const {
 std::vector<TestPoint> SessionReader::test_points() const {
   sql::Statement q(*db_,
                    "SELECT number, added_delay_s, compensation, compensated_delay_s, task, planned_order, kind, "
-                   "perturbation_json FROM test_point ORDER BY number");
+                   "perturbation_json, label, pilot_number FROM test_point "
+                   "ORDER BY number IS NULL, number, pilot_number, planned_order, id");
   std::vector<TestPoint> out;
   while (q.step()) {
     TestPoint p;
@@ -68,6 +69,8 @@ std::vector<TestPoint> SessionReader::test_points() const {
     p.planned_order = static_cast<int>(q.integer(5));
     p.kind = parse_point_kind("test_point.kind", q.text(6));
     p.perturbation_json = q.text(7);
+    p.label = q.text(8);
+    p.pilot_number = static_cast<int>(q.integer(9));  // NULL (any) reads as 0
     out.push_back(std::move(p));
   }
   return out;
@@ -77,7 +80,7 @@ std::vector<Pass> SessionReader::passes() const {
   sql::Statement q(*db_,
                    "SELECT p.id, tp.number, pl.number, p.start_unix_s, p.end_unix_s, p.status, p.planned_delay_s, "
                    "p.achieved_delay_s, p.rmste_deg, p.rmsde_deg, p.percent_desired, p.percent_adequate, "
-                   "p.void_reason FROM pass p JOIN test_point tp ON tp.id = p.test_point_id "
+                   "p.void_reason, tp.label FROM pass p JOIN test_point tp ON tp.id = p.test_point_id "
                    "JOIN pilot pl ON pl.id = p.pilot_id ORDER BY p.id");
   std::vector<Pass> out;
   while (q.step()) {
@@ -94,6 +97,7 @@ std::vector<Pass> SessionReader::passes() const {
       p.metrics = PassMetrics{q.real(7), q.real(8), q.real(9), q.real(10), q.real(11)};
     }
     p.void_reason = q.text(12);
+    p.test_point_label = q.text(13);
     out.push_back(std::move(p));
   }
   return out;
@@ -170,7 +174,7 @@ std::vector<TelemetryArrival> SessionReader::telemetry(PassId pass) const {
 std::vector<PassSummary> SessionReader::pass_summary() const {
   sql::Statement q(*db_,
                    "SELECT pass_id, test_point, kind, tau_d_ms, tau_d_true_ms, compensation, rp, \"group\", task, "
-                   "pior, chr, rmste_deg, rmsde_deg, pct_desired, pct_adequate, comment FROM pass_summary "
+                   "pior, chr, rmste_deg, rmsde_deg, pct_desired, pct_adequate, comment, point FROM pass_summary "
                    "ORDER BY pass_id");
   std::vector<PassSummary> out;
   while (q.step()) {
@@ -191,6 +195,7 @@ std::vector<PassSummary> SessionReader::pass_summary() const {
     s.pct_desired = q.optional_real(13);
     s.pct_adequate = q.optional_real(14);
     s.comment = q.text(15);
+    s.point = q.text(16);
     out.push_back(std::move(s));
   }
   return out;

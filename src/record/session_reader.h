@@ -20,7 +20,8 @@ class Connection;
 // with the column names of the thesis's tables in data/thesis.
 struct PassSummary {
   PassId pass_id = 0;
-  int test_point = 0;  // WXYZ
+  int test_point = 0;  // WXYZ; 0 for an unnumbered point
+  std::string point;   // the point's label
   PointKind kind = PointKind::matrix;
   double tau_d_ms = 0;                  // Table F.3's tau_d (planned), ms
   std::optional<double> tau_d_true_ms;  // tau_d,true (achieved), ms
@@ -45,7 +46,7 @@ class SessionReader {
   int schema_version() const;
   std::vector<Session> sessions() const;           // one per file, by design
   std::vector<Pilot> pilots() const;               // by number
-  std::vector<TestPoint> test_points() const;      // by number
+  std::vector<TestPoint> test_points() const;      // by number (unnumbered last, in planned order)
   std::vector<Pass> passes() const;                // in the order flown
   std::vector<Rating> ratings() const;             // by pass
   std::vector<Event> events() const;               // in the order written

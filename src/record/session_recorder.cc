@@ -62,13 +62,14 @@ SessionRecorder::SessionRecorder(const std::string& path, RecorderOptions option
     throw;
   }
   db_->exec(options_.durability == Durability::full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
-  db_->exec("PRAGMA foreign_keys = ON");
   if (options_.max_database_bytes > 0) {
     const auto page = db_->query_int("PRAGMA page_size");
     db_->exec("PRAGMA max_page_count = " +
               std::to_string(std::max<std::int64_t>(1, options_.max_database_bytes / page)));
   }
   create_or_check_schema(*db_, options_.station_version);
+  // After the schema: a version 1 upgrade rebuilds a referenced table.
+  db_->exec("PRAGMA foreign_keys = ON");
   insert_sample_ = std::make_unique<sql::Statement>(
       *db_,
       "INSERT INTO sample (pass_id, t_s, theta_T_deg, theta_D_deg, theta_pred_deg, theta_pred_display_deg, stick, "
@@ -272,34 +273,52 @@ void SessionRecorder::add_pilot(const Pilot& p) {
 
 void SessionRecorder::add_test_point(const TestPoint& p) {
   p.validate();
+  const std::string label = p.effective_label();
   std::lock_guard g(db_mutex_);
   require_session("add a test point to");
-  sql::Statement dup(*db_, "SELECT count(*) FROM test_point WHERE session_id = ? AND number = ?");
-  dup.bind(1, session_id_.load()).bind(2, p.number);
+  if (p.number != 0) {
+    sql::Statement dup(*db_, "SELECT count(*) FROM test_point WHERE session_id = ? AND number = ?");
+    dup.bind(1, session_id_.load()).bind(2, p.number);
+    if (dup.step() && dup.integer(0) > 0)
+      throw InputError("test_point.number", std::to_string(p.number), "is already a test point of this session");
+  }
+  sql::Statement dup(*db_, "SELECT count(*) FROM test_point WHERE session_id = ? AND label = ?");
+  dup.bind(1, session_id_.load()).bind(2, label);
   if (dup.step() && dup.integer(0) > 0)
-    throw InputError("test_point.number", std::to_string(p.number), "is already a test point of this session");
+    throw InputError("test_point.label", label, "is already a test point of this session");
   transact([&] {
     sql::Statement q(*db_,
-                     "INSERT INTO test_point (session_id, number, added_delay_s, compensation, compensated_delay_s, "
-                     "task, planned_order, kind, perturbation_json) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    q.bind(1, session_id_.load()).bind(2, p.number).bind(3, p.added_delay_s).bind(4, p.compensation);
-    q.bind(5, p.compensated_delay_s).bind(6, to_string(p.task)).bind(7, p.planned_order).bind(8, to_string(p.kind));
-    q.bind(9, p.perturbation_json).run();
+                     "INSERT INTO test_point (session_id, number, label, pilot_number, added_delay_s, compensation, "
+                     "compensated_delay_s, task, planned_order, kind, perturbation_json) "
+                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    q.bind(1, session_id_.load());
+    if (p.number != 0) q.bind(2, p.number);
+    q.bind(3, label);
+    if (p.pilot_number != 0) q.bind(4, p.pilot_number);
+    q.bind(5, p.added_delay_s).bind(6, p.compensation).bind(7, p.compensated_delay_s).bind(8, to_string(p.task));
+    q.bind(9, p.planned_order).bind(10, to_string(p.kind)).bind(11, p.perturbation_json).run();
   });
 }
 
 PassId SessionRecorder::begin_pass(int test_point_number, int pilot_number, double start_unix_s) {
+  return begin_pass(std::to_string(test_point_number), pilot_number, start_unix_s, "pass.test_point_number");
+}
+
+PassId SessionRecorder::begin_pass(const std::string& test_point_label, int pilot_number, double start_unix_s) {
+  return begin_pass(test_point_label, pilot_number, start_unix_s, "pass.test_point_label");
+}
+
+PassId SessionRecorder::begin_pass(const std::string& label, int pilot_number, double start_unix_s,
+                                   const char* point_field) {
   if (!(start_unix_s >= 0) || !std::isfinite(start_unix_s))
     throw InputError("pass.start_unix_s", format_number(start_unix_s), "must be a Unix time in s (0: now)");
   std::lock_guard g(db_mutex_);
   require_session("begin a pass in");
   if (const auto open = open_pass_.load(); open != 0)
     throw InputError("pass", std::to_string(open), "is still open: end_pass or void_pass it first");
-  sql::Statement tp(*db_, "SELECT id, added_delay_s FROM test_point WHERE session_id = ? AND number = ?");
-  tp.bind(1, session_id_.load()).bind(2, test_point_number);
-  if (!tp.step())
-    throw InputError("pass.test_point_number", std::to_string(test_point_number),
-                     "is not a test point of this session");
+  sql::Statement tp(*db_, "SELECT id, added_delay_s FROM test_point WHERE session_id = ? AND label = ?");
+  tp.bind(1, session_id_.load()).bind(2, label);
+  if (!tp.step()) throw InputError(point_field, label, "is not a test point of this session");
   const auto tp_id = tp.integer(0);
   const double delay_s = tp.real(1);
   sql::Statement pl(*db_, "SELECT id FROM pilot WHERE session_id = ? AND number = ?");

@@ -97,11 +97,13 @@ class SessionRecorder {
   bool holds_session() const;                            // the file holds one (begun here or before)
 
   void add_pilot(const Pilot& p);           // InputError: duplicate number
-  void add_test_point(const TestPoint& p);  // InputError: duplicate number
+  void add_test_point(const TestPoint& p);  // InputError: duplicate number or label
 
   // Opens a pass of a known test point and pilot; at most one is open.
   // start_unix_s: 0 stamps now. planned_delay_s is the point's added delay.
   PassId begin_pass(int test_point_number, int pilot_number, double start_unix_s = 0);
+  // The same, naming the point by its label (points without a number).
+  PassId begin_pass(const std::string& test_point_label, int pilot_number, double start_unix_s = 0);
 
   // Real-time thread. The pass must be the open one; t_s non-decreasing
   // within a pass. Throws InputError on a bad value; returns false (and
@@ -127,6 +129,7 @@ class SessionRecorder {
   SessionId session_id() const { return session_id_; }
 
  private:
+  PassId begin_pass(const std::string& label, int pilot_number, double start_unix_s, const char* point_field);
   struct QueuedSample {
     PassId pass;
     Sample s;

@@ -36,7 +36,9 @@ json session_listing_json(const record::SessionReader& reader) {
         {{"number", p.number}, {"experience_hours", p.experience_hours}, {"role", record::to_string(p.role)}});
   json points = json::array();
   for (const auto& p : reader.test_points())
-    points.push_back({{"number", p.number},
+    points.push_back({{"number", p.number == 0 ? json(nullptr) : json(p.number)},
+                      {"label", p.effective_label()},
+                      {"pilot_number", p.pilot_number == 0 ? json(nullptr) : json(p.pilot_number)},
                       {"added_delay_s", p.added_delay_s},
                       {"compensation", p.compensation},
                       {"compensated_delay_s", opt(p.compensated_delay_s)},
@@ -51,7 +53,8 @@ json session_listing_json(const record::SessionReader& reader) {
                                     {"open", 0},   {"voided", 0},   {"rated", 0}};
   for (const auto& p : reader.passes()) {
     json j{{"id", p.id},
-           {"test_point", p.test_point_number},
+           {"test_point", p.test_point_number == 0 ? json(nullptr) : json(p.test_point_number)},
+           {"point", p.test_point_label},
            {"pilot", p.pilot_number},
            {"status", record::to_string(p.status)},
            {"start_unix_s", p.start_unix_s},

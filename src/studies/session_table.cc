@@ -32,11 +32,11 @@ SessionPasses read_session_passes(const std::string& db_path) {
   stats::Table& t = out.table;
   t.source = db_path + ":pass_summary";
   // The view's columns, in its order (record/schema.cc).
-  t.columns = {"pass_id",   "test_point", "kind",      "tau_d_ms",  "tau_d_true_ms", "compensation",
+  t.columns = {"pass_id",   "test_point", "point", "kind",      "tau_d_ms",  "tau_d_true_ms", "compensation",
                "rp",        "group",      "task",      "pior",      "chr",           "rmste_deg",
                "rmsde_deg", "pct_desired", "pct_adequate", "comment"};
   for (const auto& s : reader->pass_summary()) {
-    t.rows.push_back({std::to_string(s.pass_id), std::to_string(s.test_point), cell(record::to_string(s.kind)),
+    t.rows.push_back({std::to_string(s.pass_id), std::to_string(s.test_point), s.point, cell(record::to_string(s.kind)),
                       cell(s.tau_d_ms), cell(s.tau_d_true_ms), s.compensation, std::to_string(s.rp), s.group,
                       cell(record::to_string(s.task)), std::to_string(s.pior), std::to_string(s.chr),
                       cell(s.rmste_deg), cell(s.rmsde_deg), cell(s.pct_desired), cell(s.pct_adequate),
@@ -49,8 +49,8 @@ SessionPasses read_session_passes(const std::string& db_path) {
   // empty.
   std::set<record::PassId> rated;
   for (const auto& r : reader->ratings()) rated.insert(r.pass);
-  std::map<int, record::TestPoint> points;
-  for (const auto& tp : reader->test_points()) points[tp.number] = tp;
+  std::map<std::string, record::TestPoint> points;
+  for (const auto& tp : reader->test_points()) points[tp.effective_label()] = tp;
   std::map<int, record::Pilot> pilots;
   for (const auto& pl : reader->pilots()) pilots[pl.number] = pl;
   for (const auto& p : reader->passes()) {
@@ -61,15 +61,15 @@ SessionPasses read_session_passes(const std::string& db_path) {
       case record::PassStatus::complete: {
         if (rated.count(p.id)) break;
         ++out.unrated;
-        const record::TestPoint& tp = points.at(p.test_point_number);
+        const record::TestPoint& tp = points.at(p.test_point_label);
         const record::Pilot& pl = pilots.at(p.pilot_number);
         const auto metric = [&](double record::PassMetrics::*f) {
           return p.metrics ? cell((*p.metrics).*f) : std::string();
         };
-        const std::optional<double> true_ms =
-            p.metrics ? std::optional<double>(p.metrics->achieved_delay_s * 1000.0) : std::nullopt;
-        t.rows.push_back({std::to_string(p.id), std::to_string(tp.number), cell(record::to_string(tp.kind)),
-                          cell(p.planned_delay_s * 1000.0), cell(true_ms), tp.compensation, std::to_string(pl.number),
+        const std::string true_ms = p.metrics ? cell(p.metrics->achieved_delay_s * 1000.0) : std::string();
+        t.rows.push_back({std::to_string(p.id), std::to_string(tp.number), tp.effective_label(),
+                          cell(record::to_string(tp.kind)),
+                          cell(p.planned_delay_s * 1000.0), true_ms, tp.compensation, std::to_string(pl.number),
                           pl.role == record::PilotRole::pilot ? "Pilot" : "FTE", cell(record::to_string(tp.task)), "",
                           "", metric(&record::PassMetrics::rmste_deg), metric(&record::PassMetrics::rmsde_deg),
                           metric(&record::PassMetrics::percent_desired), metric(&record::PassMetrics::percent_adequate),

@@ -9,6 +9,13 @@ if(RECKON_BUILD_TESTS)
   add_dependencies(record_test record_crash_child)
   target_compile_definitions(record_test PRIVATE RECKON_CRASH_CHILD="$<TARGET_FILE:record_crash_child>")
 endif()
+reckon_test(record_schema_upgrade_test
+  SOURCES schema_upgrade_test.cc
+  DEPS reckon_record)
+if(RECKON_BUILD_TESTS)
+  target_compile_definitions(record_schema_upgrade_test PRIVATE
+    RECKON_SCHEMA_V1_SQL="${CMAKE_CURRENT_SOURCE_DIR}/schema_v1.sql")
+endif()
 reckon_test(record_export_test
   SOURCES export_test.cc
   DEPS reckon_record)

@@ -7,6 +7,8 @@
 // with the values handed to SessionRecorder.
 #include <gtest/gtest.h>
 
+#include "record/schema.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -146,26 +148,27 @@ class Export : public ::testing::Test {
       auto& p = t["pilot"] = {{"number", "experience_hours", "role"}, {}};
       for (const auto& x : pilots)
         p.rows.push_back({I(x.number), R(x.experience_hours), std::string(to_string(x.role))});
-      auto& tp = t["test_point"] = {{"number", "added_delay_s", "compensation", "compensated_delay_s", "task",
+      auto& tp = t["test_point"] = {{"number", "label", "pilot_number", "added_delay_s", "compensation", "compensated_delay_s", "task",
                                      "planned_order", "kind", "perturbation_json"},
                                     {}};
       for (const auto& x : points)
-        tp.rows.push_back({I(x.number), R(x.added_delay_s), x.compensation, R(x.compensated_delay_s),
+        tp.rows.push_back({I(x.number), x.effective_label(), x.pilot_number == 0 ? kNull : I(x.pilot_number),
+                           R(x.added_delay_s), x.compensation, R(x.compensated_delay_s),
                            std::string(to_string(x.task)), I(x.planned_order), std::string(to_string(x.kind)),
                            x.perturbation_json});
       t["pass"] = {
-          {"id", "test_point", "pilot", "start_unix_s", "end_unix_s", "status", "planned_delay_s", "achieved_delay_s",
-           "rmste_deg", "rmsde_deg", "percent_desired", "percent_adequate", "void_reason"},
-          {{I(pass1), "1214", "1", R(938563300.5), R(938563345.75), "complete", R(0.1), R(metrics.achieved_delay_s),
+          {"id", "test_point", "point", "pilot", "start_unix_s", "end_unix_s", "status", "planned_delay_s",
+           "achieved_delay_s", "rmste_deg", "rmsde_deg", "percent_desired", "percent_adequate", "void_reason"},
+          {{I(pass1), "1214", "1214", "1", R(938563300.5), R(938563345.75), "complete", R(0.1), R(metrics.achieved_delay_s),
             R(metrics.rmste_deg), R(metrics.rmsde_deg), R(metrics.percent_desired), R(metrics.percent_adequate), ""},
-           {I(pass2), "3141", "4", R(938563500.0), R(pass2_end), "voided", R(0.2 / 3.0), kNull, kNull, kNull, kNull,
+           {I(pass2), "3141", "3141", "4", R(938563500.0), R(pass2_end), "voided", R(0.2 / 3.0), kNull, kNull, kNull, kNull,
             kNull, "stick fault, re-fly"}}};
       auto& ev = t["event"] = {{"id", "pass_id", "time_unix_s", "t_s", "kind", "text"}, {}};
       std::int64_t id = 1;
       for (const auto& e : events) ev.rows.push_back({I(id++), I(e.pass), R(e.time_unix_s), R(e.t_s), e.kind, e.text});
     } else if (what == ExportWhat::ratings) {
-      t["rating"] = {{"pass_id", "test_point", "pilot", "cooper_harper", "pio", "comment", "rated_unix_s"},
-                     {{I(pass1), "1214", "1", "8", "4", rating.comment, R(rating.rated_unix_s)}}};
+      t["rating"] = {{"pass_id", "test_point", "point", "pilot", "cooper_harper", "pio", "comment", "rated_unix_s"},
+                     {{I(pass1), "1214", "1214", "1", "8", "4", rating.comment, R(rating.rated_unix_s)}}};
     } else {
       auto& s = t["sample"] = {{"pass_id", "t_s", "theta_T_deg", "theta_D_deg", "theta_pred_deg",
                                 "theta_pred_display_deg", "stick", "elevator_deg", "q_deg_s", "alpha_deg",
@@ -315,7 +318,7 @@ TEST_F(Export, JsonRoundTripsEveryField) {
     EXPECT_EQ(export_session(db, ExportFormat::json, what, out), std::vector<std::string>{out});
     const auto doc = nlohmann::ordered_json::parse(slurp(out));
     EXPECT_EQ(doc.at("format"), "reckon-session-export");
-    EXPECT_EQ(doc.at("schema_version"), 1);
+    EXPECT_EQ(doc.at("schema_version"), kSchemaVersion);
     EXPECT_EQ(doc.at("what"), std::string(to_string(what)));
     Tables got;
     for (const auto& [name, t] : doc.at("tables").items()) {

@@ -256,13 +256,14 @@ TEST(Recorder, DatabaseIsWalAndVersioned) {
   // A file from a newer reckon is refused, by the recorder and the reader.
   {
     sql::Connection db(path, SQLITE_OPEN_READWRITE);
-    db.exec("PRAGMA user_version = 2");
+    db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion + 1));
   }
   try {
     SessionRecorder rec(path);
-    ADD_FAILURE() << "a schema-2 file was opened";
+    ADD_FAILURE() << "a file of a newer schema was opened";
   } catch (const RecordError& e) {
-    EXPECT_NE(std::string(e.what()).find("schema version 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("schema version " + std::to_string(kSchemaVersion + 1)), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(SessionReader{path}, RecordError);
   // Another application's SQLite file is not taken for a session.
