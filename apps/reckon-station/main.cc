@@ -23,8 +23,8 @@ struct Args {
   station::StationOptions o;
   std::string port = "14550", telemetry_hz = "130", delay = "0", sigma_w = "0", duration = "0", seed = "1",
               passes = "1", rate = "30", stick_hz = "120", pilot_number = "1", pilot_hours = "0", test_point = "0",
-              width = "1024", height = "768", conductor_display = "0";
-  bool json = false, calibrate = false;
+              width = "1024", height = "768", conductor_display = "0", rp = "0";
+  bool json = false, calibrate = false, aircraft_given = false;
 };
 
 // --calibrate-stick: the three stops, each confirmed with Enter on the console.
@@ -51,9 +51,13 @@ int whole(const std::string& flag, const std::string& text) {
 }
 
 void print_text(const station::StationSummary& s) {
-  std::cout << "reckon-station: " << s.source << ", task " << s.task << ", compensator " << s.compensator
-            << ", added delay " << s.planned_delay_s << " s, " << s.display_hz << " Hz display"
-            << (s.realtime ? ", real time" : "") << "\n";
+  if (s.session_report.is_null())
+    std::cout << "reckon-station: " << s.source << ", task " << s.task << ", compensator " << s.compensator
+              << ", added delay " << s.planned_delay_s << " s, " << s.display_hz << " Hz display"
+              << (s.realtime ? ", real time" : "") << "\n";
+  else
+    std::cout << "reckon-station: " << s.source << ", " << s.display_hz << " Hz display" << (s.realtime ? ", real time" : "")
+              << " (each pass's point is on stderr as it is flown)\n";
   for (std::size_t k = 0; k < s.passes.size(); ++k) {
     const auto& p = s.passes[k];
     std::cout << "  pass " << k + 1 << (p.completed ? "" : " (aborted)") << ": RMSTE " << p.rmste_deg << " deg, RMSDE "
@@ -65,6 +69,27 @@ void print_text(const station::StationSummary& s) {
   if (s.render_us.n) std::cout << "  render: median " << s.render_us.median << " us, max " << s.render_us.max << " us\n";
   if (s.stick_to_display_ms.n)
     std::cout << "  stick to display: median " << s.stick_to_display_ms.median << " ms, max " << s.stick_to_display_ms.max << " ms\n";
+  if (!s.session_report.is_null()) {
+    const auto& r = s.session_report;
+    std::cout << "  session: " << r["passes_flown_now"].get<int>() << " passes flown now; "
+              << (r["complete"].get<bool>() ? "complete" : "not complete (run again to go on)") << "\n";
+    for (const auto& b : r["build_up"]) {
+      std::cout << "  build-up, objective " << b["objective"].get<int>() << " (" << b["compensator"].get<std::string>()
+                << "): ";
+      for (const auto& p : b["pilots"])
+        std::cout << "RP" << p["rp"].get<int>() << " "
+                  << (p["tau_d_max_ms"].is_null() ? std::string(p["finished"].get<bool>() ? "not reached" : "unfinished")
+                                                  : format_number(p["tau_d_max_ms"].get<double>()) + " ms")
+                  << "  ";
+      std::cout << "-> tau_d,max "
+                << (b["tau_d_max_ms"].is_null() ? std::string("not found")
+                                                : format_number(b["tau_d_max_ms"].get<double>()) + " ms")
+                << " (" << b["pilots_reached"].get<int>() << " pilots reached PIOR >= the limit, "
+                << b["pilots_needed"].get<int>() << " needed)";
+      if (b.contains("ratio_to_first")) std::cout << ", " << format_number(b["ratio_to_first"].get<double>()) << " x the first";
+      std::cout << "\n";
+    }
+  }
   if (!s.db.empty()) std::cout << "  recorded in " << s.db << "\n";
   if (!s.screenshot.empty()) std::cout << "  screenshot " << s.screenshot << "\n";
   for (const auto& w : s.warnings) std::cout << "  warning: " << w << "\n";
@@ -90,6 +115,8 @@ int run(Args& a) {
   o.width_px = whole("--width", a.width);
   o.height_px = whole("--height", a.height);
   o.conductor_display = whole("--conductor-display", a.conductor_display);
+  o.session_pilot = whole("--rp", a.rp);
+  if (!o.session.empty() && a.aircraft_given) o.session_aircraft = o.aircraft;
   station::install_interrupt_handlers();
   const station::StationSummary s = station::run_station(o);
   if (a.json) std::cout << station::summary_json(s).dump(1) << std::endl;
@@ -109,7 +136,7 @@ int main(int argc, char** argv) {
   CLI::App app{"reckon-station: the predictive-display ground station (HUD, stick, delayed link, recording)"};
   Args a;
   station::StationOptions& o = a.o;
-  app.add_option("--aircraft", o.aircraft, "catalogue aircraft flown in process, and the predictor's model with --uav (utility-uav)");
+  auto* aircraft_opt = app.add_option("--aircraft", o.aircraft, "catalogue aircraft flown in process, and the predictor's model with --uav (utility-uav)");
   app.add_option("--model", o.model_file, "an aircraft TOML flown in process");
   app.add_option("--experiment", o.experiment_file, "a `reckon simulate` experiment TOML flown in process (its task, delay, pilot, compensator)");
   app.add_option("--uav", o.uav, "HOST:PORT of a MAVLink vehicle (reckon-uav): MANUAL_CONTROL goes there");
@@ -140,9 +167,12 @@ int main(int argc, char** argv) {
   app.add_option("--panel-screenshot", o.panel_screenshot, "write the conductor's panel's last frame as a PNG");
   app.add_option("--stick-calibration", o.stick_calibration, "stick calibration file (default ~/.config/reckon/sticks.json)");
   app.add_flag("--calibrate-stick", a.calibrate, "calibrate the joystick (centre, full aft, full forward) and save it");
+  app.add_option("--session", o.session, "fly a session file's whole test conduct (examples/sessions) into --db; resumes where the database stopped");
+  app.add_option("--rp", a.rp, "with --session: fly only this research pilot's points (default: every pilot)");
   app.add_flag("--json", a.json, "print one JSON document");
   try {
     app.parse(argc, argv);
+    a.aircraft_given = aircraft_opt->count() > 0;
     return run(a);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);

@@ -62,6 +62,28 @@ std::vector<PerturbedModel> derivative_perturbations(const airframe::Aircraft& a
   return out;
 }
 
+PerturbedModel moment_derivative_perturbation(const airframe::Aircraft& ac,
+                                              const std::vector<std::pair<std::string, double>>& fractions) {
+  if (!has_stability_derivatives(ac))
+    throw InputError("perturbation", ac.name,
+                     "needs an aircraft given by stability derivatives (the fractions scale Cm_alpha, Cm_q, Cm_delta_e)");
+  const char* names[] = {"Cm_alpha", "Cm_q", "Cm_delta_e"};
+  double ks[3] = {1, 1, 1};
+  std::string parameter;
+  std::vector<double> factors;
+  for (const auto& [name, f] : fractions) {
+    int i = 0;
+    while (i < 3 && name != names[i]) ++i;
+    if (i == 3) throw InputError("perturbation." + name, format_number(f), "must be Cm_alpha, Cm_q or Cm_delta_e");
+    if (!(f > -1 && f < 1)) throw InputError("perturbation." + name, format_number(f), "must be a fraction in (-1, 1)");
+    ks[i] = 1 + f;
+    parameter += (parameter.empty() ? "" : ",") + name;
+    factors.push_back(1 + f);
+  }
+  const airframe::Aircraft a = scaled_cm(ac, ks);
+  return {parameter, factors, a, a.pilot_model()};
+}
+
 std::vector<PerturbedModel> table_d4_perturbations(const airframe::Aircraft& ac, double f) {
   require_fraction(f);
   std::vector<PerturbedModel> out;

@@ -13,6 +13,7 @@
 // (hq's Bandwidth and Neal-Smith) are applied where hq and compensate are
 // both visible: apps/reckon/design_sensitivity.h.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "airframe/aircraft.h"
@@ -33,6 +34,13 @@ std::vector<PerturbedModel> literal_factor_perturbations(const airframe::Aircraf
 // 2 entries per parameter, Cm_alpha, Cm_q, Cm_delta_e. Empty when the
 // aircraft is not given by stability derivatives.
 std::vector<PerturbedModel> derivative_perturbations(const airframe::Aircraft& ac, double fraction);
+// One perturbation given by its fractions (a session's Table D.4 point:
+// {"Cm_alpha": -0.2, "Cm_q": -0.2, "Cm_delta_e": 0.2}); absent names are 0.
+// InputError naming "perturbation.NAME" for another name or a fraction
+// outside (-1, 1), and "perturbation" when the aircraft is not given by
+// stability derivatives.
+PerturbedModel moment_derivative_perturbation(const airframe::Aircraft& ac,
+                                              const std::vector<std::pair<std::string, double>>& fractions);
 // Table D.4: all eight sign combinations of (Cm_alpha, Cm_q, Cm_delta_e)
 // +/- fraction, the 2^3 factorial the flight test flew. Empty as above.
 std::vector<PerturbedModel> table_d4_perturbations(const airframe::Aircraft& ac, double fraction);

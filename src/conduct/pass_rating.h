@@ -4,9 +4,9 @@
 // conduct loop asks after every pass that ended normally, between passes
 // (never inside the real-time loop), and records the verdict with the pass.
 #include <string>
-#include <vector>
 
 #include "record/rows.h"
+#include "sim/metrics.h"
 
 namespace reckon::conduct {
 
@@ -24,10 +24,9 @@ struct FlownPass {
   double rmste_deg = 0, rmsde_deg = 0, percent_desired = 0, percent_adequate = 0;
   bool pio = false;                    // sim's PIO flag (sim/metrics.h)
   bool diverged = false;               // |theta| passed 90 deg
-  // The tracking error theta_T - theta (deg) at the display rate, for a
-  // rater that reads the oscillation itself; may be empty.
-  std::vector<double> tracking_error_deg;
-  double frame_s = 0;                  // spacing of tracking_error_deg
+  // The tracking error's oscillation (sim/metrics.h), for a rater that
+  // reads it (the model ratings).
+  sim::OscillationSummary oscillation;
 };
 
 struct PassVerdict {

@@ -105,9 +105,8 @@ void Pilot::validate() const {
 
 void TestPoint::validate() const {
   const int w = number / 1000, x = number / 100 % 10, y = number / 10 % 10;
-  const bool unnumbered_kind = kind == PointKind::warmup || kind == PointKind::worst_case || kind == PointKind::reset;
-  if (number == 0 && !unnumbered_kind)
-    throw InputError("test_point.number", "0", "may be 0 only for a warmup, worst_case or reset point");
+  if (number == 0 && kind == PointKind::matrix)
+    throw InputError("test_point.number", "0", "a matrix point needs its WXYZ number (0 only for the others)");
   if (number == 0 && label.empty())
     throw InputError("test_point.label", "''", "must name a point that has no number");
   if (number != 0 && (number < 1000 || number > 9999 || w == 0 || x == 0 || y == 0))

@@ -62,7 +62,8 @@ struct Pilot {
 struct TestPoint {
   // WXYZ (Section 5.5): W objective, X measure of performance, Y research
   // pilot, Z order; 1000-9999 with W, X, Y non-zero. 0 for the points the
-  // thesis did not number (warm-up, worst case, reset): they have a label.
+  // thesis did not number (warm-up, worst case, reset; build-up steps past
+  // 9): they have a label. Matrix points always have a number.
   int number = 0;
   // Unique in the session: the number as text, or e.g. "121R2" (objective 1,
   // MOP 2, RP 1, the second reset point); empty: the number as text.

@@ -44,7 +44,7 @@ CREATE TABLE test_point (
   planned_order INTEGER NOT NULL CHECK (planned_order >= 1),
   kind TEXT NOT NULL CHECK (kind IN ('matrix', 'warmup', 'worst_case', 'reset', 'buildup')),
   perturbation_json TEXT NOT NULL CHECK (json_valid(perturbation_json)),
-  CHECK (number IS NOT NULL OR kind IN ('warmup', 'worst_case', 'reset')),
+  CHECK (number IS NOT NULL OR kind <> 'matrix'),
   UNIQUE (session_id, number),
   UNIQUE (session_id, label)
 );
@@ -143,7 +143,7 @@ CREATE TABLE test_point_v2 (
   planned_order INTEGER NOT NULL CHECK (planned_order >= 1),
   kind TEXT NOT NULL CHECK (kind IN ('matrix', 'warmup', 'worst_case', 'reset', 'buildup')),
   perturbation_json TEXT NOT NULL CHECK (json_valid(perturbation_json)),
-  CHECK (number IS NOT NULL OR kind IN ('warmup', 'worst_case', 'reset')),
+  CHECK (number IS NOT NULL OR kind <> 'matrix'),
   UNIQUE (session_id, number),
   UNIQUE (session_id, label)
 );

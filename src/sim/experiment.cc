@@ -12,6 +12,7 @@
 #include "airframe/aircraft_toml.h"
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/toml_table.h"
 
 namespace reckon::sim {
 
@@ -20,105 +21,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kFt = 0.3048;
 
-std::string node_text(const toml::node& n) {
-  std::ostringstream os;
-  if (auto s = n.as_string()) os << s->get();
-  else n.visit([&](auto&& v) { os << v; });
-  return os.str();
-}
-
-class Table {
- public:
-  Table(const toml::table* t, std::string prefix) : t_(t), prefix_(std::move(prefix)) {}
-  bool has(const std::string& k) const { return t_ && t_->contains(k); }
-  std::string field(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
-  double number(const std::string& k, double def) {
-    seen_.insert(k);
-    if (!has(k)) return def;
-    const toml::node& n = *t_->get(k);
-    double v = 0;
-    if (auto i = n.as_integer()) v = static_cast<double>(i->get());
-    else if (auto f = n.as_floating_point()) v = f->get();
-    else throw InputError(field(k), node_text(n), "must be a number");
-    if (!std::isfinite(v)) throw InputError(field(k), node_text(n), "must be finite");
-    return v;
-  }
-  int integer(const std::string& k, int def) {
-    seen_.insert(k);
-    if (!has(k)) return def;
-    const toml::node& n = *t_->get(k);
-    auto i = n.as_integer();
-    if (!i) throw InputError(field(k), node_text(n), "must be an integer");
-    if (i->get() < -2147483647 || i->get() > 2147483647) throw InputError(field(k), node_text(n), "out of range");
-    return static_cast<int>(i->get());
-  }
-  bool boolean(const std::string& k, bool def) {
-    seen_.insert(k);
-    if (!has(k)) return def;
-    const toml::node& n = *t_->get(k);
-    auto b = n.as_boolean();
-    if (!b) throw InputError(field(k), node_text(n), "must be true or false");
-    return b->get();
-  }
-  std::string string(const std::string& k, const std::string& def) {
-    seen_.insert(k);
-    if (!has(k)) return def;
-    const toml::node& n = *t_->get(k);
-    auto s = n.as_string();
-    if (!s) throw InputError(field(k), node_text(n), "must be a string");
-    return s->get();
-  }
-  std::vector<double> numbers(const std::string& k) {
-    seen_.insert(k);
-    std::vector<double> out;
-    if (!has(k)) return out;
-    const toml::node& n = *t_->get(k);
-    auto a = n.as_array();
-    if (!a) throw InputError(field(k), node_text(n), "must be an array of numbers");
-    for (const auto& e : *a) {
-      if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
-      else if (auto f = e.as_floating_point()) out.push_back(f->get());
-      else throw InputError(field(k), node_text(n), "must be an array of numbers");
-    }
-    return out;
-  }
-  // A quantity given in one of several units: {suffix, factor}.
-  double quantity(const std::string& base, const std::vector<std::pair<std::string, double>>& units, double def_si) {
-    std::string found;
-    double v = def_si;
-    for (const auto& [suffix, f] : units) {
-      const std::string k = base + "_" + suffix;
-      if (has(k)) {
-        if (!found.empty()) throw InputError(field(k), node_text(*t_->get(k)), "given twice (also " + found + ")");
-        found = field(k);
-        v = number(k, 0) * f;
-      } else {
-        seen_.insert(k);
-      }
-    }
-    return v;
-  }
-  void mark(const std::string& k) { seen_.insert(k); }
-  void reject_unknown() const {
-    if (!t_) return;
-    for (const auto& [k, v] : *t_) {
-      const std::string key(k.str());
-      if (!seen_.count(key)) throw InputError(field(key), node_text(v), "unknown key");
-    }
-  }
-  const toml::table* sub(const std::string& k) {
-    seen_.insert(k);
-    if (!has(k)) return nullptr;
-    auto s = t_->get(k)->as_table();
-    if (!s) throw InputError(field(k), node_text(*t_->get(k)), "must be a table");
-    return s;
-  }
-
- private:
-  const toml::table* t_;
-  std::string prefix_;
-  std::set<std::string> seen_;
-};
+using Table = TomlTable;
+std::string node_text(const toml::node& n) { return toml_node_text(n); }
 
 // [delays]: the uplink / downlink split of the baseline and the added delay.
 void read_delays(Table t, LoopConfig& c) {
@@ -374,7 +278,9 @@ void read_run(Table& top, Experiment& ex) {
   ex.name = top.string("name", "experiment");
   top.string("description", "");
   top.mark("meta");
-  ex.seed = static_cast<std::uint64_t>(top.integer("seed", 1));
+  const std::int64_t seed = top.integer64("seed", 1);
+  if (seed < 0) throw InputError("seed", std::to_string(seed), "must be a whole number >= 0");
+  ex.seed = static_cast<std::uint64_t>(seed);
   ex.runs = top.integer("runs", 1);
   if (ex.runs < 1 || ex.runs > 10000000) throw InputError("runs", std::to_string(ex.runs), "must be in 1..10000000");
   ex.config.duration_s = top.number("duration_s", 0.0);

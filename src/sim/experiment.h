@@ -53,6 +53,7 @@
 #include <filesystem>
 #include <string>
 
+#include "compensate/factory.h"
 #include "sim/engine.h"
 #include "sim/pilot_request.h"
 
@@ -86,6 +87,12 @@ LoopConfig config_at_delay(const Experiment& e, double additional_s);
 // InputError naming compensator.spec for a bad spec.
 CompensatorHook make_compensator_hook(const std::string& spec, const airframe::Aircraft& aircraft,
                                       const std::filesystem::path& base_dir);
+// The same with the predictor built from another model (a perturbed one,
+// Table D.4), as compensate::SpecContext::predictor_model takes it.
+CompensatorHook make_compensator_hook(const std::string& spec, const airframe::Aircraft& aircraft,
+                                      const std::filesystem::path& base_dir,
+                                      const compensate::LoadedPredictorModel& predictor_model,
+                                      const std::string& predictor_model_label);
 
 // An analysed pilot for `loop`: fills the task- and rate-dependent defaults
 // (OCM: command RMS, rate window, forcing bandwidth), asks the resolver,

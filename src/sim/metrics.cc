@@ -19,7 +19,8 @@ void MetricOptions::validate() const {
   if (!(start_s >= 0)) throw InputError("metrics.start_s", format_number(start_s), "must be >= 0");
 }
 
-bool detect_pio(const double* e, int n, double dt, const MetricOptions& opt) {
+OscillationSummary analyse_oscillation(const double* e, int n, double dt, const MetricOptions& opt) {
+  OscillationSummary o;
   int run = 0, growing = 0;
   double prev_peak = 0;
   int last_cross = -1;
@@ -33,7 +34,11 @@ bool detect_pio(const double* e, int n, double dt, const MetricOptions& opt) {
       if (half <= opt.pio_max_half_period_s && peak >= opt.pio_amplitude_rad) {
         ++run;
         growing = (peak > prev_peak * 1.05 && run > 1) ? growing + 1 : 1;
-        if (run >= opt.pio_half_cycles || growing >= 4) return true;
+        ++o.qualifying_half_cycles;
+        o.longest_run = std::max(o.longest_run, run);
+        o.longest_growing = std::max(o.longest_growing, growing);
+        o.largest_peak_rad = std::max(o.largest_peak_rad, peak);
+        o.oscillating_s += half;
       } else {
         run = 0;
         growing = 0;
@@ -43,7 +48,11 @@ bool detect_pio(const double* e, int n, double dt, const MetricOptions& opt) {
     last_cross = i;
     peak = 0;
   }
-  return false;
+  return o;
+}
+
+bool detect_pio(const double* e, int n, double dt, const MetricOptions& opt) {
+  return analyse_oscillation(e, n, dt, opt).pio(opt);
 }
 
 RunMetrics compute_metrics(const std::vector<double>& t, const std::vector<double>& theta_T,
@@ -94,8 +103,10 @@ RunMetrics compute_metrics(const std::vector<double>& t, const std::vector<doubl
     }
     m.overshoot_pct = std::max(m.overshoot_pct, 100.0 * worst);
   }
-  if (first >= 0 && n > first + 1)
-    m.pio = detect_pio(e_track.data() + first, n - first, t[first + 1] - t[first], opt);
+  if (first >= 0 && n > first + 1) {
+    m.oscillation = analyse_oscillation(e_track.data() + first, n - first, t[first + 1] - t[first], opt);
+    m.pio = m.oscillation.pio(opt);
+  }
   return m;
 }
 

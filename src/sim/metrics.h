@@ -33,6 +33,20 @@ struct MetricOptions {
   void validate() const;
 };
 
+// The oscillation of the tracking error, in half-cycles between its zero
+// crossings: a half-cycle "qualifies" when it is shorter than
+// pio_max_half_period_s and peaks at pio_amplitude or more. The PIO flag is
+// longest_run >= pio_half_cycles or longest_growing >= 4 (a run whose peaks
+// each grow by more than 5 %).
+struct OscillationSummary {
+  int qualifying_half_cycles = 0;  // in the whole record
+  int longest_run = 0;             // consecutive qualifying half-cycles
+  int longest_growing = 0;         // consecutive qualifying, each peak > 1.05 x the previous
+  double largest_peak_rad = 0;     // of the qualifying half-cycles
+  double oscillating_s = 0;        // total length of the qualifying half-cycles (persistence)
+  bool pio(const MetricOptions& opt) const { return longest_run >= opt.pio_half_cycles || longest_growing >= 4; }
+};
+
 struct RunMetrics {
   double rmste_rad = 0, rmsde_rad = 0;
   double pct_desired = 0, pct_adequate = 0;
@@ -40,6 +54,7 @@ struct RunMetrics {
   bool pio = false;
   bool diverged = false;
   int samples = 0;
+  OscillationSummary oscillation;  // of the tracking error (empty when diverged)
 };
 
 struct StepInfo {
@@ -54,5 +69,7 @@ RunMetrics compute_metrics(const std::vector<double>& t, const std::vector<doubl
 
 // The PIO detector alone on an error history sampled at dt_s.
 bool detect_pio(const double* e, int n, double dt_s, const MetricOptions& opt);
+// The half-cycle analysis behind it.
+OscillationSummary analyse_oscillation(const double* e, int n, double dt_s, const MetricOptions& opt);
 
 }  // namespace reckon::sim

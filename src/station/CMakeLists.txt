@@ -16,7 +16,7 @@ reckon_module(station
           stick_calibration.cc fallback_stick.cc stick_input.cc video_source.cc
           station_options.cc station_experiment.cc station_recording.cc inprocess_flight.cc
           pilot_display.cc remote_flight.cc station_run.cc stick_calibration_procedure.cc
-          rating_scales.cc rating_dialog.cc pass_runner.cc
+          rating_scales.cc rating_dialog.cc pass_runner.cc session_conduct.cc
   DEPS reckon_common reckon_sim reckon_studies reckon_conduct reckon_record reckon_link reckon_compensate
        PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json Threads::Threads)
 add_subdirectory(test)

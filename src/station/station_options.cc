@@ -22,7 +22,9 @@ void StationOptions::validate() const {
   if (passes < 1 || passes > 1000) throw InputError("--passes", std::to_string(passes), "must be in 1..1000");
   if (display_hz < 10 || display_hz > 240) throw InputError("--rate", std::to_string(display_hz), "must be in 10..240 Hz");
   if (stick_hz < 10 || stick_hz > 1000) throw InputError("--stick-hz", std::to_string(stick_hz), "must be in 10..1000 Hz");
-  if (headless && pilot.empty()) throw InputError("--pilot", "(none)", "--headless needs a pilot model: neal-smith, crossover or ocm");
+  if (session_pilot < 0 || session_pilot > 9) throw InputError("--rp", std::to_string(session_pilot), "must be a pilot number 1..9");
+  if (session_pilot != 0 && session.empty()) throw InputError("--rp", std::to_string(session_pilot), "picks a pilot of a --session");
+  if (headless && pilot.empty() && session.empty()) throw InputError("--pilot", "(none)", "--headless needs a pilot model: neal-smith, crossover or ocm");
   if (pilot_number < 1 || pilot_number > 9) throw InputError("--pilot-number", std::to_string(pilot_number), "must be 1..9");
   if (!(pilot_experience_hours >= 0 && pilot_experience_hours < 1e5))
     throw InputError("--pilot-hours", format_number(pilot_experience_hours), "must be >= 0");

@@ -45,6 +45,11 @@ struct StationOptions {
   std::string panel_screenshot;  // PNG of the conductor's panel's last frame
   std::string stick_calibration;  // calibration file; empty: the default
   std::string data_dir;           // data folder (tasks); empty: the default
+  // A session file (conduct/session_file.h): the station flies its whole
+  // test conduct into db; the points set task, delay, compensator, seed.
+  std::string session;
+  int session_pilot = 0;         // --rp: fly this research pilot's points only; 0: every pilot
+  std::string session_aircraft;  // --aircraft given with --session: replaces the session's aircraft
 
   AircraftSource source() const { return uav.empty() ? AircraftSource::in_process : AircraftSource::uav; }
   // InputError naming the flag (--rate, --delay, ...) and the value.

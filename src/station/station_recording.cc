@@ -27,6 +27,14 @@ StationRecording::StationRecording(RecordingPlan plan) : plan_(std::move(plan)) 
   if (!has_point) recorder_->add_test_point(plan_.test_point);
 }
 
+StationRecording::StationRecording(std::unique_ptr<record::SessionRecorder> recorder)
+    : recorder_(std::move(recorder)) {}
+
+record::PassId StationRecording::begin_pass(const std::string& test_point_label, int pilot_number) {
+  pass_ = recorder_->begin_pass(test_point_label, pilot_number);
+  return pass_;
+}
+
 record::PassId StationRecording::begin_pass() {
   pass_ = recorder_->begin_pass(plan_.test_point.number, plan_.pilot.number);
   return pass_;

@@ -23,6 +23,11 @@ class StationRecording {
  public:
   // InputError("db", path, ...) when the file cannot be written.
   explicit StationRecording(RecordingPlan plan);
+  // A session's recording (session_conduct.h): the recorder is set up by the
+  // conduct, and each pass names its test point and pilot.
+  explicit StationRecording(std::unique_ptr<record::SessionRecorder> recorder);
+  record::PassId begin_pass(const std::string& test_point_label, int pilot_number);
+  record::SessionRecorder& recorder() { return *recorder_; }
   const std::string& path() const { return recorder_->path(); }
   bool resumed() const { return resumed_; }
   int incomplete_marked() const { return incomplete_marked_; }

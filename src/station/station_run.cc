@@ -13,6 +13,7 @@
 #include "station/pass_runner.h"
 #include "station/pilot_display.h"
 #include "station/remote_flight.h"
+#include "station/session_conduct.h"
 #include "station/station_experiment.h"
 
 namespace reckon::station {
@@ -170,6 +171,7 @@ StationSummary run_in_process(const StationOptions& o) {
 
 StationSummary run_station(const StationOptions& options) {
   options.validate();
+  if (!options.session.empty()) return run_session(options);
   if (options.source() == AircraftSource::uav) return run_remote(options);
   return run_in_process(options);
 }
@@ -227,6 +229,7 @@ nlohmann::json summary_json(const StationSummary& s) {
                       {"loop_late_ms", timing_json(s.loop_late_ms)},
                       {"warnings", s.warnings}};
   if (!s.db.empty()) j["db"] = s.db;
+  if (!s.session_report.is_null()) j["session"] = s.session_report;
   if (!s.screenshot.empty()) j["screenshot"] = s.screenshot;
   if (!s.gl_renderer.empty()) j["gl_renderer"] = s.gl_renderer;
   if (!s.experiment_toml.empty()) j["experiment_toml"] = s.experiment_toml;

@@ -50,6 +50,7 @@ struct StationSummary {
   double clock_offset_s = 0, round_trip_s = 0;
   std::int64_t telemetry_received = 0, datagrams_garbage = 0;
   std::vector<std::string> warnings;
+  nlohmann::json session_report;  // --session: build-up results, progress (null otherwise)
 };
 
 // SIGINT and SIGTERM end the current pass at its next event (it is recorded

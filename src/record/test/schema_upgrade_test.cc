@@ -100,7 +100,7 @@ TEST(SchemaUpgrade, VersionOneIsUpgradedInPlaceKeepingEveryRow) {
   EXPECT_FALSE(fk.step()) << "a foreign key is broken after the upgrade";
 }
 
-TEST(SchemaUpgrade, OnlyResetWarmupAndWorstCasePointsMayGoUnnumbered) {
+TEST(SchemaUpgrade, MatrixPointsMustBeNumberedOthersLabelled) {
   TestPoint p;
   p.kind = PointKind::matrix;
   p.label = "x";

@@ -271,6 +271,32 @@ TEST(Metrics, PioDetectorFlagsSustainedOscillationOnly) {
   EXPECT_FALSE(detect_pio(slow.data(), 1200, dt, o));
 }
 
+// The half-cycle analysis behind the flag, in closed form: sin(4t + 0.1)
+// crosses zero every pi/4 s (0.785 s, a qualifying half-cycle); 10 s hold
+// crossings at t = (k pi - 0.1)/4, k = 1..12, so 11 half-cycles between them.
+TEST(Metrics, OscillationSummaryCountsHalfCyclesAndGrowth) {
+  MetricOptions o;
+  const double dt = 1.0 / 120;
+  std::vector<double> osc, grow;
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * dt;
+    osc.push_back(2 * kDeg * std::sin(4.0 * t + 0.1));
+    // Peaks grow by e^(0.3 pi/4) = 1.27 per half-cycle, from 1.2 deg.
+    grow.push_back(1.2 * kDeg * std::exp(0.3 * t) * std::sin(4.0 * t + 0.1));
+  }
+  const OscillationSummary s = analyse_oscillation(osc.data(), 1200, dt, o);
+  EXPECT_EQ(s.qualifying_half_cycles, 11);
+  EXPECT_EQ(s.longest_run, 11);
+  EXPECT_EQ(s.longest_growing, 1);  // constant peaks never grow by 5 %
+  EXPECT_NEAR(s.largest_peak_rad, 2 * kDeg, 2 * kDeg * 1e-3);
+  EXPECT_NEAR(s.oscillating_s, 11 * M_PI / 4, dt);
+  EXPECT_TRUE(s.pio(o));
+  const OscillationSummary g = analyse_oscillation(grow.data(), 1200, dt, o);
+  EXPECT_EQ(g.longest_growing, 11);
+  EXPECT_TRUE(g.pio(o));
+  EXPECT_EQ(detect_pio(grow.data(), 1200, dt, o), g.pio(o));
+}
+
 TEST(Metrics, RmsAndBands) {
   std::vector<double> t, thT, eT, eD, th;
   for (int k = 0; k < 100; ++k) {

@@ -1,1 +1,0 @@
-#include "conduct/pass_rating.h"
