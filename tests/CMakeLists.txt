@@ -81,4 +81,9 @@ if(TARGET reckon-station)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/station_contracts.py
             $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> $<TARGET_FILE:reckon-uav>)
   set_tests_properties(station_contracts PROPERTIES TIMEOUT 600 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+  # Issue 14: session files flown headless, kill -9 and resume, export, stats.
+  add_test(NAME session_contracts
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/session_contracts.py
+            $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}/examples/sessions)
+  set_tests_properties(session_contracts PROPERTIES TIMEOUT 900 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
 endif()

@@ -58,18 +58,14 @@ PredictedPio predict_pio(const FlownPass& pass, const std::optional<double>& res
     p.rating = 1;
     p.reason = "no undesirable motion";
   }
-  int floor = 1;
-  if (resonance_db && *resonance_db > kLevel1ResonanceDb) floor = 2;
-  if (neal_smith_level && *neal_smith_level >= 3) floor = 3;
-  if (p.rating < floor) {
-    p.rating = floor;
-    p.reason += "; raised to " + std::to_string(floor) + " by the Neal-Smith resonance " +
-                fixed(resonance_db.value_or(0), 1) + " dB";
+  if (p.rating == 1 && resonance_db && *resonance_db > kLevel1ResonanceDb) {
+    p.rating = 2;
+    p.reason += "; raised to 2 by the Neal-Smith resonance " + fixed(*resonance_db, 1) + " dB (> 3 dB: motions in tight control)";
   }
   return p;
 }
 
-const ModelRater::Criteria& ModelRater::criteria(const std::string& compensation, double added_delay_s) {
+ModelRater::Criteria& ModelRater::criteria(const std::string& compensation, double added_delay_s) {
   const auto key = std::make_tuple(compensation, perturbation_json(perturbation_), added_delay_s);
   if (auto it = cache_.find(key); it != cache_.end()) return it->second;
   std::optional<compensate::LoadedPredictorModel> predictor;
@@ -95,8 +91,17 @@ const ModelRater::Criteria& ModelRater::criteria(const std::string& compensation
     c.ch.source = "ocm eq. 2.20";
   }
   c.ch.rating = round_to_scale(c.ch.regression);
+  c.sys = sys;
+  return cache_.emplace(key, std::move(c)).first->second;
+}
+
+// Only asked for when it can change a rating (a pass with no undesirable
+// motion): the analysis takes seconds on loops where it finds no pilot.
+void ModelRater::neal_smith(Criteria& c) {
+  if (c.neal_smith_done) return;
+  c.neal_smith_done = true;
   try {
-    const hq::NealSmithResult ns = hq::neal_smith(sys);
+    const hq::NealSmithResult ns = hq::neal_smith(c.sys);
     c.resonance_db = ns.resonance_db;
     c.neal_smith_level = ns.level;
     if (!ns.resonance_db) c.neal_smith_note = "Neal-Smith found no pilot";
@@ -105,7 +110,6 @@ const ModelRater::Criteria& ModelRater::criteria(const std::string& compensation
   } catch (const NumericalError& e) {
     c.neal_smith_note = std::string("Neal-Smith not applied: ") + e.what();
   }
-  return cache_.emplace(key, std::move(c)).first->second;
 }
 
 PredictedCooperHarper ModelRater::cooper_harper(const std::string& compensation, double added_delay_s) {
@@ -113,11 +117,16 @@ PredictedCooperHarper ModelRater::cooper_harper(const std::string& compensation,
 }
 
 PassVerdict ModelRater::rate(const FlownPass& pass) {
-  const Criteria& c = criteria(pass.compensation, pass.achieved_delay_s);
+  Criteria& c = criteria(pass.compensation, pass.achieved_delay_s);
   PassVerdict v;
   v.kind = PassVerdict::Kind::rated;
   v.cooper_harper = pass.diverged ? 10 : c.ch.rating;
-  const PredictedPio pio = predict_pio(pass, c.resonance_db, c.neal_smith_level);
+  PredictedPio pio = predict_pio(pass, std::nullopt, std::nullopt);
+  const bool asked_neal_smith = pio.rating == 1;
+  if (asked_neal_smith) {
+    neal_smith(c);
+    pio = predict_pio(pass, c.resonance_db, c.neal_smith_level);
+  }
   v.pio = pio.rating;
   std::ostringstream s;
   s << "model: CHR " << v.cooper_harper << " from ";
@@ -128,7 +137,7 @@ PassVerdict ModelRater::rate(const FlownPass& pass) {
       s << " (omega_BW " << fixed(*c.ch.omega_bw_rad_s, 2) << " rad/s, tau_p " << fixed(*c.ch.tau_p_s, 3) << " s)";
   }
   s << "; PIOR " << v.pio << ": " << pio.reason;
-  if (!c.neal_smith_note.empty()) s << "; " << c.neal_smith_note;
+  if (asked_neal_smith && !c.neal_smith_note.empty()) s << "; " << c.neal_smith_note;
   v.comment = s.str();
   return v;
 }

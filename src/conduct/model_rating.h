@@ -20,15 +20,19 @@
 //     thesis's adequate criterion, Section 5.1.2)                    -> 3
 //   undesirable motions, performance not compromised                 -> 2
 //   none                                                             -> 1
-// and no lower than the loop's Neal-Smith resonance suggests: 2 when the
-// closed-loop resonance passes the 3 dB of the Level 1 boundary, 3 when
-// Neal-Smith gives Level 3 (an assumption of reckon's, not the thesis's).
+// and a pass with no undesirable motion is rated 2 when the loop's
+// Neal-Smith closed-loop resonance passes the 3 dB of the Level 1 boundary:
+// the tight control the PIO scale asks about would show motions the model
+// pilot's own, looser control did not (an assumption of reckon's, not the
+// thesis's). Where Neal-Smith finds no pilot (it refuses most compensated
+// loops, docs/hq.md) the comment says so and the pass decides alone.
 #include <map>
 #include <optional>
 #include <string>
 #include <tuple>
 
 #include "conduct/pass_rating.h"
+#include "lti/delayed_system.h"
 #include "studies/model_source.h"
 
 namespace reckon::conduct {
@@ -64,11 +68,14 @@ class ModelRater : public PassRater {
  private:
   struct Criteria {
     PredictedCooperHarper ch;
+    lti::DelayedSystem sys;  // the loop, for Neal-Smith on demand
+    bool neal_smith_done = false;
     std::optional<double> resonance_db;
     std::optional<int> neal_smith_level;
     std::string neal_smith_note;
   };
-  const Criteria& criteria(const std::string& compensation, double added_delay_s);
+  Criteria& criteria(const std::string& compensation, double added_delay_s);
+  void neal_smith(Criteria& c);
   studies::LoadedModel model_;
   std::map<std::string, double> perturbation_;
   std::map<std::tuple<std::string, std::string, double>, Criteria> cache_;

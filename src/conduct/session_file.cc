@@ -60,6 +60,11 @@ SessionPilot read_pilot(const toml::table* t, const std::string& prefix) {
   s.model = p.string("model", "crossover");
   if (s.model != "crossover" && s.model != "neal-smith" && s.model != "ocm")
     throw InputError(p.field("model"), s.model, "must be crossover, neal-smith or ocm");
+  s.crossover_rad_s = p.number("crossover_rad_s", 1.5);
+  if (!(s.crossover_rad_s > 0.1 && s.crossover_rad_s <= 10))
+    throw InputError(p.field("crossover_rad_s"), format_number(s.crossover_rad_s), "must lie in (0.1, 10] rad/s");
+  if (p.has("crossover_rad_s") && s.model != "crossover")
+    throw InputError(p.field("crossover_rad_s"), format_number(s.crossover_rad_s), "is for model = crossover");
   p.reject_unknown();
   return s;
 }

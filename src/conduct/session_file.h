@@ -9,7 +9,8 @@
 //               (catalogue name) or aircraft_file, display_hz (30),
 //               sigma_w_ft_s (0: no turbulence), duration_s (0: the task's)
 //   [[pilot]]   number (1-9), experience_hours, role = "pilot" | "fte",
-//               model = "crossover" | "neal-smith" | "ocm" (headless conduct)
+//               model = "crossover" | "neal-smith" | "ocm" (headless conduct),
+//               crossover_rad_s (1.5; the crossover model's omega_c)
 //   [[objective]] number (W, 1-9), name, compensator (spec | "none"), task
 //               ("1A" | "1B" | "2A" | "2B" | "random"), passes (per point, 1),
 //               warmup_ms (best case; absent: no warm-up), worst_case_ms
@@ -35,6 +36,7 @@ namespace reckon::conduct {
 struct SessionPilot {
   record::Pilot pilot;               // number, experience, role
   std::string model = "crossover";   // the pilot model headless conduct flies
+  double crossover_rad_s = 1.5;      // the crossover model's omega_c: how tight the model pilot flies
 };
 
 // The task of a point: one of the four halves, or drawn at random (from the

@@ -133,7 +133,10 @@ StationExperiment pass_experiment(const StationOptions& o, const conduct::Sessio
   po.delay_s = tp.added_delay_s;
   po.compensator = tp.compensation == "none" ? "" : tp.compensation;
   po.task = std::string(record::to_string(tp.task));
-  if (o.headless) po.pilot = o.pilot.empty() ? pilot.model : o.pilot;
+  if (o.headless) {
+    po.pilot = o.pilot.empty() ? pilot.model : o.pilot;
+    po.crossover_rad_s = pilot.crossover_rad_s;
+  }
   po.seed = seed;
   po.passes = 1;
   po.sigma_w_ft_s = spec.sigma_w_ft_s;

@@ -40,7 +40,7 @@ std::string experiment_toml(const StationOptions& o) {
   s << "\n[pilot]\n";
   if (o.pilot == "neal-smith") s << "model = \"neal_smith\"\nfrom = \"analysis\"\n";
   else if (o.pilot == "ocm") s << "model = \"ocm\"\n";
-  else s << "model = \"crossover\"\nomega_c_rad_s = 1.5\ndelay_s = 0.25\nneuromuscular_s = 0.1\n";
+  else s << "model = \"crossover\"\nomega_c_rad_s = " << o.crossover_rad_s << "\ndelay_s = 0.25\nneuromuscular_s = 0.1\n";
   s << "\n[task]\nname = " << quoted(task_file_name(o.task)) << "\n";
   if (o.sigma_w_ft_s > 0) s << "\n[turbulence]\nmodel = \"von_karman_5_1\"\nsigma_w_ft_s = " << o.sigma_w_ft_s << "\n";
   if (!o.compensator.empty() && o.compensator != "none") s << "\n[compensator]\nspec = " << quoted(o.compensator) << "\n";

@@ -20,6 +20,7 @@ struct StationOptions {
   double telemetry_hz = 130;    // the vehicle's nominal telemetry rate (--uav): the estimator's step
   // The experiment.
   std::string pilot;            // empty: a person flies the stick; neal-smith | crossover | ocm
+  double crossover_rad_s = 1.5;  // the crossover pilot's omega_c (a session pilot's "gain")
   std::string task = "1A";      // 1A | 1B | 2A | 2B (data/tasks/mil1797a-*.csv)
   double delay_s = 0.0;         // added delay, on top of the baseline (N whole frames)
   std::string compensator;      // compensate's grammar; empty: none

@@ -31,11 +31,12 @@ TEST(ModelRating, EveryBranchOfThePioTree) {
   EXPECT_EQ(predict_pio(pass_with(3, 2, 1, 30), std::nullopt, std::nullopt).rating, 3);  // performance compromised
   EXPECT_EQ(predict_pio(pass_with(3, 2, 1, 70), std::nullopt, std::nullopt).rating, 2);
   EXPECT_EQ(predict_pio(pass_with(1, 1, 1, 70), std::nullopt, std::nullopt).rating, 1);
-  // The Neal-Smith floor: a resonance above 3 dB, and Level 3.
+  // A resonance above 3 dB turns "no motion" into 2, and changes nothing else.
   EXPECT_EQ(predict_pio(pass_with(0, 0, 0, 70), 2.9, 1).rating, 1);
   EXPECT_EQ(predict_pio(pass_with(0, 0, 0, 70), 4.0, 2).rating, 2);
-  EXPECT_EQ(predict_pio(pass_with(0, 0, 0, 70), 9.0, 3).rating, 3);
-  EXPECT_EQ(predict_pio(pass_with(9, 6, 4, 30), 9.0, 3).rating, 5);  // a floor never lowers
+  EXPECT_EQ(predict_pio(pass_with(0, 0, 0, 70), 30.0, 3).rating, 2);
+  EXPECT_EQ(predict_pio(pass_with(3, 2, 1, 30), 30.0, 3).rating, 3);
+  EXPECT_EQ(predict_pio(pass_with(9, 6, 4, 30), 9.0, 3).rating, 5);
 }
 
 TEST(ModelRating, CooperHarperIsEquation216OnTheLoopFlown) {
