@@ -15,6 +15,8 @@ PACKAGES=(
   # SDL2/OpenGL3 backends, Mesa's software OpenGL, stb's PNG writer, and an
   # X server without a screen for the rendering tests (.ci/run starts it).
   libsdl2-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri xvfb xauth fonts-dejavu-core
+  # xdotool types real X key events into the windows in the rating-dialog test.
+  xdotool
   # The session database export (src/record): MATLAB .mat files.
   libmatio-dev
   # The station's out-front video (GStreamer through appsink): the headers,

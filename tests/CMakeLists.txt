@@ -81,4 +81,11 @@ if(TARGET reckon-station)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/station_contracts.py
             $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> $<TARGET_FILE:reckon-uav>)
   set_tests_properties(station_contracts PROPERTIES TIMEOUT 600 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+  # The rating dialog (issue 14 item 3) in real windows, answered with real
+  # X key events (xdotool); skipped (77) without a display or xdotool.
+  add_test(NAME station_rating_contracts
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/rating_contracts.py
+            $<TARGET_FILE:reckon-station>)
+  set_tests_properties(station_rating_contracts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
 endif()

@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-conductor", [&o](std::int64_t) { o.conductor_panel = false; }, "no conductor's panel (it opens beside the pilot's window by default; F1 hides and shows it)");
   app.add_option("--conductor-display", a.conductor_display, "the monitor the conductor's panel opens on (0)");
   app.add_option("--panel-screenshot", o.panel_screenshot, "write the conductor's panel's last frame as a PNG");
+  app.add_flag("--no-rating", [&o](std::int64_t) { o.rating = false; }, "no rating dialog after each pass (it opens with a window and --db)");
   app.add_option("--stick-calibration", o.stick_calibration, "stick calibration file (default ~/.config/reckon/sticks.json)");
   app.add_flag("--calibrate-stick", a.calibrate, "calibrate the joystick (centre, full aft, full forward) and save it");
   app.add_flag("--json", a.json, "print one JSON document");

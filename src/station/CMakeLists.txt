@@ -17,6 +17,7 @@ reckon_module(station
           station_options.cc station_experiment.cc station_recording.cc inprocess_flight.cc
           pilot_display.cc remote_flight.cc station_run.cc stick_calibration_procedure.cc
           rating_scales.cc rating_dialog.cc pass_runner.cc
+          rating_handover.cc rating_conversation.cc dialog_rater.cc card_draw.cc pass_verdict.cc
   DEPS reckon_common reckon_sim reckon_studies reckon_conduct reckon_record reckon_link reckon_compensate
        PkgConfig::RECKON_STATION_UI PkgConfig::RECKON_STATION_VIDEO OpenGL::GL nlohmann_json::nlohmann_json Threads::Threads)
 add_subdirectory(test)

@@ -144,6 +144,11 @@ struct ConductorPanel::Impl {
     ImGui::PopStyleColor();
     ImGui::PopFont();
     ImGui::Separator();
+    // A pass being rated: above everything, full width.
+    for (const PanelSection& s : text.rating) {
+      draw_section(s);
+      ImGui::Separator();
+    }
     // Two columns: what is flown (configuration, pass, link, score) on the
     // left; how the station is doing (frame timing, stick, recorder) on the right.
     if (ImGui::BeginTable("columns", 2, ImGuiTableFlags_SizingStretchSame | ImGuiTableFlags_PadOuterX)) {

@@ -137,12 +137,20 @@ PanelText format_conductor_view(const ConductorView& view) {
   text.warnings = view.warnings;
   text.sections = {configuration(view.configuration), pass(view.pass), link_section(view.link),
                    timing_section(view.timing), stick(view.stick), recorder(view.recorder), score(view.score)};
+  if (view.rating) {
+    PanelSection r{"Rating", {}};
+    r.rows.push_back({"state", view.rating->state, view.rating->awaiting_conductor ? Emphasis::caution : Emphasis::normal});
+    for (const auto& [label, value] : view.rating->rows) r.rows.push_back({label, value});
+    text.rating.push_back(std::move(r));
+  }
   return text;
 }
 
 std::vector<std::string> panel_lines(const PanelText& text) {
   std::vector<std::string> lines;
   for (const auto& w : text.warnings) lines.push_back("warning: " + w);
+  for (const auto& s : text.rating)
+    for (const auto& r : s.rows) lines.push_back(s.title + " / " + r.label + ": " + r.value);
   for (const auto& s : text.sections)
     for (const auto& r : s.rows) lines.push_back(s.title + " / " + r.label + ": " + r.value);
   return lines;

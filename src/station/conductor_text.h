@@ -29,12 +29,14 @@ struct PanelSection {
 struct PanelText {
   std::vector<std::string> warnings;  // the view's warnings, in order; drawn in red above the sections
   std::vector<PanelSection> sections;  // Configuration, Pass, Link, Frame timing, Stick, Recorder, Score
+  std::vector<PanelSection> rating;    // "Rating" while a pass is rated (drawn above the sections), else empty
 };
 
 // Non-finite numbers print as "--" (a loop must never crash the panel).
 PanelText format_conductor_view(const ConductorView& view);
 
-// The same text as lines, "warning: ..." first, then "Title / label: value",
+// The same text as lines, "warning: ..." first, then "Title / label: value"
+// (the rating's first),
 // for a log or a test.
 std::vector<std::string> panel_lines(const PanelText& text);
 

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "link/link_monitor.h"
@@ -87,6 +88,15 @@ struct ConductorScore {
   double adequate_percent = 0.0;    // inside +/- 10 mil
 };
 
+// The pass just flown while it is rated (issue 14 item 3): what the pilot
+// has answered so far, then the result beside the configuration, and the
+// conductor's keys. Shown at the top of the panel; empty while flying.
+struct ConductorRating {
+  std::string state;                   // what is awaited: the pilot, or the conductor and his keys
+  bool awaiting_conductor = false;     // drawn amber: the conductor must act
+  std::vector<std::pair<std::string, std::string>> rows;  // label, value
+};
+
 struct ConductorView {
   ConductorConfiguration configuration;
   ConductorPass pass;
@@ -95,6 +105,7 @@ struct ConductorView {
   ConductorStick stick;
   ConductorRecorder recorder;
   ConductorScore score;
+  std::optional<ConductorRating> rating;  // between passes, while the pass is rated
   // One line each, newest last, shown in red at the top of the panel:
   // "stick unplugged: keyboard fallback", "no telemetry from 127.0.0.1:14591 for 5 s", ...
   std::vector<std::string> warnings;

@@ -50,10 +50,14 @@ ConductorCommand command_for_key(std::int32_t sdl_keycode, std::uint16_t sdl_key
   }
 }
 
-EventPump::EventPump(HudRenderer& hud, ConductorPanel* panel) : hud_(hud), panel_(panel) { commands_.reserve(16); }
+EventPump::EventPump(HudRenderer& hud, ConductorPanel* panel) : hud_(hud), panel_(panel) {
+  commands_.reserve(16);
+  typed_.reserve(16);
+}
 
 const std::vector<ConductorCommand>& EventPump::pump() {
   commands_.clear();
+  typed_.clear();
   auto report = [&](ConductorCommand c) {
     if (c == ConductorCommand::end_run) {
       if (run_ended_) return;  // once
@@ -70,6 +74,18 @@ const std::vector<ConductorCommand>& EventPump::pump() {
       panel_->handle_event(e);  // a close request hides it
     }
     if (e.type == SDL_QUIT) report(ConductorCommand::end_run);
+    if (capture_) {
+      const bool in_panel = id != 0 && panel_ && id == panel_->window_id();
+      if (e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_F1 && e.key.repeat == 0) {
+        if (panel_) panel_->toggle();
+        report(ConductorCommand::toggle_panel);
+      } else if (e.type == SDL_KEYDOWN && (e.key.repeat == 0 || e.key.keysym.sym == SDLK_BACKSPACE)) {
+        typed_.push_back({false, e.key.keysym.sym, e.key.keysym.mod, {}, in_panel});
+      } else if (e.type == SDL_TEXTINPUT) {
+        typed_.push_back({true, 0, 0, e.text.text, in_panel});
+      }
+      continue;
+    }
     if (e.type == SDL_KEYDOWN && e.key.repeat == 0) {
       const ConductorCommand c = command_for_key(e.key.keysym.sym, e.key.keysym.mod);
       if (c == ConductorCommand::toggle_panel && panel_) panel_->toggle();

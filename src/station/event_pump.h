@@ -13,6 +13,7 @@
 //    T trim_shot (Appendix C.4.2). Held keys' auto-repeat is ignored; the
 //    arrow keys are left to the keyboard stick (StickInput reads them).
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +29,16 @@ std::string_view to_string(ConductorCommand command);  // "none", "toggle panel"
 // for keys that are not the conductor's, or with Ctrl, Alt or GUI held.
 ConductorCommand command_for_key(std::int32_t sdl_keycode, std::uint16_t sdl_keymod);
 
+// A key or typed text for the rating dialog (issue 14 item 3), while the
+// pump captures typing.
+struct TypedInput {
+  bool is_text = false;
+  std::int32_t keycode = 0;  // SDL_Keycode (a key)
+  std::uint16_t keymod = 0;  // SDL_Keymod
+  std::string text;          // SDL_TEXTINPUT's UTF-8 (text)
+  bool from_panel = false;   // typed in the conductor's panel
+};
+
 class EventPump {
  public:
   // The windows must outlive the pump; `panel` may be null (no panel).
@@ -39,11 +50,21 @@ class EventPump {
   const std::vector<ConductorCommand>& pump();
   bool run_ended() const { return run_ended_; }  // end_run has been reported
 
+  // While the rating dialog is up, the keys (auto-repeat only for
+  // Backspace) and typed text are the dialog's: pump() leaves them in
+  // typed(), in order, and they are not the conductor's commands (a Space or
+  // a 't' in a comment must not pause or take a trim shot). F1 and closing
+  // the pilot's window still work.
+  void capture_typing(bool on) { capture_ = on; }
+  const std::vector<TypedInput>& typed() const { return typed_; }
+
  private:
   HudRenderer& hud_;
   ConductorPanel* panel_;
   std::vector<ConductorCommand> commands_;
+  std::vector<TypedInput> typed_;
   bool run_ended_ = false;
+  bool capture_ = false;
 };
 
 }  // namespace reckon::station

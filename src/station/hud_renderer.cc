@@ -11,6 +11,7 @@
 
 #include "common/error.h"
 #include "station/gl_window.h"
+#include "station/card_draw.h"
 #include "station/hud_draw.h"
 
 namespace reckon::station {
@@ -120,6 +121,13 @@ void HudRenderer::draw(const HudState& state, const RgbImage* video) {
                   ImVec2(x0 + w, h));
   }
   draw_hud(list, m.geometry, state, m.fonts, video == nullptr);
+  m.window.end_frame();
+}
+
+void HudRenderer::draw_card(const TextCard& card) {
+  Impl& m = *impl_;
+  m.window.begin_frame();
+  draw_text_card(*ImGui::GetBackgroundDrawList(), m.geometry, card, m.fonts);
   m.window.end_frame();
 }
 

@@ -18,6 +18,7 @@
 #include "station/hud_geometry.h"
 #include "station/hud_state.h"
 #include "station/image.h"
+#include "station/text_card.h"
 
 union SDL_Event;
 
@@ -48,6 +49,9 @@ class HudRenderer {
   // as the out-front background in place of the synthetic scene: scaled to
   // the window's height (the camera's 37 deg), centred, its aspect kept.
   void draw(const HudState& state, const RgbImage* video = nullptr);
+  // Between passes: `card` on a dark background over the whole window (the
+  // rating dialog, card_draw.h), shown and read back like a frame.
+  void draw_card(const TextCard& card);
   int frames_drawn() const;
 
   // The last frame drawn, read back from the GPU; InputError before the

@@ -1,5 +1,7 @@
 #include "station/pilot_display.h"
 
+#include <SDL.h>
+
 #include <cmath>
 
 #include "common/error.h"
@@ -152,11 +154,64 @@ void PilotDisplay::show_conductor(const DisplayFrame& f, double render_us, std::
   }
 }
 
+void PilotDisplay::end_rating() {
+  conversation_.reset();
+  view_.rating.reset();
+  if (text_input_ != text_input_before_) text_input_before_ ? SDL_StartTextInput() : SDL_StopTextInput();
+  text_input_ = text_input_before_;
+}
+
+// Between passes: the loop thread waits in DialogRater::rate() for this.
+void PilotDisplay::serve_rating(EventPump& pump) {
+  bool changed = false;
+  if (!conversation_) {
+    std::optional<RatingRequest> request = rating_->take();
+    if (!request) return;
+    conversation_.emplace(request->pass);
+    request_id_ = request->id;
+    pump.capture_typing(true);
+    text_input_before_ = text_input_ = SDL_IsTextInputActive() == SDL_TRUE;
+    changed = true;
+  } else {
+    conversation_->set_panel_shown(panel_ && panel_->visible());
+    for (const TypedInput& t : pump.typed()) {
+      const Seat seat = t.from_panel ? Seat::conductor_panel : Seat::pilot_window;
+      changed = (t.is_text ? conversation_->text(t.text, seat) : conversation_->key(t.keycode, t.keymod, seat)) || changed;
+    }
+  }
+  // Text input (SDL_TEXTINPUT) only while a comment or a reason is typed.
+  if (conversation_->wants_text() != text_input_) {
+    text_input_ = !text_input_;
+    text_input_ ? SDL_StartTextInput() : SDL_StopTextInput();
+  }
+  // Redrawn when something changed, and a few times a second (an exposed
+  // window is repainted from the last frame only when drawn).
+  const double now = link::monotonic_s();
+  if (changed || now - last_card_s_ > 0.25) {
+    renderer_->draw_card(conversation_->pilot_card());
+    if (panel_) {
+      view_.rating = conversation_->conductor_rating();
+      view_.pass.phase = PassPhase::finished;
+      panel_->draw(view_);
+    }
+    last_card_s_ = now;
+  }
+  if (conversation_->phase() == RatingConversation::Phase::finished) {
+    rating_->answer(request_id_, *conversation_->outcome());
+    pump.capture_typing(false);
+    end_rating();
+  }
+}
+
 void PilotDisplay::run(FramePipe& pipe, StationControls& controls) {
   struct Gone {
     FramePipe& p;
-    ~Gone() { p.consumer_gone(); }
-  } gone{pipe};
+    RatingHandover* rating;
+    ~Gone() {
+      if (rating) rating->cancel();
+      p.consumer_gone();
+    }
+  } gone{pipe, rating_};
   EventPump pump(*renderer_, panel_.get());
   DisplayFrame f;
   for (;;) {
@@ -165,6 +220,10 @@ void PilotDisplay::run(FramePipe& pipe, StationControls& controls) {
       if (c == ConductorCommand::end_run) controls.stop = true;      // the pilot's window was closed
       if (c == ConductorCommand::start_pause) controls.paused = !controls.paused;
       if (c == ConductorCommand::trim_shot) controls.trim_request = true;
+    }
+    if (rating_) {
+      if (controls.stop) rating_->cancel();  // the window was closed: a rating asked now or later ends the session
+      else serve_rating(pump);
     }
     if (!pipe.take(f, 0.01)) {
       if (pipe.closed()) break;
@@ -187,6 +246,7 @@ void PilotDisplay::run(FramePipe& pipe, StationControls& controls) {
     show_conductor(f, render_s * 1e6, skipped + (missed ? 1 : 0));
     pipe.done();
   }
+  if (conversation_) end_rating();  // the run ended during a rating (stopped, interrupted)
 }
 
 }  // namespace reckon::station

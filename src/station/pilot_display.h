@@ -16,6 +16,8 @@
 #include "station/frame_timing.h"
 #include "station/conductor_panel.h"
 #include "station/event_pump.h"
+#include "station/rating_conversation.h"
+#include "station/rating_handover.h"
 #include "station/hud_renderer.h"
 #include "station/station_recording.h"
 #include "station/video_source.h"
@@ -46,6 +48,13 @@ class PilotDisplay {
   // pass ends, the run goes on), Space toggles `paused`, T asks for a trim
   // shot; closing the pilot's window ends the run.
   void run(FramePipe& pipe, StationControls& controls);
+  // The rating dialog between passes (issue 14 item 3): run() takes the
+  // requests a DialogRater posts to `h`, shows the RatingConversation (the
+  // pilot's card in the pilot's window in place of the HUD, the result on
+  // the conductor's panel), routes the keys and typed text to it (SDL text
+  // input on while a comment or reason is typed) and answers. When run()
+  // ends the hand-over is cancelled, so no rater waits on a display gone.
+  void rate_with(RatingHandover* h) { rating_ = h; }
   // Draws one frame (also used headless for --screenshot).
   double draw(const DisplayFrame& f);
   void screenshot(const std::string& path) const { renderer_->screenshot(path); }
@@ -62,6 +71,8 @@ class PilotDisplay {
   StationRecording* recording_;
   // `missed`: frames missed up to this one (skipped ones and this one if late).
   void show_conductor(const DisplayFrame& f, double render_us, std::int64_t missed);
+  void serve_rating(EventPump& pump);
+  void end_rating();
 
   std::unique_ptr<HudRenderer> renderer_;
   std::unique_ptr<ConductorPanel> panel_;
@@ -80,6 +91,11 @@ class PilotDisplay {
   std::map<int, std::int64_t> missed_;
   int last_pass_ = 0;
   std::int64_t last_index_ = -1;
+  RatingHandover* rating_ = nullptr;
+  std::optional<RatingConversation> conversation_;
+  std::uint64_t request_id_ = 0;
+  double last_card_s_ = 0;
+  bool text_input_ = false, text_input_before_ = false;
 };
 
 }  // namespace reckon::station

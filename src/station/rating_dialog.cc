@@ -4,6 +4,12 @@
 
 namespace reckon::station {
 
+void pop_utf8(std::string& s) {
+  // Continuation bytes are 10xxxxxx: drop them and their lead byte.
+  while (!s.empty() && (static_cast<unsigned char>(s.back()) & 0xC0) == 0x80) s.pop_back();
+  if (!s.empty()) s.pop_back();
+}
+
 std::string RatingDialog::prompt() const {
   switch (step_) {
     case Step::ch_controllable: return "Cooper-Harper: is it controllable?";
@@ -108,7 +114,7 @@ bool RatingDialog::key(char c) {
     }
     if (c == '\b') {
       if (r_.comment.empty()) back();
-      else r_.comment.pop_back();
+      else pop_utf8(r_.comment);
       return true;
     }
     if (static_cast<unsigned char>(c) < 32) return false;

@@ -4,7 +4,8 @@
 // Cooper-Harper tree, the rating within its branch, the PIO tree, then a
 // free-text comment. Keys: y / n answer a question; 1-9 and 0 (= 10) pick
 // a Cooper-Harper rating, only inside the branch; Backspace goes back one
-// question (or deletes a character of the comment); Enter ends the
+// question (or deletes a character of the comment, a whole UTF-8
+// sequence, as SDL's text input gives it); Enter ends the
 // comment. The finished result passes check_cooper_harper and check_pio.
 #include <string>
 #include <vector>
@@ -12,6 +13,9 @@
 #include "station/rating_scales.h"
 
 namespace reckon::station {
+
+// Removes the last character (one UTF-8 sequence) of `s`, if any.
+void pop_utf8(std::string& s);
 
 struct RatingResult {
   CooperHarperAnswers ch;
@@ -39,6 +43,8 @@ class RatingDialog {
   bool key(char c);
   // The answers so far; InputError until done().
   const RatingResult& result() const;
+  // The answers given so far, done or not (the pilot's window lists them).
+  const RatingResult& answers() const { return r_; }
 
  private:
   void answer(bool yes);

@@ -52,6 +52,34 @@ std::vector<int> cooper_harper_ratings(CooperHarperBranch b) {
   return {};
 }
 
+std::string_view cooper_harper_description(int rating) {
+  static constexpr std::string_view words[] = {
+      "Excellent, highly desirable: pilot compensation not a factor for desired performance",
+      "Good, negligible deficiencies: pilot compensation not a factor for desired performance",
+      "Fair, some mildly unpleasant deficiencies: minimal compensation for desired performance",
+      "Minor but annoying deficiencies: desired performance needs moderate compensation",
+      "Moderately objectionable deficiencies: adequate performance needs considerable compensation",
+      "Very objectionable but tolerable deficiencies: adequate performance needs extensive compensation",
+      "Major deficiencies: adequate performance not attainable with maximum tolerable compensation",
+      "Major deficiencies: considerable compensation needed just for control",
+      "Major deficiencies: intense compensation needed to retain control",
+      "Major deficiencies: control will be lost during some part of the required operation"};
+  if (rating < 1 || rating > 10) throw InputError("cooper_harper", std::to_string(rating), "must be 1-10");
+  return words[rating - 1];
+}
+
+std::string_view pio_description(int rating) {
+  static constexpr std::string_view words[] = {
+      "No tendency for the pilot to induce undesirable motions",
+      "Undesirable motions in abrupt manoeuvres or tight control; pilot technique prevents or removes them",
+      "Undesirable motions easily induced; prevented only at the cost of task performance or considerable effort",
+      "Oscillations in abrupt manoeuvres or tight control; the pilot must reduce gain or abandon the task",
+      "Divergent oscillations in abrupt manoeuvres or tight control; the pilot must open the loop",
+      "Normal pilot control or a disturbance may cause divergent oscillation; the pilot must open the loop"};
+  if (rating < 1 || rating > 6) throw InputError("pio", std::to_string(rating), "must be 1-6");
+  return words[rating - 1];
+}
+
 int cooper_harper_level(int rating) {
   if (rating < 1 || rating > 10) throw InputError("cooper_harper", std::to_string(rating), "must be 1-10");
   return rating <= 3 ? 1 : rating <= 6 ? 2 : rating <= 9 ? 3 : 4;

@@ -35,6 +35,11 @@ struct CooperHarperAnswers {
 CooperHarperBranch cooper_harper_branch(const CooperHarperAnswers& a);
 // The ratings a branch allows: {1, 2, 3}, {4, 5, 6}, {7, 8, 9} or {10}.
 std::vector<int> cooper_harper_ratings(CooperHarperBranch b);
+// The scale's words for a rating (criteria.md 6.1 and 6.2), shown beside
+// the choices: "Minor but annoying deficiencies: desired performance needs
+// moderate compensation". InputError outside 1-10 / 1-6.
+std::string_view cooper_harper_description(int rating);
+std::string_view pio_description(int rating);
 // Level 1 (CHR 1-3), 2 (4-6), 3 (7-9), 4 (10): thesis 2.3.1.
 int cooper_harper_level(int rating);
 // InputError("cooper_harper", rating, ...) unless the rating lies in the

@@ -20,6 +20,7 @@
 #include "sim/random.h"
 #include "station/frame_pipe.h"
 #include "station/pass_runner.h"
+#include "station/pass_verdict.h"
 #include "station/pilot_display.h"
 #include "station/station_experiment.h"
 #include "station/station_recording.h"
@@ -384,15 +385,21 @@ StationSummary run_remote(const StationOptions& o) {
   loop_late_ms.reserve(1 << 16);
   LastFrame last(window ? &pipe : nullptr);
 
+  RatingHandover handover;
+  const auto rater = make_dialog_rater(o, display.get(), rec ? &*rec : nullptr, handover, stop, &interrupted());
   auto fly = [&] {
-    for (int pass = 1; pass <= o.passes && !stop && !interrupted(); ++pass) {
+    for (int pass = 1, attempt = 1; pass <= o.passes && !stop && !interrupted(); ++pass) {
       if (rec) rec->begin_pass();
       RemotePass rp(o, e, sock, vehicle, clock, stick.get(), &last, rec ? &*rec : nullptr, !window, stop, abort_pass);
-      PassSummary ps = rp.fly(pass, sum, estimator_us, loop_late_ms);
+      PassSummary ps = rp.fly(static_cast<int>(sum.passes.size()) + 1, sum, estimator_us, loop_late_ms);
       if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
       if (rec) record_pass_end(*rec, ps);
       sum.passes.push_back(ps);
       abort_pass = false;
+      const AfterPass next = rate_pass(rater.get(), rec ? &*rec : nullptr, ps, attempt, 1.0 / e.config.rates.display_hz);
+      if (next == AfterPass::stop) break;
+      attempt = next == AfterPass::refly ? attempt + 1 : 1;
+      if (next == AfterPass::refly) --pass;  // the same pass again
     }
   };
   run_passes(o, display.get(), pipe, controls, fly, last, sum);

@@ -43,6 +43,7 @@ struct StationOptions {
   bool conductor_panel = true;  // the conductor's window (not headless)
   int conductor_display = 0;    // the monitor it opens on (SDL's index)
   std::string panel_screenshot;  // PNG of the conductor's panel's last frame
+  bool rating = true;  // with a window and --db: the rating dialog after each pass (--no-rating: none)
   std::string stick_calibration;  // calibration file; empty: the default
   std::string data_dir;           // data folder (tasks); empty: the default
 

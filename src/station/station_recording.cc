@@ -70,6 +70,20 @@ void StationRecording::void_pass(const std::string& reason) {
   pass_ = 0;
 }
 
+void StationRecording::add_rating(record::PassId pass, int cooper_harper, int pio, const std::string& comment) {
+  record::Rating r;
+  r.pass = pass;
+  r.cooper_harper = cooper_harper;
+  r.pio = pio;
+  r.comment = comment;
+  recorder_->add_rating(r);
+}
+
+void StationRecording::void_pass(record::PassId pass, const std::string& reason) {
+  recorder_->void_pass(pass, reason);
+  if (pass == pass_) pass_ = 0;
+}
+
 void StationRecording::finish_pass(const record::PassMetrics& m) {
   if (std::isfinite(m.rmste_deg) && std::isfinite(m.rmsde_deg)) return end_pass(m);
   void_pass("diverged: RMSTE " + std::to_string(m.rmste_deg) + " deg (|theta| passed 90 deg or a value was not finite)");

@@ -36,9 +36,15 @@ class StationRecording {
   void void_pass(const std::string& reason);
   // end_pass, or void_pass when the metrics are not finite.
   void finish_pass(const record::PassMetrics& m);
+  // After a pass has ended (issue 14 item 3): its ratings stored with it
+  // (record::SessionRecorder::add_rating: one per complete pass), or the
+  // conductor's void of a pass already ended, with his reason.
+  void add_rating(record::PassId pass, int cooper_harper, int pio, const std::string& comment);
+  void void_pass(record::PassId pass, const std::string& reason);
   void note(const std::string& kind, const std::string& text);
   record::RecorderStatus status() const { return recorder_->status(); }
   record::PassId pass() const { return pass_; }
+  const RecordingPlan& plan() const { return plan_; }
 
  private:
   RecordingPlan plan_;

@@ -11,6 +11,7 @@
 #include "sim/random.h"
 #include "station/inprocess_flight.h"
 #include "station/pass_runner.h"
+#include "station/pass_verdict.h"
 #include "station/pilot_display.h"
 #include "station/remote_flight.h"
 #include "station/station_experiment.h"
@@ -110,12 +111,14 @@ StationSummary run_in_process(const StationOptions& o) {
   std::atomic<bool>& abort_pass = controls.abort_pass;
   TimingSeries estimator_us, loop_late_ms;
   const bool show_bar = !e.compensator_spec.empty() && e.compensator_spec != "none";
+  RatingHandover handover;
+  const auto rater = make_dialog_rater(o, display.get(), rec ? &*rec : nullptr, handover, stop, &g_interrupted);
 
   auto fly_passes = [&] {
-    for (int pass = 1; pass <= o.passes && !stop && !g_interrupted; ++pass) {
+    for (int pass = 1, attempt = 1; pass <= o.passes && !stop && !g_interrupted; ++pass) {
       InProcessPassOptions po;
       po.realtime = realtime;
-      po.pass = pass;
+      po.pass = static_cast<int>(sum.passes.size()) + 1;  // the display counts flights: a re-fly is a new one
       po.stick = stick.get();
       po.sink = &last;
       po.recording = rec ? &*rec : nullptr;
@@ -150,6 +153,10 @@ StationSummary run_in_process(const StationOptions& o) {
       if (rec) record_pass_end(*rec, ps);
       sum.passes.push_back(ps);
       abort_pass = false;
+      const AfterPass next = rate_pass(rater.get(), rec ? &*rec : nullptr, ps, attempt, 1.0 / e.config.rates.display_hz);
+      if (next == AfterPass::stop) break;
+      attempt = next == AfterPass::refly ? attempt + 1 : 1;
+      if (next == AfterPass::refly) --pass;  // the same pass (and seed) again
     }
   };
 
