@@ -13,14 +13,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "common/error.h"
+#include "station/card_draw.h"
 #include "station/event_pump.h"
 #include "station/hud_renderer.h"
+#include "station/rating_conversation.h"
 
 namespace reckon::station {
 namespace {
@@ -368,6 +371,86 @@ TEST_F(ConductorPanelRender, EventsGoToTheirWindowAndKeysComeBackAsCommands) {
   EXPECT_TRUE(pump.run_ended());
   EXPECT_FALSE(hud.open());
   EXPECT_TRUE(pump.pump().empty());
+}
+
+
+// The rating dialog (issue 14 item 3): while the pump captures typing, keys
+// and text come back in order for the dialog, tagged with their window, and
+// Space, T and Esc are no commands (they are a comment's); F1 and closing
+// the pilot's window still are.
+TEST_F(ConductorPanelRender, WhileTheRatingIsTypedKeysAndTextAreTheDialogsNotCommands) {
+  HudRenderer hud(HudWindowOptions{640, 480});
+  panel_->show();
+  EventPump pump(hud, panel_.get());
+  pump.pump();
+  using C = ConductorCommand;
+  pump.capture_typing(true);
+  SDL_Event text{};
+  text.type = SDL_TEXTINPUT;
+  text.text.windowID = hud.window_id();
+  std::snprintf(text.text.text, sizeof text.text.text, "%s", "t ");
+  push(key(hud.window_id(), SDLK_SPACE));
+  push(key(hud.window_id(), SDLK_t));
+  push(text);
+  push(key(hud.window_id(), SDLK_BACKSPACE, 1));  // Backspace repeats
+  push(key(hud.window_id(), SDLK_y, 1));          // other keys do not
+  push(key(panel_->window_id(), SDLK_ESCAPE));
+  EXPECT_TRUE(pump.pump().empty());
+  const std::vector<TypedInput>& t = pump.typed();
+  ASSERT_EQ(t.size(), 5u);
+  EXPECT_EQ(t[0].keycode, SDLK_SPACE);
+  EXPECT_EQ(t[1].keycode, SDLK_t);
+  EXPECT_TRUE(t[2].is_text);
+  EXPECT_EQ(t[2].text, "t ");
+  EXPECT_EQ(t[3].keycode, SDLK_BACKSPACE);
+  EXPECT_FALSE(t[3].from_panel);
+  EXPECT_EQ(t[4].keycode, SDLK_ESCAPE);
+  EXPECT_TRUE(t[4].from_panel);
+  push(key(hud.window_id(), SDLK_F1));
+  EXPECT_EQ(pump.pump(), std::vector<C>{C::toggle_panel});
+  EXPECT_TRUE(pump.typed().empty());
+  pump.capture_typing(false);
+  push(key(hud.window_id(), SDLK_SPACE));
+  EXPECT_EQ(pump.pump(), std::vector<C>{C::start_pause});
+  EXPECT_TRUE(pump.typed().empty());
+}
+
+// The pilot's card: the card's background over the whole window but for
+// its text, the question in its colour; the same card drawn for a pass of
+// another configuration is the same picture. The panel's text leads with
+// the Rating section, the configuration in it.
+TEST_F(ConductorPanelRender, ThePilotsCardAndThePanelsRatingSection) {
+  HudRenderer hud(HudWindowOptions{640, 480});
+  conduct::FlownPass a, b;
+  a.planned_delay_s = 0.1;
+  b.planned_delay_s = 0.3;
+  b.compensation = "kalman";
+  b.point_label = "1214";
+  RatingConversation ca(a), cb(b);
+  for (RatingConversation* c : {&ca, &cb})
+    for (SDL_Keycode k : {SDLK_y, SDLK_y, SDLK_n}) c->key(k, KMOD_NONE);
+  hud.draw_card(ca.pilot_card());
+  const RgbImage pa = hud.read_frame();
+  hud.draw_card(cb.pilot_card());
+  const RgbImage pb = hud.read_frame();
+  EXPECT_TRUE(pa.rgb == pb.rgb) << "the pilot's card differs with the configuration";
+  int background = 0, question = 0;
+  for (int y = 0; y < pa.height; ++y)
+    for (int x = 0; x < pa.width; ++x) {
+      background += pa.at(x, y) == card_palette::kBackground;
+      question += pa.at(x, y) == card_palette::kQuestion;
+    }
+  EXPECT_GT(background, pa.width * pa.height * 8 / 10);
+  EXPECT_GT(question, 100);  // the question's glyph cores
+
+  ConductorView v = healthy_view();
+  v.rating = cb.conductor_rating();
+  panel_->draw(v);
+  const auto lines = panel_lines(panel_->last_text());
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0], "Rating / state: pilot rating: " + cb.dialog().prompt());
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "Rating / added delay: 300 ms planned, 0 ms achieved"), lines.end());
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "Rating / compensation: kalman"), lines.end());
 }
 
 }  // namespace
