@@ -40,6 +40,7 @@ std::string text_or(const std::string& s, const char* otherwise) { return s.empt
 
 PanelSection configuration(const ConductorConfiguration& c) {
   PanelSection s{"Configuration", {}};
+  if (!c.test_point.empty()) s.rows.push_back({"test point", c.test_point});
   s.rows.push_back({"aircraft", text_or(c.aircraft, kUnknown)});
   s.rows.push_back({"source", c.uav_endpoint.empty() ? "in-process" : "uav " + c.uav_endpoint});
   s.rows.push_back({"compensator", text_or(c.compensator, "none")});

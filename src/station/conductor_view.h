@@ -25,6 +25,7 @@ struct ConductorConfiguration {
   std::string task;          // "1A", "1B", "2A", "2B"
   double planned_added_delay_s = 0.0;  // the buffered added delay (N frames) or the relay's
   double display_rate_hz = 30.0;
+  std::string test_point;    // a session's point: "1214 (matrix), RP1, 3 of 11"; empty outside a session
 };
 
 enum class PassPhase { ready, running, paused, finished };

@@ -15,7 +15,7 @@ std::unique_ptr<conduct::PassRater> make_dialog_rater(const StationOptions& o, P
   return std::make_unique<DialogRater>(handover, stop, interrupted);
 }
 
-conduct::FlownPass flown_pass(const StationRecording& recording, const PassSummary& ps, int attempt, double frame_s) {
+conduct::FlownPass flown_pass(const StationRecording& recording, const PassSummary& ps, int attempt) {
   const RecordingPlan& plan = recording.plan();
   conduct::FlownPass p;
   p.point_label = std::to_string(plan.test_point.number);
@@ -32,17 +32,15 @@ conduct::FlownPass flown_pass(const StationRecording& recording, const PassSumma
   p.percent_adequate = ps.percent_adequate;
   p.pio = ps.pio;
   p.diverged = ps.diverged;
-  p.frame_s = frame_s;
   return p;
 }
 
-AfterPass rate_pass(conduct::PassRater* rater, StationRecording* recording, const PassSummary& ps, int attempt,
-                    double frame_s) {
+AfterPass rate_pass(conduct::PassRater* rater, StationRecording* recording, const PassSummary& ps, int attempt) {
   // Only a pass complete in the database is rated: not an aborted one, not
   // one voided for diverging (record_pass_end).
   const bool complete = ps.completed && !ps.diverged && std::isfinite(ps.rmste_deg) && std::isfinite(ps.rmsde_deg);
   if (!rater || !recording || !complete || ps.pass_id == 0) return AfterPass::next;
-  const conduct::PassVerdict v = rater->rate(flown_pass(*recording, ps, attempt, frame_s));
+  const conduct::PassVerdict v = rater->rate(flown_pass(*recording, ps, attempt));
   switch (v.kind) {
     case conduct::PassVerdict::Kind::rated:
       recording->add_rating(ps.pass_id, v.cooper_harper, v.pio, v.comment);

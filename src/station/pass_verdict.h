@@ -31,13 +31,12 @@ std::unique_ptr<conduct::PassRater> make_dialog_rater(const StationOptions& o, P
 
 // The pass as the rater sees it: the run's test point (from the recording
 // plan) and what the pass measured. `attempt` counts the re-flies.
-conduct::FlownPass flown_pass(const StationRecording& recording, const PassSummary& ps, int attempt, double frame_s);
+conduct::FlownPass flown_pass(const StationRecording& recording, const PassSummary& ps, int attempt);
 
 // After record_pass_end: asks `rater` (none: next) about a pass that ended
 // complete (not aborted, not diverged) and records the verdict: rated ->
 // the ratings with the pass; void_and_refly -> the pass voided with the
 // reason; end_session -> a note, and stop.
-AfterPass rate_pass(conduct::PassRater* rater, StationRecording* recording, const PassSummary& ps, int attempt,
-                    double frame_s);
+AfterPass rate_pass(conduct::PassRater* rater, StationRecording* recording, const PassSummary& ps, int attempt);
 
 }  // namespace reckon::station

@@ -79,6 +79,13 @@ double PilotDisplay::draw(const DisplayFrame& f) {
 // pilot sees it, and the time inside the bands), warnings.
 void PilotDisplay::show_conductor(const DisplayFrame& f, double render_us, std::int64_t missed) {
   if (!panel_) return;
+  {
+    std::lock_guard g(configuration_mutex_);
+    if (pending_configuration_) {
+      view_.configuration = *pending_configuration_;
+      pending_configuration_.reset();
+    }
+  }
   if (f.pass != score_pass_) {  // the live score is the pass's own
     score_pass_ = f.pass;
     err2_sum_ = 0;

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "station/display_frame.h"
@@ -55,6 +56,11 @@ class PilotDisplay {
   // input on while a comment or reason is typed) and answers. When run()
   // ends the hand-over is cancelled, so no rater waits on a display gone.
   void rate_with(RatingHandover* h) { rating_ = h; }
+  // A session's next point (any thread): the panel shows it from its next draw.
+  void set_configuration(const ConductorConfiguration& c) {
+    std::lock_guard g(configuration_mutex_);
+    pending_configuration_ = c;
+  }
   // Draws one frame (also used headless for --screenshot).
   double draw(const DisplayFrame& f);
   void screenshot(const std::string& path) const { renderer_->screenshot(path); }
@@ -74,6 +80,8 @@ class PilotDisplay {
   void serve_rating(EventPump& pump);
   void end_rating();
 
+  std::mutex configuration_mutex_;
+  std::optional<ConductorConfiguration> pending_configuration_;
   std::unique_ptr<HudRenderer> renderer_;
   std::unique_ptr<ConductorPanel> panel_;
   ConductorView view_;

@@ -18,6 +18,9 @@
 #include "record/session_recorder.h"
 #include "station/inprocess_flight.h"
 #include "station/pass_runner.h"
+#include "station/pass_verdict.h"
+#include "station/pilot_display.h"
+#include "station/rating_handover.h"
 #include "station/station_experiment.h"
 #include "station/station_recording.h"
 #include "studies/model_source.h"
@@ -192,10 +195,10 @@ nlohmann::json build_up_report(const conduct::SessionSpec& spec, const std::vect
 
 }  // namespace
 
-StationSummary run_session(const StationOptions& o, conduct::PassRater* window_rater) {
+StationSummary run_session(const StationOptions& o) {
   refuse_point_flags(o);
-  if (!o.headless && !window_rater)
-    throw InputError("--session", o.session, "with a window needs the rating dialog; fly it --headless with model pilots");
+  if (!o.headless && !o.video.empty())
+    throw InputError("--video", o.video, "is not yet delayed per test point in a --session (the points' delays differ); drop it");
   const conduct::SessionSpec spec = conduct::read_session_file(o.session);
   if (o.session_pilot != 0) {
     bool found = false;
@@ -203,12 +206,13 @@ StationSummary run_session(const StationOptions& o, conduct::PassRater* window_r
     if (!found) throw InputError("--rp", std::to_string(o.session_pilot), "is not a [[pilot]] of the session");
   }
   const auto scheds = conduct::plan_session(spec);
+  const bool window = !o.headless;
 
   StationSummary sum;
   sum.source = "session " + (spec.label.empty() ? o.session : spec.label);
   sum.db = o.db;
   sum.display_hz = spec.display_hz;
-  sum.realtime = !o.headless || o.realtime;
+  sum.realtime = window || o.realtime;
   StationRecording rec(open_session(o, spec, scheds, sum.warnings));
 
   studies::ModelSource src;
@@ -216,70 +220,103 @@ StationSummary run_session(const StationOptions& o, conduct::PassRater* window_r
   else if (!spec.aircraft_file.empty()) src.model_file = spec.aircraft_file;
   else src.aircraft = spec.aircraft;
   conduct::ModelRater model_rater(studies::load_model(src));
-  conduct::PassRater* rater = window_rater ? window_rater : &model_rater;
 
+  // With a window: a person at the stick, the HUD and the conductor's panel
+  // on this thread, the passes on the loop thread, the pilot's rating dialog.
+  std::unique_ptr<StickInput> stick;
+  std::unique_ptr<PilotDisplay> display;
+  if (window) {
+    stick = make_person_stick(o, sum.warnings);
+    StationOptions first = o;
+    first.session.clear();
+    display = make_pilot_display(first, station_experiment(first).experiment, stick.get(), &rec);
+  }
+  FramePipe pipe;
+  LastFrame last(window ? &pipe : nullptr);
   StationControls controls;
-  bool session_ended = false;
+  RatingHandover handover;
+  // --no-rating with a window: the model rates the person's passes.
+  const auto dialog = window ? make_dialog_rater(o, display.get(), &rec, handover, controls.stop, &interrupted()) : nullptr;
+  conduct::PassRater* rater = dialog ? dialog.get() : &model_rater;
+
   int flown = 0;
-  for (const conduct::PilotSchedule& sched : scheds) {
-    if (o.session_pilot != 0 && sched.pilot != o.session_pilot) continue;
-    const conduct::SessionPilot& pilot =
-        *std::find_if(spec.pilots.begin(), spec.pilots.end(), [&](const auto& p) { return p.pilot.number == sched.pilot; });
-    while (!session_ended && !interrupted() && !controls.stop) {
-      const auto passes = recorded_passes(o.db);
-      const auto next = conduct::next_pass(spec, sched, passes);
-      if (!next) break;
-      const record::TestPoint& tp = next->point.point;
-      const std::string label = tp.effective_label();
-      if (next->attempt > kMaxAttempts)
-        throw NumericalError("pass " + std::to_string(next->pass_index) + " of point " + label + " (RP" +
-                             std::to_string(sched.pilot) + ") failed " + std::to_string(kMaxAttempts) +
-                             " times (voided or interrupted each time); the session stops there");
-      if (next->buildup_step > 0) {
-        const record::SessionReader reader(o.db);
-        bool known = false;
-        for (const auto& p : reader.test_points()) known = known || p.effective_label() == label;
-        if (!known) rec.recorder().add_test_point(tp);
-      }
-      const std::uint64_t seed = conduct::pass_seed(spec.seed, sched.pilot, label, next->pass_index);
-      const StationExperiment se = pass_experiment(o, spec, pilot, *next, seed);
-      sim::Simulation sim(se.experiment.config);
-      InProcessPassOptions po;
-      po.realtime = o.realtime;
-      po.pass = flown + 1;
-      po.recording = &rec;
-      po.record_frames_here = true;
-      po.show_predicted_bar = tp.compensation != "none";
-      po.stop = &controls.stop;
-      po.abort = &controls.abort_pass;
-      rec.begin_pass(label, sched.pilot);
-      InProcessFlight flight(sim, po);
-      const InProcessPassResult r = flight.fly(seed);
-      const sim::RunMetrics& m = r.run.metrics;
-      PassSummary ps;
-      ps.pass_id = rec.pass();
-      ps.rmste_deg = m.rmste_rad * kDeg;
-      ps.rmsde_deg = m.rmsde_rad * kDeg;
-      ps.percent_desired = m.pct_desired;
-      ps.percent_adequate = m.pct_adequate;
-      ps.pio = m.pio;
-      ps.diverged = m.diverged;
-      ps.frames = r.frames;
-      ps.missed_frames = r.late_frames;
-      ps.planned_delay_s = tp.added_delay_s;
-      ps.achieved_delay_s = r.achieved_delay_s;
-      ps.completed = !(controls.stop || interrupted() || controls.abort_pass);
-      ++flown;
-      const bool finite = std::isfinite(ps.rmste_deg) && std::isfinite(ps.rmsde_deg);
-      if (!ps.completed) {
-        rec.void_pass("aborted before its end: flown again");
-        ps.completed = false;
-      } else if (!finite) {
-        rec.void_pass("diverged without finite metrics (RMSTE " + format_number(ps.rmste_deg) + " deg)");
-      } else {
-        record::PassMetrics pm{ps.achieved_delay_s, ps.rmste_deg, ps.rmsde_deg, ps.percent_desired, ps.percent_adequate};
+  auto fly_session = [&] {
+    bool session_ended = false;
+    for (const conduct::PilotSchedule& sched : scheds) {
+      if (o.session_pilot != 0 && sched.pilot != o.session_pilot) continue;
+      const conduct::SessionPilot& pilot =
+          *std::find_if(spec.pilots.begin(), spec.pilots.end(), [&](const auto& p) { return p.pilot.number == sched.pilot; });
+      while (!session_ended && !interrupted() && !controls.stop) {
+        const auto passes = recorded_passes(o.db);
+        const auto next = conduct::next_pass(spec, sched, passes);
+        if (!next) break;
+        const record::TestPoint& tp = next->point.point;
+        const std::string label = tp.effective_label();
+        if (next->attempt > kMaxAttempts)
+          throw NumericalError("pass " + std::to_string(next->pass_index) + " of point " + label + " (RP" +
+                               std::to_string(sched.pilot) + ") failed " + std::to_string(kMaxAttempts) +
+                               " times (voided or interrupted each time); the session stops there");
+        if (next->buildup_step > 0) {
+          const record::SessionReader reader(o.db);
+          bool known = false;
+          for (const auto& p : reader.test_points()) known = known || p.effective_label() == label;
+          if (!known) rec.recorder().add_test_point(tp);
+        }
+        const std::uint64_t seed = conduct::pass_seed(spec.seed, sched.pilot, label, next->pass_index);
+        const StationExperiment se = pass_experiment(o, spec, pilot, *next, seed);
+        if (display) {
+          ConductorConfiguration c = conductor_configuration(o, se.experiment);
+          c.compensator = tp.compensation == "none" ? "" : tp.compensation;
+          c.task = std::string(record::to_string(tp.task));
+          c.test_point = label + " (" + std::string(record::to_string(tp.kind)) + "), RP" + std::to_string(sched.pilot) +
+                         ", item " + std::to_string(next->item + 1) + " of " + std::to_string(sched.items.size()) +
+                         (next->attempt > 1 ? ", attempt " + std::to_string(next->attempt) : "");
+          display->set_configuration(c);
+        }
+        sim::Simulation sim(se.experiment.config);
+        InProcessPassOptions po;
+        po.realtime = sum.realtime;
+        po.pass = flown + 1;
+        po.stick = stick.get();
+        po.sink = &last;
+        po.recording = &rec;
+        po.record_frames_here = !window;
+        po.show_predicted_bar = tp.compensation != "none";
+        po.stop = &controls.stop;
+        po.abort = &controls.abort_pass;
+        po.paused = &controls.paused;
+        po.trim_request = &controls.trim_request;
+        rec.begin_pass(label, sched.pilot);
+        InProcessFlight flight(sim, po);
+        const InProcessPassResult r = flight.fly(seed);
+        if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
+        const sim::RunMetrics& m = r.run.metrics;
+        PassSummary ps;
+        ps.pass_id = rec.pass();
+        ps.rmste_deg = m.rmste_rad * kDeg;
+        ps.rmsde_deg = m.rmsde_rad * kDeg;
+        ps.percent_desired = m.pct_desired;
+        ps.percent_adequate = m.pct_adequate;
+        ps.pio = m.pio;
+        ps.diverged = m.diverged;
+        ps.frames = r.frames;
+        ps.missed_frames = r.late_frames;
+        ps.planned_delay_s = tp.added_delay_s;
+        ps.achieved_delay_s = r.achieved_delay_s;
+        ps.completed = !(controls.stop || interrupted() || controls.abort_pass);
+        ++flown;
+        sum.passes.push_back(ps);
+        controls.abort_pass = false;
+        if (!ps.completed) {
+          rec.void_pass("aborted before its end: flown again");
+          continue;
+        }
+        if (!std::isfinite(ps.rmste_deg) || !std::isfinite(ps.rmsde_deg)) {
+          rec.void_pass("diverged without finite metrics (RMSTE " + format_number(ps.rmste_deg) + " deg)");
+          continue;
+        }
         const record::PassId id = rec.pass();
-        rec.end_pass(pm);
+        rec.end_pass({ps.achieved_delay_s, ps.rmste_deg, ps.rmsde_deg, ps.percent_desired, ps.percent_adequate});
         conduct::FlownPass fp;
         fp.point_label = label;
         fp.kind = tp.kind;
@@ -312,32 +349,33 @@ StationSummary run_session(const StationOptions& o, conduct::PassRater* window_r
             rec.recorder().void_pass(id, v.void_reason.empty() ? "voided by the conductor" : v.void_reason);
             break;
           case conduct::PassVerdict::Kind::end_session:
+            // Left complete and unrated: a resume voids it and flies it again.
             session_ended = true;
             break;
         }
         std::cerr << "RP" << sched.pilot << " " << label << " (" << record::to_string(tp.kind) << ", "
-                    << format_number(tp.added_delay_s * 1e3) << " ms, " << tp.compensation << ", task "
-                    << record::to_string(tp.task) << "): RMSTE " << format_number(ps.rmste_deg) << " deg, CHR "
-                    << v.cooper_harper << ", PIOR " << v.pio << "\n";
+                  << format_number(tp.added_delay_s * 1e3) << " ms, " << tp.compensation << ", task "
+                  << record::to_string(tp.task) << "): RMSTE " << format_number(ps.rmste_deg) << " deg"
+                  << (v.kind == conduct::PassVerdict::Kind::rated
+                          ? ", CHR " + std::to_string(v.cooper_harper) + ", PIOR " + std::to_string(v.pio)
+                          : std::string(v.kind == conduct::PassVerdict::Kind::void_and_refly ? ", voided" : ", unrated"))
+                  << "\n";
       }
-      sum.passes.push_back(ps);
-      controls.abort_pass = false;
     }
-  }
+  };
+  run_passes(o, display.get(), pipe, controls, fly_session, last, sum);
+
+  const auto passes = recorded_passes(o.db);
+  int left = 0;
+  for (const auto& sched : scheds)
+    if ((o.session_pilot == 0 || sched.pilot == o.session_pilot) && conduct::next_pass(spec, sched, passes)) ++left;
   sum.session_report = {{"session", o.session},
                         {"label", spec.label},
                         {"seed", spec.seed},
                         {"passes_flown_now", flown},
-                        {"build_up", build_up_report(spec, scheds, recorded_passes(o.db))}};
-  const auto remaining = [&] {
-    const auto passes = recorded_passes(o.db);
-    int left = 0;
-    for (const auto& sched : scheds)
-      if (conduct::next_pass(spec, sched, passes)) ++left;
-    return left;
-  }();
-  sum.session_report["pilots_with_points_left"] = remaining;
-  sum.session_report["complete"] = remaining == 0;
+                        {"pilots_with_points_left", left},
+                        {"complete", left == 0},
+                        {"build_up", build_up_report(spec, scheds, passes)}};
   return sum;
 }
 

@@ -9,16 +9,16 @@
 // the pilot's rating dialog); a voided pass is flown again.
 #include <nlohmann/json.hpp>
 
-#include "conduct/pass_rating.h"
 #include "station/station_options.h"
 #include "station/station_run.h"
 
 namespace reckon::station {
 
-// Flies the session (o.session) into o.db. `window_rater` rates passes when
-// a window is open (null: headless, the model rates). InputError for a bad
+// Flies the session (o.session) into o.db: headless, the session's model
+// pilots fly and conduct::ModelRater rates; with a window, a person flies
+// each point and rates it at the rating dialog. InputError for a bad
 // session file, a database recorded from another session file, options that
 // a session sets itself.
-StationSummary run_session(const StationOptions& o, conduct::PassRater* window_rater = nullptr);
+StationSummary run_session(const StationOptions& o);
 
 }  // namespace reckon::station

@@ -154,7 +154,7 @@ StationSummary run_in_process(const StationOptions& o) {
       if (rec) record_pass_end(*rec, ps);
       sum.passes.push_back(ps);
       abort_pass = false;
-      const AfterPass next = rate_pass(rater.get(), rec ? &*rec : nullptr, ps, attempt, 1.0 / e.config.rates.display_hz);
+      const AfterPass next = rate_pass(rater.get(), rec ? &*rec : nullptr, ps, attempt);
       if (next == AfterPass::stop) break;
       attempt = next == AfterPass::refly ? attempt + 1 : 1;
       if (next == AfterPass::refly) --pass;  // the same pass (and seed) again

@@ -251,8 +251,60 @@ def case_no_rating():
         fail(f"--no-rating: {got['passes']} passes")
 
 
+# ---- 6. a session file flown by a person at the window ---------------------------
+# Issue 14: the points come from the session, the pilot rates each at the
+# dialog, the conductor's Q ends the session; a resume (headless, the model
+# pilot) voids the unrated pass and flies it again.
+SESSION = """
+[session]
+label = "two points at the window"
+seed = 4
+duration_s = 1
+[[pilot]]
+number = 3
+experience_hours = 4500
+[[objective]]
+number = 1
+compensator = "none"
+  [[objective.matrix]]
+  mop = 2
+  delays_ms = [100]
+[[objective]]
+number = 2
+compensator = "kalman:measure=theta"
+  [[objective.matrix]]
+  mop = 2
+  delays_ms = [100]
+"""
+
+
+def case_session():
+    db = os.path.join(tmp, "session.db")
+    session = contract.write_file(tmp, "window-session.toml", SESSION)
+    p = subprocess.Popen([STATION, "--session", session, "--db", db, "--json"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    await_dialog(p, db, 1)
+    pilot_rates("y", "y", "y", "3", "n", "n", "n", comment="first point")
+    keys(PANEL, "Return")
+    await_dialog(p, db, 2)
+    pilot_rates("y", "y", "n", "5", "n", "n", "y", "y")
+    keys(PANEL, "q")
+    got = finish(p, "session")
+    passes = db_rows(db, "SELECT tp.label, p.status FROM pass p JOIN test_point tp ON tp.id = p.test_point_id ORDER BY p.id")
+    ratings = db_rows(db, "SELECT cooper_harper, pio, comment FROM rating ORDER BY pass_id")
+    if passes != [("1231", "complete"), ("2231", "complete")] or ratings != [(3, 1, "first point")]:
+        fail(f"session at the window: passes {passes}, ratings {ratings}")
+    if got and got.get("session", {}).get("complete") is not False:
+        fail(f"session at the window: the summary says complete after Q: {got.get('session')}")
+    r = subprocess.run([STATION, "--headless", "--session", session, "--db", db, "--json"], capture_output=True, text=True,
+                       timeout=120)
+    after = db_rows(db, "SELECT tp.label, p.status FROM pass p JOIN test_point tp ON tp.id = p.test_point_id ORDER BY p.id")
+    if r.returncode != 0 or after != [("1231", "complete"), ("2231", "voided"), ("2231", "complete")]:
+        fail(f"session resumed headless: exit {r.returncode} {r.stderr.strip()[-200:]}; passes {after}")
+
+
 for label, fn in (("rated", case_rated), ("void", case_void), ("quit", case_quit), ("blind", case_blind),
-                  ("no-rating", case_no_rating)):
+                  ("no-rating", case_no_rating), ("session", case_session)):
     run_case(label, fn)
 print(f"rating_contracts: screenshots and databases in {tmp}")
 contract.finish("rating_contracts")

@@ -341,7 +341,7 @@ TEST(RatePass, StoresTheRatingVoidsWithTheReasonAndStopsOnEndSession) {
     rec.finish_pass({});
     Display d{h, script, {}};
     d.start();
-    const AfterPass next = rate_pass(&rater, &rec, ps, attempt, 1.0 / 30);
+    const AfterPass next = rate_pass(&rater, &rec, ps, attempt);
     d.t.join();
     return next;
   };
@@ -373,7 +373,7 @@ TEST(RatePass, StoresTheRatingVoidsWithTheReasonAndStopsOnEndSession) {
   PassSummary aborted;
   aborted.pass_id = 99;
   aborted.completed = false;
-  EXPECT_EQ(rate_pass(&rater, &rec, aborted, 1, 1.0 / 30), AfterPass::next);
+  EXPECT_EQ(rate_pass(&rater, &rec, aborted, 1), AfterPass::next);
 
   const record::SessionReader r(p.db);
   const auto passes = r.passes();
