@@ -25,11 +25,18 @@ TaskChoice read_task(const std::string& field, const std::string& text) {
   }
 }
 
-double delay_ms(TomlTable& t, const std::string& k, double def) {
-  const double v = t.number(k, def);
-  if (v < 0) throw InputError(t.field(k), format_number(v), "must be >= 0 ms");
-  if (v > 10000) throw InputError(t.field(k), format_number(v), "must be <= 10000 ms");
+// An added delay: 0-2000 ms, the station's range (its --delay takes 0-2 s).
+double checked_delay_ms(const std::string& field, double v) {
+  if (!(v >= 0 && v <= 2000)) throw InputError(field, format_number(v), "must be an added delay of 0-2000 ms");
   return v;
+}
+
+double delay_ms(TomlTable& t, const std::string& k, double def) { return checked_delay_ms(t.field(k), t.number(k, def)); }
+
+int read_mop(TomlTable& t, int def) {
+  const int mop = t.integer("mop", def);
+  if (mop < 1 || mop > 9) throw InputError(t.field("mop"), std::to_string(mop), "must be 1-9 (the X digit of WXYZ)");
+  return mop;
 }
 
 std::optional<double> optional_delay_ms(TomlTable& t, const std::string& k) {
@@ -109,13 +116,11 @@ MatrixPointSpec read_point(const toml::table* t, const std::string& prefix) {
 MatrixSpec read_matrix(const toml::table* t, const std::string& prefix) {
   TomlTable m(t, prefix);
   MatrixSpec s;
-  s.mop = m.integer("mop", 2);
-  if (s.mop < 1 || s.mop > 9) throw InputError(m.field("mop"), std::to_string(s.mop), "must be 1-9 (the X digit of WXYZ)");
+  s.mop = read_mop(m, 2);
   const bool has_delays = m.has("delays_ms");
   for (double d : m.numbers("delays_ms")) {
-    if (d < 0) throw InputError(m.field("delays_ms"), format_number(d), "must hold delays >= 0 ms");
     MatrixPointSpec p;
-    p.added_delay_ms = d;
+    p.added_delay_ms = checked_delay_ms(m.field("delays_ms"), d);
     s.points.push_back(p);
   }
   const auto pts = m.tables("point");
@@ -130,8 +135,7 @@ MatrixSpec read_matrix(const toml::table* t, const std::string& prefix) {
 BuildUpSpec read_buildup(const toml::table* t, const std::string& prefix) {
   TomlTable b(t, prefix);
   BuildUpSpec s;
-  s.mop = b.integer("mop", 1);
-  if (s.mop < 1 || s.mop > 9) throw InputError(b.field("mop"), std::to_string(s.mop), "must be 1-9 (the X digit of WXYZ)");
+  s.mop = read_mop(b, 1);
   s.start_ms = delay_ms(b, "start_ms", s.start_ms);
   s.step_ms = delay_ms(b, "step_ms", s.step_ms);
   if (s.step_ms <= 0) throw InputError(b.field("step_ms"), format_number(s.step_ms), "must be > 0 ms");

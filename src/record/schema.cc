@@ -128,25 +128,8 @@ WHERE p.status = 'complete';
 
 // Version 1 -> 2: test_point rebuilt with a label (its number as text) and an
 // empty pilot_number, the view remade on it (SQLite cannot alter a CHECK).
+// Run after the view is dropped and test_point_v2 created (test_point_v2_sql).
 constexpr const char* kMigrateV1toV2 = R"sql(
-DROP VIEW pass_summary;
-CREATE TABLE test_point_v2 (
-  id INTEGER PRIMARY KEY,
-  session_id INTEGER NOT NULL REFERENCES session(id),
-  number INTEGER CHECK (number BETWEEN 1000 AND 9999),
-  label TEXT NOT NULL CHECK (length(label) > 0),
-  pilot_number INTEGER CHECK (pilot_number BETWEEN 1 AND 9),
-  added_delay_s REAL NOT NULL CHECK (added_delay_s >= 0),
-  compensation TEXT NOT NULL,
-  compensated_delay_s REAL CHECK (compensated_delay_s >= 0),
-  task TEXT NOT NULL CHECK (task IN ('1A', '1B', '2A', '2B')),
-  planned_order INTEGER NOT NULL CHECK (planned_order >= 1),
-  kind TEXT NOT NULL CHECK (kind IN ('matrix', 'warmup', 'worst_case', 'reset', 'buildup')),
-  perturbation_json TEXT NOT NULL CHECK (json_valid(perturbation_json)),
-  CHECK (number IS NOT NULL OR kind <> 'matrix'),
-  UNIQUE (session_id, number),
-  UNIQUE (session_id, label)
-);
 INSERT INTO test_point_v2 (id, session_id, number, label, pilot_number, added_delay_s, compensation,
                            compensated_delay_s, task, planned_order, kind, perturbation_json)
   SELECT id, session_id, number, CAST(number AS TEXT), NULL, added_delay_s, compensation,
@@ -154,6 +137,15 @@ INSERT INTO test_point_v2 (id, session_id, number, label, pilot_number, added_de
 DROP TABLE test_point;
 ALTER TABLE test_point_v2 RENAME TO test_point;
 )sql";
+
+// Version 2's test_point table, named `name`.
+std::string test_point_v2_sql(const std::string& name) {
+  const std::string all = kSchemaV2;
+  const auto from = all.find("CREATE TABLE test_point (");
+  const auto to = all.find(");\n", from) + 3;
+  std::string t = all.substr(from, to - from);
+  return t.replace(t.find("test_point"), 10, name);
+}
 
 std::string view_sql() {
   const std::string all = kSchemaV2;
@@ -192,6 +184,8 @@ void create_or_check_schema(sql::Connection& db, const std::string& station_vers
   if (v == 1) {
     db.exec("BEGIN IMMEDIATE");
     try {
+      db.exec("DROP VIEW pass_summary;");
+      db.exec(test_point_v2_sql("test_point_v2"));
       db.exec(kMigrateV1toV2);
       db.exec(view_sql());
       sql::Statement sv(db, "INSERT INTO schema_version VALUES (?, ?, ?)");

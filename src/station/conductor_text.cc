@@ -1,24 +1,13 @@
 #include "station/conductor_text.h"
 
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
+
+#include "station/printf_text.h"
 
 namespace reckon::station {
 namespace {
 
 constexpr const char* kUnknown = "--";
-
-// printf into a string; every number below goes through it with a fixed
-// format, so the panel's text is the same on every machine.
-[[gnu::format(printf, 1, 2)]] std::string print(const char* format, ...) {
-  char buffer[256];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
 
 bool finite(double v) { return std::isfinite(v); }
 

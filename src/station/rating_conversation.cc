@@ -7,20 +7,13 @@
 #include <cstdio>
 
 #include "common/error.h"
+#include "station/printf_text.h"
 
 namespace reckon::station {
 namespace {
 
 constexpr std::size_t kMaxText = 1000;  // bytes of a comment or a void reason
 
-[[gnu::format(printf, 1, 2)]] std::string print(const char* format, ...) {
-  char buffer[256];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
-}
 
 bool enter(std::int32_t sym) { return sym == SDLK_RETURN || sym == SDLK_KP_ENTER; }
 

@@ -44,7 +44,7 @@ int red_pixels(const RgbImage& im, int y0, int y1) {
 
 ConductorView healthy_view() {
   ConductorView v;
-  v.configuration = {"neal-smith-2D", "127.0.0.1:14591", "lead-lag:0.1", "1A", 0.1, 30.0};
+  v.configuration = {"neal-smith-2D", "127.0.0.1:14591", "lead-lag:0.1", "1A", 0.1, 30.0, ""};
   v.pass = {3, "TP 4", 12.34, 60.0, PassPhase::running};
   v.link.state = link::LinkState::alive;
   v.link.latency_s = 0.0852;

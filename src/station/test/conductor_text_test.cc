@@ -14,7 +14,7 @@ namespace {
 // A pass in flight over a link that has just dropped.
 ConductorView flying_view() {
   ConductorView v;
-  v.configuration = {"neal-smith-2D", "127.0.0.1:14591", "lead-lag:0.1", "1A", 0.1, 30.0};
+  v.configuration = {"neal-smith-2D", "127.0.0.1:14591", "lead-lag:0.1", "1A", 0.1, 30.0, ""};
   v.pass = {3, "TP 4", 12.34, 60.0, PassPhase::running};
   v.link.state = link::LinkState::lost;
   v.link.latency_s = 0.0852;
@@ -85,6 +85,18 @@ TEST(ConductorText, EveryLineOfAPassInFlightOverALostLink) {
       "Score / adequate: 88.0 %",
   };
   EXPECT_EQ(panel_lines(format_conductor_view(flying_view())), expected);
+}
+
+// A session's point heads the configuration; outside a session there is no such row.
+TEST(ConductorText, ASessionsTestPointHeadsTheConfiguration) {
+  ConductorView v = flying_view();
+  EXPECT_NE(format_conductor_view(v).sections.at(0).rows.at(0).label, "test point");
+  v.configuration.test_point = "1214 (matrix), RP1, item 7 of 11";
+  const PanelSection& c = format_conductor_view(v).sections.at(0);
+  EXPECT_EQ(c.title, "Configuration");
+  ASSERT_FALSE(c.rows.empty());
+  EXPECT_EQ(c.rows[0].label, "test point");
+  EXPECT_EQ(c.rows[0].value, "1214 (matrix), RP1, item 7 of 11");
 }
 
 TEST(ConductorText, LostLinkAndMissedFramesAreRedAndNothingElseIs) {
