@@ -35,7 +35,7 @@ std::vector<int> step_ratings(const SessionSpec& s, const ScheduleItem& item, in
     const PointCount c = count(passes, pilot, p.point.effective_label());
     if (c.done == 0) return out;
     out.push_back(*c.last_pio);
-    if (delays) delays->push_back(p.point.added_delay_s * 1e3);
+    if (delays) delays->push_back(build_up_delay_ms(item.buildup, step));  // the tau_d,max's own arithmetic
   }
 }
 

@@ -109,7 +109,9 @@ if ref:
             piors = p["pior_by_step"]
             first5 = next((i for i, v in enumerate(piors) if v >= 5), None)
             want = None if first5 is None else p["delay_ms_by_step"][first5]
-            if p["tau_d_max_ms"] != want or (first5 is not None and first5 != len(piors) - 1):
+            same = (want is None and p["tau_d_max_ms"] is None) or (
+                want is not None and p["tau_d_max_ms"] is not None and close(p["tau_d_max_ms"], want, 1e-12))
+            if not same or (first5 is not None and first5 != len(piors) - 1):
                 fail(f"build-up RP{p['rp']}: {p}")
 
 # 3. Killed with kill -9 at several moments, each time resumed: the same outcome.
