@@ -92,7 +92,8 @@ TEST(ConductorText, ASessionsTestPointHeadsTheConfiguration) {
   ConductorView v = flying_view();
   EXPECT_NE(format_conductor_view(v).sections.at(0).rows.at(0).label, "test point");
   v.configuration.test_point = "1214 (matrix), RP1, item 7 of 11";
-  const PanelSection& c = format_conductor_view(v).sections.at(0);
+  const PanelText text = format_conductor_view(v);
+  const PanelSection& c = text.sections.at(0);
   EXPECT_EQ(c.title, "Configuration");
   ASSERT_FALSE(c.rows.empty());
   EXPECT_EQ(c.rows[0].label, "test point");
