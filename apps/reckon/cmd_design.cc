@@ -160,6 +160,7 @@ void register_lead_lag(CLI::App* design) {
     if (!c->model.aircraft.empty() || !c->model.model_file.empty()) {
       const LoadedModel m = load_model(c->model);
       doc["name"] = m.name;
+      studies::add_sign_keys(doc, m.input_sign);
       doc["total_delay_s"] = m.sys.delay_s() + o.delay_s;
       doc["compensated"] = metrics_json(l.pilot_view(m.sys, o.delay_s));
       doc["uncompensated"] = metrics_json(lti::DelayedSystem(m.sys, o.delay_s));
@@ -198,6 +199,7 @@ void register_velocity(CLI::App* design) {
     if (!c->model.aircraft.empty() || !c->model.model_file.empty()) {
       const LoadedModel m = load_model(c->model);
       doc["name"] = m.name;
+      studies::add_sign_keys(doc, m.input_sign);
       doc["compensated"] = metrics_json(v.pilot_view(m.sys, o.delay_s));
       doc["uncompensated"] = metrics_json(lti::DelayedSystem(m.sys, o.delay_s));
     }
@@ -228,6 +230,7 @@ void register_predictor(CLI::App* design) {
     const cp::StatePredictor p(model, o);
     json doc = predictor_json(p);
     doc["name"] = m.name;
+    studies::add_sign_keys(doc, m.input_sign);
     doc["delay_s"] = add;
     doc["total_delay_s"] = m.sys.delay_s() + add;
     doc["compensated"] = metrics_json(p.pilot_view(m.sys, add));
@@ -257,6 +260,7 @@ void register_kalman_predictor(CLI::App* design) {
     const cp::Section55Predictor p = cp::make_section55_predictor(*m.aircraft, o);
     json doc = {{"name", m.name}, {"measure", cp::to_string(o.variant)}, {"delay_s", o.delay_s},
                 {"total_delay_s", m.sys.delay_s() + o.delay_s}, {"measured_states", cp::measured_states(o.variant)}};
+    studies::add_sign_keys(doc, m.input_sign);
     if (const auto* s = std::get_if<cp::StatePredictor>(&p)) {
       doc["predictor"] = predictor_json(*s);
     } else {
@@ -355,7 +359,7 @@ void register_sensitivity(CLI::App* design) {
                          {"metrics", metrics},
                          {"level_changes", {{"bandwidth", g.bandwidth_level_changes}, {"neal_smith", g.neal_smith_level_changes}}}};
     }
-    emit({{"name", m.name},
+    json doc{{"name", m.name},
           {"delay_s", o->delay_s},
           {"total_delay_s", m.sys.delay_s() + o->delay_s},
           {"category", hq::to_string(o->bandwidth.category)},
@@ -366,8 +370,9 @@ void register_sensitivity(CLI::App* design) {
           {"uncompensated", case_json(st.uncompensated)},
           {"nominal", case_json(st.nominal)},
           {"perturbations", perturbations},
-          {"spread", spread}},
-         c->json_out);
+          {"spread", spread}};
+    studies::add_sign_keys(doc, m.input_sign);
+    emit(doc, c->json_out);
   });
 }
 

@@ -30,10 +30,23 @@ std::string cell(const json& v, const char* fmt) {
   return buf;
 }
 
+// The Bandwidth Level, or the Level at tau_p = 0 marked with a '*'.
+std::string level_cell(const json& p) {
+  if (p["level"].is_null() && !p["level_at_zero_tau_p"].is_null()) return cell(p["level_at_zero_tau_p"], "%.0f") + "*";
+  return cell(p["level"], "%.0f");
+}
+
 json header(const HqLoop& loop) {
-  return json{{"model", loop.name},
-              {"model_delay_s", loop.model_delay_s},
-              {"compensator", loop.compensator.empty() ? json(nullptr) : json(loop.compensator)}};
+  json h{{"model", loop.name},
+         {"model_delay_s", loop.model_delay_s},
+         {"compensator", loop.compensator.empty() ? json(nullptr) : json(loop.compensator)}};
+  studies::add_sign_keys(h, loop.input_sign);
+  return h;
+}
+
+void print_sign_note(const HqLoop& loop) {
+  const std::string note = studies::sign_note(loop.input_sign);
+  if (!note.empty()) std::printf("%s\n", note.c_str());
 }
 
 void run_bandwidth(const HqInput& in, const std::string& category_text) {
@@ -53,6 +66,7 @@ void run_bandwidth(const HqInput& in, const std::string& category_text) {
   doc["points"] = points;
   if (in.json) return print_json(doc);
   std::printf("%s, Bandwidth criterion, Category %s\n", loop.name.c_str(), category_text.c_str());
+  print_sign_note(loop);
   std::printf("%9s %9s %10s %10s %10s %10s %7s %8s %5s %6s %6s\n", "delay_s", "total_s", "w180", "wbw_phase",
               "wbw_gain", "wbw", "limit", "tau_p_s", "level", "chr_fb", "chr_if");
   for (const auto& p : points) {
@@ -61,14 +75,20 @@ void run_bandwidth(const HqInput& in, const std::string& category_text) {
                 cell(p["omega_bw_phase_rad_s"], "%.4f").c_str(), cell(p["omega_bw_gain_rad_s"], "%.4f").c_str(),
                 cell(p["omega_bw_rad_s"], "%.4f").c_str(),
                 p["limited_by"].is_null() ? "-" : p["limited_by"].get<std::string>().c_str(),
-                cell(p["tau_p_s"], "%.4f").c_str(), cell(p["level"], "%.0f").c_str(),
+                cell(p["tau_p_s"], "%.4f").c_str(), level_cell(p).c_str(),
                 cell(p["chr_fixed_base"], "%.2f").c_str(), cell(p["chr_inflight"], "%.2f").c_str());
   }
+  for (const auto& p : points)
+    if (!p["level_at_zero_tau_p"].is_null()) {
+      std::printf("* Level at tau_p = 0 for the measured omega_BW: the phase never reaches -180 deg, so tau_p is undefined\n");
+      break;
+    }
 }
 
 void run_neal_smith(const HqInput& in, const std::string& variant, const std::string& category, double bandwidth,
-                    double stability_pole) {
+                    double stability_pole, bool relax_2db) {
   hq::NealSmithOptions opts;
+  opts.relax_2db = relax_2db;
   opts.stability_pole_rad_s = stability_pole;
   opts.variant = hq::parse_neal_smith_variant(variant);
   opts.category = hq::parse_category(category);
@@ -84,9 +104,11 @@ void run_neal_smith(const HqInput& in, const std::string& variant, const std::st
   json doc = header(loop);
   doc["criterion"] = "neal-smith";
   doc["variant"] = hq::to_string(opts.variant);
+  doc["relax_2db"] = opts.relax_2db;
   doc["points"] = points;
   if (in.json) return print_json(doc);
   std::printf("%s, Neal-Smith (%s)\n", loop.name.c_str(), variant.c_str());
+  print_sign_note(loop);
   std::printf("%9s %7s %9s %8s %8s %9s %9s %8s %8s %6s %5s\n", "delay_s", "wbw", "Kp", "lead_s", "lag_s", "comp_deg",
               "res_db", "droop_db", "pm_deg", "zeta", "level");
   for (const auto& p : points)
@@ -119,6 +141,7 @@ void run_ocm(const HqInput& in) {
   doc["points"] = points;
   if (in.json) return print_json(doc);
   std::printf("%s, Optimal Control Model pilot\n", loop.name.c_str());
+  print_sign_note(loop);
   std::printf("%9s %9s %9s %9s %10s %8s %6s %8s %8s %5s\n", "delay_s", "cost_J", "rms_err", "rms_u", "wc_rad_s",
               "pm_deg", "hqr", "bs_res", "bs_comp", "bs_lv");
   for (const auto& p : points)
@@ -151,7 +174,10 @@ void register_hq_commands(CLI::App& app) {
     auto category = std::make_shared<std::string>("A");
     auto bandwidth = std::make_shared<double>(0.0);
     auto stability_pole = std::make_shared<double>(hq::NealSmithOptions{}.stability_pole_rad_s);
+    auto relax = std::make_shared<bool>(false);
     in->add_to(cmd);
+    cmd->add_flag("--relax-2db", *relax,
+                  "when the droop rule leaves a resonance below 2 dB, trade droop for resonance up to 2 dB (docs/hq.md)");
     cmd->add_option("--stability-pole", *stability_pole,
                     "pilot roll-off p/(s+p) in the closed-loop stability check, rad/s (thesis 3.2.2; 0: pure pilot)")
         ->default_val(*stability_pole);
@@ -163,7 +189,7 @@ void register_hq_commands(CLI::App& app) {
     cmd->callback([=] {
       if (b->count() > 0 && !(*bandwidth > 0))
         throw InputError("--bandwidth", format_number(*bandwidth), "must be a positive frequency in rad/s");
-      run_neal_smith(*in, *variant, *category, *bandwidth, *stability_pole);
+      run_neal_smith(*in, *variant, *category, *bandwidth, *stability_pole, *relax);
     });
   }
   {

@@ -24,6 +24,7 @@ void register_lti_commands(CLI::App& app) {
   {
     auto* cmd = lti_cmd->add_subcommand("c2d", "zero-order-hold discretisation");
     auto opts = std::make_shared<ModelOptions>();
+    opts->as_written = true;  // a linear-systems tool: the model as written
     auto rate = std::make_shared<double>(0.0);
     auto json_out = std::make_shared<bool>(false);
     opts->add_to(cmd);
@@ -59,6 +60,7 @@ void register_lti_commands(CLI::App& app) {
     auto* cmd = lti_cmd->add_subcommand(
         "kalman", "continuous steady-state Kalman filter, process noise through B (eq. 5.8-5.9)");
     auto opts = std::make_shared<ModelOptions>();
+    opts->as_written = true;  // a linear-systems tool: the model as written
     auto measure = std::make_shared<std::string>("all");
     auto q = std::make_shared<double>(0.0);
     auto r_text = std::make_shared<std::string>();
@@ -112,6 +114,7 @@ void register_lti_commands(CLI::App& app) {
   {
     auto* cmd = lti_cmd->add_subcommand("step", "unit step response and effective delay (thesis Figure 2.7)");
     auto opts = std::make_shared<ModelOptions>();
+    opts->as_written = true;  // a linear-systems tool: the model as written
     auto delay = std::make_shared<double>(0.0);
     auto t_text = std::make_shared<std::string>();
     auto json_out = std::make_shared<bool>(false);

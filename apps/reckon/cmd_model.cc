@@ -85,6 +85,7 @@ void register_model_commands(CLI::App& app) {
   {
     auto* cmd = model->add_subcommand("show", "print a model: matrices, literal factors, poles");
     auto opts = std::make_shared<ModelOptions>();
+    opts->as_written = true;  // a linear-systems tool: the model as written
     auto json_out = std::make_shared<bool>(false);
     opts->add_to(cmd);
     cmd->add_flag("--json", *json_out, "print one JSON document");
@@ -144,6 +145,7 @@ void register_model_commands(CLI::App& app) {
   {
     auto* cmd = app.add_subcommand("freq", "frequency response of output/input with the exact delay");
     auto opts = std::make_shared<ModelOptions>();
+    opts->as_written = true;  // a linear-systems tool: the model as written
     auto delay = std::make_shared<double>(0.0);
     auto w_text = std::make_shared<std::string>();
     auto json_out = std::make_shared<bool>(false);
@@ -195,6 +197,7 @@ void register_model_commands(CLI::App& app) {
                   {"gamma", lti::matrix_to_json(d.gamma)},
                   {"C_phi", lti::matrix_to_json(m.sys.C() * d.phi)},
                   {"C_gamma", lti::matrix_to_json(m.sys.C() * d.gamma)}};
+      studies::add_sign_keys(doc, m.input_sign);
       if (*json_out) {
         print_json(doc);
         return;

@@ -3,7 +3,7 @@
 # built-in aircraft catalogue (thesis Appendix A and G).
 reckon_module(airframe
   SOURCES validate.cc derivatives.cc literal_factors.cc short_period.cc blocks.cc
-          aircraft.cc aircraft_toml.cc catalogue.cc literal_factor_fit.cc fmins.cc
+          input_sign.cc aircraft.cc aircraft_toml.cc catalogue.cc literal_factor_fit.cc fmins.cc
           turbulence.cc gust.cc flying_qualities.cc
   DEPS reckon_lti reckon_common tomlplusplus::tomlplusplus NLopt::nlopt)
 add_subdirectory(test)

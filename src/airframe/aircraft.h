@@ -16,6 +16,7 @@
 
 #include "airframe/blocks.h"
 #include "airframe/derivatives.h"
+#include "airframe/input_sign.h"
 #include "airframe/literal_factors.h"
 #include "lti/state_space.h"
 
@@ -53,6 +54,11 @@ struct Aircraft {
   double elevator_limit_rad = 0.0;     // symmetric travel limit, |delta_e| <= limit
   double stick_gain = 1.0;             // K_G: rad of elevator per unit of stick, > 0
   std::string stick_unit = "1";        // unit of the stick input x_s
+
+  // The convention of the file's elevator derivatives (or K_theta) and
+  // whether the reader negated them: derivatives are stored here in body
+  // axes and K_theta in the pilot's sign whatever the file used.
+  InputSign input_sign;
 
   std::vector<Block> actuators;  // elevator command -> elevator, in signal order
   std::vector<ControlMode> modes;

@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 #include <utility>
 
+#include "airframe/input_sign.h"
 #include "airframe/units.h"
 #include "airframe/validate.h"
 #include "common/error.h"
@@ -248,6 +249,38 @@ LiteralFactors read_literal_factors(const Table& t) {
   return lf;
 }
 
+// Negates the file's elevator control derivatives (or K_theta): exact, since
+// each dimensional derivative is a product with a single control derivative.
+void negate_elevator(Aircraft& a) {
+  if (a.stability_derivatives) {
+    a.stability_derivatives->CL_delta_e = -a.stability_derivatives->CL_delta_e;
+    a.stability_derivatives->Cm_delta_e = -a.stability_derivatives->Cm_delta_e;
+  }
+  if (a.given_literal_factors) a.given_literal_factors->K_theta = -a.given_literal_factors->K_theta;
+  a.derivatives.Z_delta_e_m_s2 = -a.derivatives.Z_delta_e_m_s2;
+  a.derivatives.M_delta_e_per_s2 = -a.derivatives.M_delta_e_per_s2;
+  a.input_sign.factor = -a.input_sign.factor;
+}
+
+SignConvention other(SignConvention c) { return c == SignConvention::pilot ? SignConvention::body : SignConvention::pilot; }
+
+// input_sign.h: the format reads elevator derivatives in body axes and
+// K_theta in the pilot's sign. A file in the other convention, stated by
+// `sign` or detected from the low-frequency sign of pilot_model(), has them
+// negated, so that every user of the Aircraft sees the format's reading.
+void apply_sign_convention(const Table& top, Aircraft& a) {
+  const SignConvention format = a.source == AirframeSource::literal_factors ? SignConvention::pilot : SignConvention::body;
+  if (auto text = top.string("sign")) {
+    a.input_sign.convention = parse_sign_convention(*text, top.field("sign"));
+    a.input_sign.stated = true;
+    if (a.input_sign.convention != format) negate_elevator(a);
+    return;
+  }
+  const int s = low_frequency_sign(a.pilot_model(), top.field("sign"));
+  a.input_sign.convention = s > 0 ? format : other(format);
+  if (s < 0) negate_elevator(a);
+}
+
 Aircraft build(const toml::table& root, const std::string& source_name) {
   const Table top(&root, "");
   Aircraft a;
@@ -325,6 +358,7 @@ Aircraft build(const toml::table& root, const std::string& source_name) {
   else if (auto dm = top.string("default_mode")) a.mode = *dm;
 
   a.validate();
+  apply_sign_convention(top, a);
   return a;
 }
 

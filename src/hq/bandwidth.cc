@@ -125,7 +125,12 @@ BandwidthResult bandwidth(const lti::DelayedSystem& sys, const BandwidthOptions&
     why("level", missing);
     why("chr_fixed_base", missing);
     why("chr_inflight", missing);
+    if (r.omega_bw_rad_s && phase_start > -180.0 && !r.omega_180_rad_s) {
+      r.level_at_zero_tau_p = bandwidth_level(opts.category, *r.omega_bw_rad_s, 0.0);
+    }
   }
+  if (!r.level && !r.level_at_zero_tau_p)
+    why("level_at_zero_tau_p", r.omega_bw_rad_s ? "the phase starts below -180 deg" : "omega_BW undefined");
   return r;
 }
 

@@ -34,6 +34,13 @@ struct BandwidthResult {
   // 57.3 read as 180/pi exactly.
   std::optional<double> tau_p_s;
   std::optional<int> level;               // 1, 2 or 3 for `category`
+  // When the phase never reaches -180 deg, tau_p and `level` are undefined;
+  // this is the chart's Level at tau_p = 0 for the measured omega_BW, marked
+  // as such (docs/hq.md: MIL-STD-1797A states no rule for the case; the
+  // required bandwidth only rises with tau_p, and a response that never
+  // reaches -180 deg has no phase roll-off beyond it to measure). Empty
+  // whenever `level` is set.
+  std::optional<int> level_at_zero_tau_p;
   std::optional<double> chr_fixed_base;   // eq. 2.15
   std::optional<double> chr_inflight;     // eq. 2.16
   Category category = Category::A;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "hq/factored_response.h"
 #include "hq/neal_smith_levels.h"
 #include "hq/response_walk.h"
 #include "hq/root_finding.h"
@@ -29,6 +30,7 @@ struct Loop {
   double pilot_delay_s;
   bool integrator;
   double tau1 = 0, tau2 = 0, gain = 1;
+  FactoredResponse response;  // the plant's, factored once (factored_response.h)
 
   cd fixed(double w, cd plant_response) const {
     cd g = plant_response * std::exp(cd(0, -w * pilot_delay_s));
@@ -37,7 +39,7 @@ struct Loop {
   }
   cd pilot(double w) const { return gain * cd(1, w * tau1) / cd(1, w * tau2); }
   cd open(double w, cd plant_response) const { return pilot(w) * fixed(w, plant_response); }
-  cd open(double w) const { return open(w, plant.response(w)); }
+  cd open(double w) const { return open(w, response(w)); }
   // The loop the stability check sees: the pilot with his high-frequency
   // roll-off p/(s + p) (NealSmithOptions::stability_pole_rad_s; 0 = none).
   double stability_pole = 0;
@@ -49,7 +51,13 @@ struct Loop {
     const cd l = open(w, plant_response);
     return db(std::abs(l / (1.0 + l)));
   }
-  double closed_db(double w) const { return closed_db(w, plant.response(w)); }
+  double closed_db(double w) const { return closed_db(w, response(w)); }
+  // |theta/theta_c| from the loop without the pilot, fixed(w, P(jw)): db()
+  // is monotone, so grid extrema are found on this and converted once.
+  double closed_abs_fixed(double w, cd fixed_response) const {
+    const cd l = pilot(w) * fixed_response;
+    return std::abs(l / (1.0 + l));
+  }
 };
 
 // Closed-loop stability of 1 + L on the exact-delay loop (Nyquist, no open-loop
@@ -100,10 +108,11 @@ namespace {
 struct Grid {
   std::vector<double> w;
   std::vector<cd> p;
+  std::vector<cd> fixed;  // Loop::fixed(w, p): the loop without the pilot, which phi does not change
   int i_bw = 0;  // index of wbw
 };
 
-Grid response_grid(const lti::DelayedSystem& sys, double wbw) {
+Grid response_grid(const Loop& loop, double wbw) {
   Grid grid;
   const double w_lo = 1e-3 * wbw, w_hi = 30 * wbw;
   const int per_decade = 800;
@@ -113,7 +122,8 @@ Grid response_grid(const lti::DelayedSystem& sys, double wbw) {
   grid.i_bw = n_below;
   for (int i = 1; wbw * std::pow(10.0, static_cast<double>(i) / per_decade) <= w_hi; ++i)
     grid.w.push_back(wbw * std::pow(10.0, static_cast<double>(i) / per_decade));
-  for (double w : grid.w) grid.p.push_back(sys.response(w));
+  for (double w : grid.w) grid.p.push_back(loop.response(w));
+  for (std::size_t i = 0; i < grid.w.size(); ++i) grid.fixed.push_back(loop.fixed(grid.w[i], grid.p[i]));
   return grid;
 }
 
@@ -140,16 +150,17 @@ struct PilotSearch {
   // interior minimum; its frequency in *w_at when asked.
   double droop(double phi, double* w_at = nullptr) const {
     set_pilot(phi);
-    double m = std::numeric_limits<double>::infinity();
+    double m_abs = std::numeric_limits<double>::infinity();
     int im = 0;
     for (int i = 0; i <= grid.i_bw; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const double c = loop.closed_db(grid.w[k], grid.p[k]);
-      if (c < m) {
-        m = c;
+      const double c = loop.closed_abs_fixed(grid.w[k], grid.fixed[k]);
+      if (c < m_abs) {
+        m_abs = c;
         im = i;
       }
     }
+    double m = db(m_abs);
     const auto km = static_cast<std::size_t>(im);
     if (im > 0 && im < grid.i_bw) {
       const double x = golden_maximum([this](double lw) { return -loop.closed_db(std::exp(lw)); }, std::log(grid.w[km - 1]),
@@ -169,16 +180,17 @@ struct PilotSearch {
   double resonance(double phi, double* w_at) const {
     double w_droop = 0;
     droop(phi, &w_droop);
-    double m = -std::numeric_limits<double>::infinity();
+    double m_abs = -std::numeric_limits<double>::infinity();
     std::size_t im = 0;
     for (std::size_t i = 0; i < grid.w.size() && grid.w[i] <= w_res_max; ++i) {
       if (grid.w[i] < w_droop) continue;
-      const double c = loop.closed_db(grid.w[i], grid.p[i]);
-      if (c > m) {
-        m = c;
+      const double c = loop.closed_abs_fixed(grid.w[i], grid.fixed[i]);
+      if (c > m_abs) {
+        m_abs = c;
         im = i;
       }
     }
+    double m = db(m_abs);
     *w_at = grid.w[im];
     if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop && grid.w[im + 1] <= w_res_max) {
       const double x = golden_maximum([this](double lw) { return loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),
@@ -242,6 +254,41 @@ Candidates droop_solutions(const PilotSearch& search, const std::vector<std::pai
     }
   }
   return out;
+}
+
+// The 2 dB relaxation: stable pilots whose resonance equals `target_db`
+// (sign changes on the same scan as droop_solutions, refined by Brent) with a
+// droop no worse than `droop_db`; the one with the least droop, if any.
+std::optional<Candidate> relaxed_solution(const PilotSearch& search, const std::vector<std::pair<double, double>>& ranges,
+                                          double droop_db, double target_db, int integrators, double w_lo) {
+  std::optional<Candidate> best;
+  double best_droop = -std::numeric_limits<double>::infinity();
+  auto excess = [&search, target_db](double phi) {
+    double w = 0;
+    return search.resonance(phi, &w) - target_db;
+  };
+  for (const auto& [lo, hi] : ranges) {
+    const int n = 120;
+    double prev_phi = lo, prev = excess(lo);
+    for (int i = 1; i <= n; ++i) {
+      const double phi = lo + (hi - lo) * i / n;
+      const double g = excess(phi);
+      if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) {
+        const double root = brent_root(excess, prev_phi, phi, 1e-9);
+        const double d = search.droop(root);
+        search.set_pilot(root);
+        if (d >= droop_db && d > best_droop && closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
+          double w_res = 0;
+          const double res = search.resonance(root, &w_res);
+          best = Candidate{root, res, w_res};
+          best_droop = d;
+        }
+      }
+      prev_phi = phi;
+      prev = g;
+    }
+  }
+  return best;
 }
 
 // Phase margin at the lowest gain crossover |L| = 1 of the loop's current
@@ -310,11 +357,11 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
   const double wbw = r.bandwidth_rad_s;
   auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
 
-  Loop loop{sys, r.pilot_delay_s, r.integrator_added};
+  Loop loop{sys, r.pilot_delay_s, r.integrator_added, 0.0, 0.0, 1.0, FactoredResponse(sys)};
   loop.stability_pole = opts.stability_pole_rad_s;
   r.stability_pole_rad_s = opts.stability_pole_rad_s;
 
-  const Grid grid = response_grid(sys, wbw);
+  const Grid grid = response_grid(loop, wbw);
   const double w_lo = 1e-3 * wbw, w_hi = 30 * wbw;  // the grid's ends
   const double w_res_max = opts.stability_pole_rad_s > 0 ? std::min(w_hi, opts.stability_pole_rad_s) : w_hi;
   const PilotSearch search{loop, grid, wbw, w_res_max};
@@ -331,8 +378,16 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
     return r;
   }
   // The pilot takes the least resonant of the stable solutions.
-  const Candidate best = *std::min_element(found.stable.begin(), found.stable.end(),
-                                           [](const Candidate& a, const Candidate& b) { return a.resonance < b.resonance; });
+  Candidate best = *std::min_element(found.stable.begin(), found.stable.end(),
+                                     [](const Candidate& a, const Candidate& b) { return a.resonance < b.resonance; });
+  if (opts.relax_2db && best.resonance < opts.relaxed_resonance_db) {
+    const auto relaxed = relaxed_solution(search, admissible_compensation(std::arg(fixed_bw) * kDeg), opts.droop_db,
+                                          opts.relaxed_resonance_db, k, w_lo);
+    if (relaxed) {
+      best = *relaxed;
+      r.relaxed_2db = true;
+    }
+  }
   search.set_pilot(best.phi);
   r.pilot_gain = loop.gain;
   r.lead_s = loop.tau1;

@@ -38,6 +38,14 @@ struct NealSmithOptions {
   // resonance is searched below p, where that pilot is meaningful.
   // 0 checks the pure lead/lag pilot and searches up to 30 omega_BW.
   double stability_pole_rad_s = 20.0;
+  // The 2 dB relaxation (criteria.md 2.3; docs/hq.md): when the pilot that
+  // meets the droop rule leaves a resonance below `relaxed_resonance_db`,
+  // he is taken to reduce his droop further, trading it for resonance up to
+  // that value: among the stable pilots on the -90 deg contour with a droop
+  // no worse than droop_db, the one whose resonance equals 2 dB and whose
+  // droop is least. Off by default (the thesis's Neal-Smith has no such rule).
+  bool relax_2db = false;
+  double relaxed_resonance_db = 2.0;
 };
 
 struct NealSmithResult {
@@ -56,6 +64,8 @@ struct NealSmithResult {
   std::optional<double> phase_margin_deg;  // at the lowest gain crossover of the pilot-vehicle loop
   std::optional<double> closed_loop_damping;  // of the closed-loop pole nearest the resonance (Pade)
   std::optional<int> level;
+  // True when the 2 dB relaxation moved the pilot off the droop rule's one.
+  bool relaxed_2db = false;
   std::vector<std::pair<std::string, std::string>> reasons;
 };
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "hq/factored_response.h"
 #include "hq/root_finding.h"
 
 namespace reckon::hq {
@@ -35,7 +36,7 @@ ResponseWalk::ResponseWalk(Response g, double w_start_rad_s, double anchor_phase
 }
 
 ResponseWalk::ResponseWalk(const lti::DelayedSystem& sys, double w_start_rad_s)
-    : ResponseWalk([sys](double w) { return sys.response(w); }, w_start_rad_s,
+    : ResponseWalk([g = FactoredResponse(sys)](double w) { return g(w); }, w_start_rad_s,
                    (w_start_rad_s > 0 ? sys.bode({w_start_rad_s}).phase_deg.at(0) : 0.0), max_path_delay_s(sys)) {}
 
 ResponseSample ResponseWalk::make(double w, const ResponseSample& from) const {

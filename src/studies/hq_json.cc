@@ -16,6 +16,7 @@ json bandwidth_json(const hq::BandwidthResult& r) {
          {"limited_by", r.limited_by ? json(hq::to_string(*r.limited_by)) : json(nullptr)},
          {"tau_p_s", opt(r.tau_p_s)},
          {"level", opt(r.level)},
+         {"level_at_zero_tau_p", opt(r.level_at_zero_tau_p)},
          {"chr_fixed_base", opt(r.chr_fixed_base)},
          {"chr_inflight", opt(r.chr_inflight)},
          {"category", hq::to_string(r.category)}};
@@ -38,7 +39,8 @@ json neal_smith_json(const hq::NealSmithResult& r) {
          {"droop_db", opt(r.droop_db)},
          {"phase_margin_deg", opt(r.phase_margin_deg)},
          {"closed_loop_damping", opt(r.closed_loop_damping)},
-         {"level", opt(r.level)}};
+         {"level", opt(r.level)},
+         {"relaxed_2db", r.relaxed_2db}};
   if (!r.reasons.empty()) p["reasons"] = reasons_json(r.reasons);
   return p;
 }

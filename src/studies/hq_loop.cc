@@ -12,6 +12,7 @@ HqLoop make_loop(const LoadedModel& m, const std::string& spec,
   HqLoop loop;
   loop.name = m.name;
   loop.model_delay_s = m.sys.delay_s();
+  loop.input_sign = m.input_sign;
   const lti::StateSpace plant = m.sys.n_inputs() == 1 && m.sys.n_outputs() == 1 ? m.sys : m.sys.siso(0, 0);
   if (spec.empty() || spec == "none") {
     loop.at = [plant](double d) { return lti::DelayedSystem(plant, d); };

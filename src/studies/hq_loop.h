@@ -18,6 +18,7 @@ struct HqLoop {
   std::string name;
   double model_delay_s = 0.0;  // the model's own (baseline) delay
   std::string compensator;     // canonical spec, empty when none
+  airframe::InputSign input_sign;  // the model's (LoadedModel::input_sign)
   std::function<lti::DelayedSystem(double additional_delay_s)> at;
 };
 

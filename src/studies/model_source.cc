@@ -21,7 +21,70 @@ bool looks_like_json(const std::string& path) {
   }
   return c == '{';
 }
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--model", path, "cannot open file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError("--model", path, std::string("malformed JSON: ") + e.what());
+  }
+}
+
+// The same system with its first input negated (exact: a sign bit).
+lti::StateSpace negate_first_input(const lti::StateSpace& sys) {
+  lti::Matrix B = sys.B(), D = sys.D();
+  B.col(0) = -B.col(0);
+  D.col(0) = -D.col(0);
+  lti::StateSpace out(sys.A(), B, sys.C(), D, sys.delay_s());
+  out.inputs = sys.inputs;
+  out.outputs = sys.outputs;
+  out.states = sys.states;
+  out.name = sys.name;
+  return out;
+}
 }  // namespace
+
+LoadedModel model_from_json(const nlohmann::json& doc, const std::string& source) {
+  LoadedModel out;
+  try {
+    out.sys = lti::state_space_from_json(doc, source);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("--model", source, std::string("bad JSON value: ") + e.what());
+  }
+  out.name = out.sys.name;
+  if (out.sys.n_inputs() < 1 || out.sys.n_outputs() < 1)
+    throw InputError("B", source, "the model needs at least one input and one output");
+  // The pilot's input is input 1 and the attitude output 1 (make_loop's channel).
+  int factor = 1;
+  if (doc.is_object() && doc.contains("sign")) {
+    const auto& v = doc["sign"];
+    if (!v.is_string()) throw InputError("sign", v.dump(), "must be the string \"pilot\" or \"body\"");
+    out.input_sign.convention = airframe::parse_sign_convention(v.get<std::string>(), "sign");
+    out.input_sign.stated = true;
+    factor = out.input_sign.convention == airframe::SignConvention::pilot ? 1 : -1;
+  } else {
+    factor = airframe::low_frequency_sign(out.sys, "sign");
+    out.input_sign.convention = factor > 0 ? airframe::SignConvention::pilot : airframe::SignConvention::body;
+  }
+  out.input_sign.factor = factor;
+  if (factor < 0) out.sys = negate_first_input(out.sys);
+  return out;
+}
+
+void add_sign_keys(nlohmann::json& doc, const airframe::InputSign& s) {
+  doc["input_sign"] = s.factor;
+  doc["sign_convention"] = airframe::to_string(s.convention);
+  doc["sign_from"] = s.stated ? "file" : "detected";
+}
+
+std::string sign_note(const airframe::InputSign& s) {
+  if (s.factor > 0) return "";
+  const std::string convention = s.convention == airframe::SignConvention::body ? "body axes" : "the pilot's sign";
+  return "note: the file's input is in " + convention + " (" +
+         (s.stated ? "as it states" : "detected from the low-frequency gain") +
+         "); it was negated so that the analysis reads theta per aft stick (input_sign -1)";
+}
 
 LoadedModel load_model(const ModelSource& source) {
   if (source.aircraft.empty() && source.model_file.empty())
@@ -32,12 +95,16 @@ LoadedModel load_model(const ModelSource& source) {
   if (!source.aircraft.empty()) {
     out.aircraft = airframe::load_catalogue_aircraft(source.aircraft);
   } else if (looks_like_json(source.model_file)) {
-    out.sys = lti::load_state_space_json(source.model_file);
-    out.name = out.sys.name;
-    return out;
+    if (source.as_written) {
+      out.sys = lti::load_state_space_json(source.model_file);
+      out.name = out.sys.name;
+      return out;
+    }
+    return model_from_json(read_json(source.model_file), source.model_file);
   } else {
     out.aircraft = airframe::load_aircraft_toml(source.model_file);
   }
+  out.input_sign = out.aircraft->input_sign;
   out.sys = out.aircraft->pilot_model();
   out.name = out.aircraft->name;
   if (!out.aircraft->mode.empty()) out.name += ":" + out.aircraft->mode;

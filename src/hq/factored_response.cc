@@ -1,0 +1,94 @@
+#include "hq/factored_response.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace reckon::hq {
+
+using cd = std::complex<double>;
+
+FactoredResponse::FactoredResponse(const lti::DelayedSystem& sys) {
+  for (const lti::DelayedTerm& t : sys.terms()) {
+    Path p;
+    p.n = t.sys.n_states();
+    p.d = t.sys.D()(0, 0);
+    p.delay_s = t.sys.delay_s() + t.delay_s;
+    if (p.n > 0) {
+      const Eigen::HessenbergDecomposition<lti::Matrix> hd(t.sys.A());
+      const lti::Matrix Q = hd.matrixQ();
+      const lti::Matrix H = hd.matrixH();
+      const lti::Vector b = Q.transpose() * t.sys.B().col(0);
+      const lti::Vector c = (t.sys.C().row(0) * Q).transpose();
+      const auto n = static_cast<Eigen::Index>(p.n);
+      p.H.resize(static_cast<std::size_t>(n * n));
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < n; ++j) p.H[static_cast<std::size_t>(i * n + j)] = j >= i - 1 ? H(i, j) : 0.0;
+      p.b.assign(b.data(), b.data() + n);
+      p.c.assign(c.data(), c.data() + n);
+    }
+    paths_.push_back(std::move(p));
+  }
+}
+
+FactoredResponse FactoredResponse::with_extra_delay(double extra_delay_s) const {
+  FactoredResponse out = *this;
+  for (Path& p : out.paths_) p.delay_s += extra_delay_s;
+  return out;
+}
+
+// c^T (jw I - H)^{-1} b + d: elimination down the subdiagonal, choosing the
+// larger of each adjacent pair as pivot (partial pivoting restricted to the
+// only two candidates a Hessenberg column has), then back substitution.
+cd FactoredResponse::rational(const Path& p, double w) {
+  const int n = p.n;
+  if (n == 0) return p.d;
+  constexpr int kStack = 24;
+  cd stack_m[kStack * kStack], stack_x[kStack];
+  std::vector<cd> heap_m, heap_x;
+  cd* m = stack_m;
+  cd* x = stack_x;
+  if (n > kStack) {
+    heap_m.resize(static_cast<std::size_t>(n * n));
+    heap_x.resize(static_cast<std::size_t>(n));
+    m = heap_m.data();
+    x = heap_x.data();
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j0 = i > 0 ? i - 1 : 0;
+    for (int j = 0; j < j0; ++j) m[i * n + j] = 0.0;
+    for (int j = j0; j < n; ++j) m[i * n + j] = -p.H[static_cast<std::size_t>(i * n + j)];
+    m[i * n + i] += cd(0.0, w);
+    x[i] = p.b[static_cast<std::size_t>(i)];
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    cd* r0 = m + k * n;
+    cd* r1 = m + (k + 1) * n;
+    if (std::abs(r1[k]) > std::abs(r0[k])) {
+      for (int j = k; j < n; ++j) std::swap(r0[j], r1[j]);
+      std::swap(x[k], x[k + 1]);
+    }
+    if (r1[k] == 0.0) continue;
+    const cd f = r1[k] / r0[k];
+    r1[k] = 0.0;
+    for (int j = k + 1; j < n; ++j) r1[j] -= f * r0[j];
+    x[k + 1] -= f * x[k];
+  }
+  cd y = p.d;
+  for (int i = n - 1; i >= 0; --i) {
+    cd s = x[i];
+    for (int j = i + 1; j < n; ++j) s -= m[i * n + j] * x[j];
+    x[i] = s / m[i * n + i];
+    y += p.c[static_cast<std::size_t>(i)] * x[i];
+  }
+  return y;
+}
+
+cd FactoredResponse::operator()(double w) const {
+  cd g = 0.0;
+  for (const Path& p : paths_) g += rational(p, w) * std::polar(1.0, -w * p.delay_s);
+  return g;
+}
+
+}  // namespace reckon::hq
