@@ -41,23 +41,27 @@ FactoredResponse FactoredResponse::with_extra_delay(double extra_delay_s) const 
 // c^T (jw I - H)^{-1} b + d: elimination down the subdiagonal, choosing the
 // larger of each adjacent pair as pivot (partial pivoting restricted to the
 // only two candidates a Hessenberg column has), then back substitution.
+namespace {
+// a / b without the C99 Annex G special-case handling of std::complex's
+// operator/ (__divdc3): b is a finite non-zero pivot here.
+inline cd divide(cd a, cd b) {
+  const double d = b.real() * b.real() + b.imag() * b.imag();
+  return {(a.real() * b.real() + a.imag() * b.imag()) / d, (a.imag() * b.real() - a.real() * b.imag()) / d};
+}
+inline double norm2(cd a) { return a.real() * a.real() + a.imag() * a.imag(); }
+}  // namespace
+
 cd FactoredResponse::rational(const Path& p, double w) {
   const int n = p.n;
   if (n == 0) return p.d;
-  constexpr int kStack = 24;
-  cd stack_m[kStack * kStack], stack_x[kStack];
-  std::vector<cd> heap_m, heap_x;
-  cd* m = stack_m;
-  cd* x = stack_x;
-  if (n > kStack) {
-    heap_m.resize(static_cast<std::size_t>(n * n));
-    heap_x.resize(static_cast<std::size_t>(n));
-    m = heap_m.data();
-    x = heap_x.data();
-  }
+  // Scratch reused per thread: no allocation (and no zero-filling) per point.
+  thread_local std::vector<cd> scratch;
+  const auto need = static_cast<std::size_t>(n * n + n);
+  if (scratch.size() < need) scratch.resize(need);
+  cd* m = scratch.data();
+  cd* x = m + n * n;
   for (int i = 0; i < n; ++i) {
     const int j0 = i > 0 ? i - 1 : 0;
-    for (int j = 0; j < j0; ++j) m[i * n + j] = 0.0;
     for (int j = j0; j < n; ++j) m[i * n + j] = -p.H[static_cast<std::size_t>(i * n + j)];
     m[i * n + i] += cd(0.0, w);
     x[i] = p.b[static_cast<std::size_t>(i)];
@@ -65,13 +69,12 @@ cd FactoredResponse::rational(const Path& p, double w) {
   for (int k = 0; k + 1 < n; ++k) {
     cd* r0 = m + k * n;
     cd* r1 = m + (k + 1) * n;
-    if (std::abs(r1[k]) > std::abs(r0[k])) {
+    if (r1[k] == 0.0) continue;
+    if (norm2(r1[k]) > norm2(r0[k])) {
       for (int j = k; j < n; ++j) std::swap(r0[j], r1[j]);
       std::swap(x[k], x[k + 1]);
     }
-    if (r1[k] == 0.0) continue;
-    const cd f = r1[k] / r0[k];
-    r1[k] = 0.0;
+    const cd f = divide(r1[k], r0[k]);
     for (int j = k + 1; j < n; ++j) r1[j] -= f * r0[j];
     x[k + 1] -= f * x[k];
   }
@@ -79,7 +82,7 @@ cd FactoredResponse::rational(const Path& p, double w) {
   for (int i = n - 1; i >= 0; --i) {
     cd s = x[i];
     for (int j = i + 1; j < n; ++j) s -= m[i * n + j] * x[j];
-    x[i] = s / m[i * n + i];
+    x[i] = divide(s, m[i * n + i]);
     y += p.c[static_cast<std::size_t>(i)] * x[i];
   }
   return y;

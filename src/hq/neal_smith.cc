@@ -37,7 +37,11 @@ struct Loop {
     if (integrator) g *= cd(1, 5 * w) / cd(0, w);
     return g;
   }
-  cd pilot(double w) const { return gain * cd(1, w * tau1) / cd(1, w * tau2); }
+  // gain (1 + j w tau1)/(1 + j w tau2), divided out by hand (no __divdc3).
+  cd pilot(double w) const {
+    const double a = w * tau1, b = w * tau2, d = gain / (1.0 + b * b);
+    return {(1.0 + a * b) * d, (a - b) * d};
+  }
   cd open(double w, cd plant_response) const { return pilot(w) * fixed(w, plant_response); }
   cd open(double w) const { return open(w, response(w)); }
   // The loop the stability check sees: the pilot with his high-frequency
@@ -52,11 +56,11 @@ struct Loop {
     return db(std::abs(l / (1.0 + l)));
   }
   double closed_db(double w) const { return closed_db(w, response(w)); }
-  // |theta/theta_c| from the loop without the pilot, fixed(w, P(jw)): db()
+  // |theta/theta_c|^2 from the loop without the pilot, fixed(w, P(jw)): db()
   // is monotone, so grid extrema are found on this and converted once.
-  double closed_abs_fixed(double w, cd fixed_response) const {
+  double closed_norm_fixed(double w, cd fixed_response) const {
     const cd l = pilot(w) * fixed_response;
-    return std::abs(l / (1.0 + l));
+    return std::norm(l) / std::norm(1.0 + l);
   }
 };
 
@@ -154,13 +158,13 @@ struct PilotSearch {
     int im = 0;
     for (int i = 0; i <= grid.i_bw; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const double c = loop.closed_abs_fixed(grid.w[k], grid.fixed[k]);
+      const double c = loop.closed_norm_fixed(grid.w[k], grid.fixed[k]);
       if (c < m_abs) {
         m_abs = c;
         im = i;
       }
     }
-    double m = db(m_abs);
+    double m = 10.0 * std::log10(m_abs);
     const auto km = static_cast<std::size_t>(im);
     if (im > 0 && im < grid.i_bw) {
       const double x = golden_maximum([this](double lw) { return -loop.closed_db(std::exp(lw)); }, std::log(grid.w[km - 1]),
@@ -184,13 +188,13 @@ struct PilotSearch {
     std::size_t im = 0;
     for (std::size_t i = 0; i < grid.w.size() && grid.w[i] <= w_res_max; ++i) {
       if (grid.w[i] < w_droop) continue;
-      const double c = loop.closed_abs_fixed(grid.w[i], grid.fixed[i]);
+      const double c = loop.closed_norm_fixed(grid.w[i], grid.fixed[i]);
       if (c > m_abs) {
         m_abs = c;
         im = i;
       }
     }
-    double m = db(m_abs);
+    double m = 10.0 * std::log10(m_abs);
     *w_at = grid.w[im];
     if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop && grid.w[im + 1] <= w_res_max) {
       const double x = golden_maximum([this](double lw) { return loop.closed_db(std::exp(lw)); }, std::log(grid.w[im - 1]),

@@ -14,7 +14,7 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kMaxPhaseStepDeg = 2.0;
 constexpr double kMaxGainStepDb = 0.5;
-constexpr double kMaxRatio = 1.01;
+constexpr double kMaxRatio = 1.05;  // the 2 deg / 0.5 dB guards bound every step; this caps flat stretches
 }  // namespace
 
 double max_path_delay_s(const lti::DelayedSystem& sys) {
@@ -43,8 +43,10 @@ ResponseSample ResponseWalk::make(double w, const ResponseSample& from) const {
   ResponseSample s;
   s.w_rad_s = w;
   s.g = g_(w);
-  s.mag_db = 20.0 * std::log10(std::abs(s.g));
-  s.phase_deg = from.phase_deg + std::arg(s.g / from.g) * kDeg;
+  // |g|^2 and g conj(from.g): the same gain and phase change as abs() and
+  // arg(g / from.g) to round-off, without hypot and complex division.
+  s.mag_db = 10.0 * std::log10(std::norm(s.g));
+  s.phase_deg = from.phase_deg + std::arg(s.g * std::conj(from.g)) * kDeg;
   return s;
 }
 

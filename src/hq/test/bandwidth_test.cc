@@ -156,3 +156,60 @@ TEST(Bandwidth, SumOfDelayedPathsIsAnalysedLikeItsSum) {
 
 }  // namespace
 }  // namespace reckon::hq
+
+namespace reckon::hq {
+namespace {
+
+// Issue 15 item 2: no -180 deg crossing (no delay), so tau_p and the Level
+// are undefined; level_at_zero_tau_p is the chart's Level at tau_p = 0 for
+// omega_BW = omega_BW_phase. K/(s(s/a + 1)) has its -135 deg point at a.
+TEST(BandwidthLevelAtZeroTauP, DelayFreeRateResponse) {
+  struct Case {
+    double a;
+    Category c;
+    int level;
+  };
+  // Cat A: Level 1 from 6.5 rad/s, Level 2 from 1.0 (criteria.md 1.3);
+  // Cat C: 2.5 and 1.5 rad/s.
+  for (const Case& k : {Case{8.0, Category::A, 1}, Case{2.0, Category::A, 2}, Case{0.5, Category::A, 3},
+                        Case{3.0, Category::C, 1}, Case{2.0, Category::C, 2}, Case{1.0, Category::C, 3}}) {
+    BandwidthOptions o;
+    o.category = k.c;
+    const BandwidthResult r = bandwidth(delayed({k.a}, {1, k.a, 0}, 0.0), o);
+    EXPECT_FALSE(r.omega_180_rad_s);
+    EXPECT_FALSE(r.tau_p_s);
+    EXPECT_FALSE(r.level);
+    ASSERT_TRUE(r.omega_bw_rad_s);
+    EXPECT_NEAR(*r.omega_bw_rad_s, k.a, 1e-10 * k.a);
+    ASSERT_TRUE(r.level_at_zero_tau_p) << k.a;
+    EXPECT_EQ(*r.level_at_zero_tau_p, k.level) << k.a;
+  }
+  // With a delay the ordinary Level applies and the tau_p = 0 one is empty.
+  const BandwidthResult d = bandwidth(delayed({8.0}, {1, 8.0, 0}, 0.1));
+  EXPECT_TRUE(d.level);
+  EXPECT_FALSE(d.level_at_zero_tau_p);
+}
+
+// Every catalogue aircraft and mode states a Level at zero added delay,
+// in both categories: measured, or at tau_p = 0 when tau_p is undefined.
+TEST(BandwidthLevelAtZeroTauP, EveryCatalogueAircraftHasALevel) {
+  for (const std::string& name : airframe::catalogue_names()) {
+    const airframe::Aircraft a = airframe::load_catalogue_aircraft(name);
+    for (const std::string& mode : a.modes.empty() ? std::vector<std::string>{""} : a.mode_names()) {
+      const airframe::Aircraft m = mode.empty() ? a : a.with_mode(mode);
+      for (Category c : {Category::A, Category::C}) {
+        BandwidthOptions o;
+        o.category = c;
+        const BandwidthResult r = bandwidth(lti::DelayedSystem(m.pilot_model()), o);
+        EXPECT_TRUE(r.level || r.level_at_zero_tau_p) << name << ":" << mode;
+        EXPECT_FALSE(r.level && r.level_at_zero_tau_p) << name << ":" << mode;
+        if (r.level_at_zero_tau_p) {
+          EXPECT_EQ(*r.level_at_zero_tau_p, bandwidth_level(c, *r.omega_bw_rad_s, 0.0)) << name;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace reckon::hq

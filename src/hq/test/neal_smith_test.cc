@@ -161,3 +161,45 @@ TEST(NealSmithLevels, ChartRegions) {
 
 }  // namespace
 }  // namespace reckon::hq
+
+namespace reckon::hq {
+namespace {
+
+// The 2 dB relaxation (docs/hq.md): where the droop rule leaves a resonance
+// below 2 dB, the relaxed pilot sits on the -90 deg contour at omega_BW
+// with a resonance of exactly 2 dB and a droop no worse than -3 dB; where it
+// is already at or above 2 dB nothing changes. At least one catalogue case
+// must be relaxed, so the rule is exercised.
+TEST(NealSmithRelaxation, ResonanceRaisedToTwoDbWithLessDroop) {
+  int relaxed = 0;
+  for (const std::string& name : airframe::catalogue_names()) {
+    const lti::StateSpace plant = airframe::load_catalogue_aircraft(name).pilot_model();
+    for (Category c : {Category::A, Category::C}) {
+      NealSmithOptions o;
+      o.category = c;
+      const lti::DelayedSystem sys(plant, 0.0);
+      const NealSmithResult plain = neal_smith(sys, o);
+      o.relax_2db = true;
+      const NealSmithResult r = neal_smith(sys, o);
+      if (!plain.resonance_db) continue;
+      if (*plain.resonance_db >= 2.0 || !r.relaxed_2db) {
+        EXPECT_FALSE(*plain.resonance_db >= 2.0 && r.relaxed_2db) << name;
+        EXPECT_EQ(*r.resonance_db, *plain.resonance_db) << name;
+        EXPECT_EQ(*r.droop_db, *plain.droop_db) << name;
+        continue;
+      }
+      ++relaxed;
+      EXPECT_NEAR(*r.resonance_db, 2.0, 1e-6) << name;
+      EXPECT_GE(*r.droop_db, -3.0 - 1e-9) << name;
+      EXPECT_GT(*r.droop_db, *plain.droop_db) << name;  // the pilot traded droop for resonance
+      const double w = r.bandwidth_rad_s;
+      const cd l = *r.pilot_gain * cd(1, w * *r.lead_s) / cd(1, w * *r.lag_s) * std::exp(cd(0, -w * 0.3)) * sys.response(w);
+      EXPECT_NEAR(std::arg(l / (1.0 + l)) * kDeg, -90.0, 1e-8) << name;
+      EXPECT_FALSE(plain.relaxed_2db);
+    }
+  }
+  EXPECT_GT(relaxed, 0);
+}
+
+}  // namespace
+}  // namespace reckon::hq

@@ -1,0 +1,66 @@
+// Google Benchmark of the handling-qualities criteria (issue 15 item 3): one
+// Bandwidth, Neal-Smith and OCM point, a 41-delay Bandwidth sweep, and the
+// frequency-response evaluation the criteria's walks repeat (the Hessenberg
+// factorisation against lti's dense solve). Results: docs/performance.md.
+#include <benchmark/benchmark.h>
+
+#include "airframe/catalogue.h"
+#include "hq/bandwidth.h"
+#include "hq/factored_response.h"
+#include "hq/neal_smith.h"
+#include "hq/ocm.h"
+
+namespace {
+using namespace reckon;
+
+lti::StateSpace plant(const char* name) { return airframe::load_catalogue_aircraft(name).pilot_model(); }
+
+void BM_ResponseDense(benchmark::State& state) {
+  const lti::DelayedSystem sys(plant("f8-dfbw-landing"), 0.1);
+  double w = 1.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sys.response(w));
+    w = w < 100 ? w * 1.001 : 1.0;
+  }
+}
+BENCHMARK(BM_ResponseDense);
+
+void BM_ResponseFactored(benchmark::State& state) {
+  const hq::FactoredResponse g(lti::DelayedSystem(plant("f8-dfbw-landing"), 0.1));
+  double w = 1.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(g(w));
+    w = w < 100 ? w * 1.001 : 1.0;
+  }
+}
+BENCHMARK(BM_ResponseFactored);
+
+void BM_BandwidthPoint(benchmark::State& state) {
+  const lti::DelayedSystem sys(plant("utility-uav"), 0.1);
+  for (auto _ : state) benchmark::DoNotOptimize(hq::bandwidth(sys));
+}
+BENCHMARK(BM_BandwidthPoint)->Unit(benchmark::kMicrosecond);
+
+void BM_BandwidthSweep41(benchmark::State& state) {
+  const lti::StateSpace p = plant("vra-105");
+  for (auto _ : state)
+    for (int k = 0; k <= 40; ++k) benchmark::DoNotOptimize(hq::bandwidth(lti::DelayedSystem(p, 0.01 * k)));
+  state.SetItemsProcessed(state.iterations() * 41);
+}
+BENCHMARK(BM_BandwidthSweep41)->Unit(benchmark::kMillisecond);
+
+void BM_NealSmithPoint(benchmark::State& state) {
+  const lti::DelayedSystem sys(plant("vra-105"), 0.1);
+  for (auto _ : state) benchmark::DoNotOptimize(hq::neal_smith(sys));
+}
+BENCHMARK(BM_NealSmithPoint)->Unit(benchmark::kMillisecond);
+
+void BM_OcmPoint(benchmark::State& state) {
+  const lti::DelayedSystem sys(plant("vra-105"), 0.1);
+  for (auto _ : state) benchmark::DoNotOptimize(hq::ocm(sys));
+}
+BENCHMARK(BM_OcmPoint)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
