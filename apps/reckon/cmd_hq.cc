@@ -49,10 +49,10 @@ void print_sign_note(const HqLoop& loop) {
   if (!note.empty()) std::printf("%s\n", note.c_str());
 }
 
-void run_bandwidth(const HqInput& in, const std::string& category_text) {
+void run_bandwidth(const HqInput& in, const studies::ModelSource& src, json* collect, const std::string& category_text) {
   hq::BandwidthOptions opts;
   opts.category = hq::parse_category(category_text);
-  const HqLoop loop = make_loop(load_model(in.model), in.compensator);
+  const HqLoop loop = make_loop(studies::load_model(src), in.compensator);
   json points = json::array();
   for (double d : in.delays()) {
     json p = bandwidth_json(hq::bandwidth(loop.at(d), opts));
@@ -64,7 +64,7 @@ void run_bandwidth(const HqInput& in, const std::string& category_text) {
   doc["criterion"] = "bandwidth";
   doc["category"] = hq::to_string(opts.category);
   doc["points"] = points;
-  if (in.json) return print_json(doc);
+  if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
   std::printf("%s, Bandwidth criterion, Category %s\n", loop.name.c_str(), category_text.c_str());
   print_sign_note(loop);
   std::printf("%9s %9s %10s %10s %10s %10s %7s %8s %5s %6s %6s\n", "delay_s", "total_s", "w180", "wbw_phase",
@@ -85,7 +85,7 @@ void run_bandwidth(const HqInput& in, const std::string& category_text) {
     }
 }
 
-void run_neal_smith(const HqInput& in, const std::string& variant, const std::string& category, double bandwidth,
+void run_neal_smith(const HqInput& in, const studies::ModelSource& src, json* collect, const std::string& variant, const std::string& category, double bandwidth,
                     double stability_pole, bool relax_2db) {
   hq::NealSmithOptions opts;
   opts.relax_2db = relax_2db;
@@ -93,7 +93,7 @@ void run_neal_smith(const HqInput& in, const std::string& variant, const std::st
   opts.variant = hq::parse_neal_smith_variant(variant);
   opts.category = hq::parse_category(category);
   if (bandwidth != 0.0) opts.bandwidth_rad_s = bandwidth;
-  const HqLoop loop = make_loop(load_model(in.model), in.compensator);
+  const HqLoop loop = make_loop(studies::load_model(src), in.compensator);
   json points = json::array();
   for (double d : in.delays()) {
     json p = neal_smith_json(hq::neal_smith(loop.at(d), opts));
@@ -106,7 +106,7 @@ void run_neal_smith(const HqInput& in, const std::string& variant, const std::st
   doc["variant"] = hq::to_string(opts.variant);
   doc["relax_2db"] = opts.relax_2db;
   doc["points"] = points;
-  if (in.json) return print_json(doc);
+  if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
   std::printf("%s, Neal-Smith (%s)\n", loop.name.c_str(), variant.c_str());
   print_sign_note(loop);
   std::printf("%9s %7s %9s %8s %8s %9s %9s %8s %8s %6s %5s\n", "delay_s", "wbw", "Kp", "lead_s", "lag_s", "comp_deg",
@@ -120,9 +120,9 @@ void run_neal_smith(const HqInput& in, const std::string& variant, const std::st
                 cell(p["level"], "%.0f").c_str());
 }
 
-void run_ocm(const HqInput& in) {
+void run_ocm(const HqInput& in, const studies::ModelSource& src, json* collect) {
   const hq::OcmOptions opts;
-  const HqLoop loop = make_loop(load_model(in.model), in.compensator);
+  const HqLoop loop = make_loop(studies::load_model(src), in.compensator);
   json points = json::array();
   for (double d : in.delays()) {
     json p = ocm_json(hq::ocm(loop.at(d), opts));
@@ -139,7 +139,7 @@ void run_ocm(const HqInput& in) {
                        {"forcing_bandwidth_rad_s", opts.forcing_bandwidth_rad_s},
                        {"pade_order", opts.pade_order}};
   doc["points"] = points;
-  if (in.json) return print_json(doc);
+  if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
   std::printf("%s, Optimal Control Model pilot\n", loop.name.c_str());
   print_sign_note(loop);
   std::printf("%9s %9s %9s %9s %10s %8s %6s %8s %8s %5s\n", "delay_s", "cost_J", "rms_err", "rms_u", "wc_rad_s",
@@ -151,6 +151,18 @@ void run_ocm(const HqInput& in) {
                 p["hqr"].get<double>(), cell(p["bacon_schmidt"]["resonance_db"], "%.2f").c_str(),
                 cell(p["bacon_schmidt"]["compensation_deg"], "%.1f").c_str(),
                 cell(p["bacon_schmidt"]["level"], "%.0f").c_str());
+}
+
+// One model: its document as before. Several (--model repeated): one process
+// analyses them in turn; JSON is {"models": [document, ...]}, text the
+// tables one after another.
+template <class Run>
+void for_each_model(const HqInput& in, Run run) {
+  const std::vector<studies::ModelSource> sources = in.sources();
+  if (sources.size() == 1) return run(sources.front(), nullptr);
+  json docs = json::array();
+  for (const auto& src : sources) run(src, in.json ? &docs : nullptr);
+  if (in.json) print_json(json{{"models", docs}});
 }
 
 }  // namespace
@@ -165,7 +177,9 @@ void register_hq_commands(CLI::App& app) {
     auto category = std::make_shared<std::string>("A");
     in->add_to(cmd);
     cmd->add_option("--category", *category, "flight-phase category A|B|C (level boundaries)")->default_val("A");
-    cmd->callback([in, category] { run_bandwidth(*in, *category); });
+    cmd->callback([in, category] {
+      for_each_model(*in, [&](const studies::ModelSource& src, json* c) { run_bandwidth(*in, src, c, *category); });
+    });
   }
   {
     auto* cmd = hq->add_subcommand("neal-smith", "Neal-Smith criterion, original or MIL-STD-1797A (thesis 2.4.2, eq. 2.17)");
@@ -189,14 +203,16 @@ void register_hq_commands(CLI::App& app) {
     cmd->callback([=] {
       if (b->count() > 0 && !(*bandwidth > 0))
         throw InputError("--bandwidth", format_number(*bandwidth), "must be a positive frequency in rad/s");
-      run_neal_smith(*in, *variant, *category, *bandwidth, *stability_pole, *relax);
+      for_each_model(*in, [&](const studies::ModelSource& src, json* docs) {
+        run_neal_smith(*in, src, docs, *variant, *category, *bandwidth, *stability_pole, *relax);
+      });
     });
   }
   {
     auto* cmd = hq->add_subcommand("ocm", "Optimal Control Model pilot, HQR eq. 2.20, Bacon-Schmidt (thesis 2.4.3, 2.4.5)");
     auto in = std::make_shared<HqInput>();
     in->add_to(cmd);
-    cmd->callback([in] { run_ocm(*in); });
+    cmd->callback([in] { for_each_model(*in, [&](const studies::ModelSource& src, json* c) { run_ocm(*in, src, c); }); });
   }
   register_reproduce_hq_command(app);
 }

@@ -6,13 +6,24 @@
 namespace reckon::cli {
 
 void HqInput::add_to(CLI::App* cmd) {
-  model.add_to(cmd);
+  auto* a = cmd->add_option("--aircraft", model.aircraft, "built-in aircraft (reckon model list), optionally NAME:MODE");
+  auto* m = cmd->add_option("--model", model_files,
+                            "aircraft TOML or state-space JSON file; repeat it to analyse several models in one process");
+  a->excludes(m);
+  m->excludes(a);
   auto* d = cmd->add_option("--delay", delay_text, "additional delay on top of the model's own, s");
   auto* ds = cmd->add_option("--delays", delays_text, "additional delays START:STOP:STEP, s");
   d->excludes(ds);
   ds->excludes(d);
   cmd->add_option("--compensator", compensator, "compensator SPEC (e.g. predictor:delay=0.2, leadlag:method=crane,wc=3.5), or tf:num=..;den=.. / ss:FILE.json in series");
   cmd->add_flag("--json", json, "print one JSON document");
+}
+
+std::vector<studies::ModelSource> HqInput::sources() const {
+  if (model_files.empty()) return {model.source()};
+  std::vector<studies::ModelSource> out;
+  for (const std::string& f : model_files) out.push_back({model.aircraft, f});
+  return out;
 }
 
 std::vector<double> HqInput::delays() const {

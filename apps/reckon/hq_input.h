@@ -15,7 +15,8 @@ using studies::HqLoop;
 using studies::make_loop;
 
 struct HqInput {
-  ModelOptions model;
+  ModelOptions model;                    // --aircraft, and --model when given once
+  std::vector<std::string> model_files;  // --model FILE, repeatable
   std::string delay_text;   // --delay S
   std::string delays_text;  // --delays START:STOP:STEP
   std::string compensator;  // --compensator SPEC
@@ -25,6 +26,9 @@ struct HqInput {
   // The additional delays asked for (default: 0). InputError for both/none
   // malformed or negative values.
   std::vector<double> delays() const;
+  // One source per --model (or the --aircraft); load_model() reports
+  // neither or both.
+  std::vector<studies::ModelSource> sources() const;
 };
 
 }  // namespace reckon::cli

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "hq/factored_response.h"
 #include "hq/neal_smith_levels.h"
 #include "hq/response_walk.h"
 #include "hq/root_finding.h"
@@ -233,7 +234,6 @@ OcmResult analyse(const lti::DelayedSystem& sys, const OcmOptions& o, const Solu
   const Matrix &K = sol.K, &Kx = sol.Kx, &Ae = sol.Ae, &Phi = sol.Phi, &Lk = sol.Lk, &X = sol.X, &Xhat = sol.Xhat,
                &Etau_last = sol.Etau;
   const double Lu = sol.Lu, tau = o.observation_delay_s, ww = o.forcing_bandwidth_rad_s;
-  const int n = static_cast<int>(Ae.rows());
   r.control_rate_weight = sol.g;
   r.neuromuscular_lag_s = sol.achieved_lag_s;
   r.iterations = sol.iterations;
@@ -249,19 +249,28 @@ OcmResult analyse(const lti::DelayedSystem& sys, const OcmOptions& o, const Solu
   // nu = L_u u_c: nu/y = -K_x M L_k e^{-s tau} / (1 + K_x M B0 e^{-s tau} + K_x F),
   // u = nu/(s + L_u), M = Phi (sI - A_e + L_k C_y)^{-1},
   // F = (sI - A_e)^{-1} (I - e^{-s tau} Phi) B0.
-  const CMatrix A0c = Ae.cast<cd>(), Phic = Phi.cast<cd>(), Lkc = Lk.cast<cd>(), Cyc = m.Cy.cast<cd>();
-  const CMatrix Kc = Kx.cast<cd>(), B0c = m.B0.cast<cd>();
-  const CMatrix I = CMatrix::Identity(n, n);
+  // The same as five SISO rational functions, each factored once
+  // (factored_response.h), so a frequency costs arithmetic:
+  //   K_x M B0 = a(s), K_x M L_k = [n0(s), n1(s)] with M = Phi (sI - A_c)^{-1},
+  //   A_c = A_e - L_k C_y; K_x F = f1(s) - e^{-s tau} f2(s) with
+  //   f1 = K_x (sI - A_e)^{-1} B0, f2 = K_x (sI - A_e)^{-1} Phi B0.
+  const Matrix Ac = Ae - Lk * m.Cy;
+  const Matrix KxPhi = Kx * Phi;
+  auto factored = [](const Matrix& A, const Matrix& b, const Matrix& c) {
+    return FactoredResponse(lti::DelayedSystem(lti::StateSpace(A, b, c, Matrix::Zero(1, 1))));
+  };
+  const FactoredResponse fa = factored(Ac, m.B0, KxPhi), fn0 = factored(Ac, Lk.col(0), KxPhi),
+                         fn1 = factored(Ac, Lk.col(1), KxPhi), ff1 = factored(Ae, m.B0, Kx),
+                         ff2 = factored(Ae, Phi * m.B0, Kx);
   auto pilot = [&](double w) -> cd {
     const cd s(0, w);
-    const cd d = std::exp(-s * tau);
-    const CMatrix M = Phic * (s * I - A0c + Lkc * Cyc).inverse();
-    const CMatrix F = (s * I - A0c).partialPivLu().solve((I - d * Phic) * B0c);
-    const cd den = 1.0 + (Kc * M * B0c)(0, 0) * d + (Kc * F)(0, 0);
-    const CMatrix num = -(Kc * M * Lkc) * d;  // 1 x 2, per [e, e_dot]
-    return (num(0, 0) + num(0, 1) * s) / den / (s + Lu);
+    const cd d = std::polar(1.0, -w * tau);
+    const cd den = 1.0 + fa(w) * d + ff1(w) - d * ff2(w);
+    const cd num = -(fn0(w) + fn1(w) * s) * d;  // per [e, e_dot]
+    return num / den / (s + Lu);
   };
-  auto loop = [&](double w) { return pilot(w) * sys.response(w); };
+  const FactoredResponse plant(sys);
+  auto loop = [&](double w) { return pilot(w) * plant(w); };
 
   const double w_lo = 1e-3;
   double anchor = std::arg(loop(w_lo)) * kDeg;

@@ -127,6 +127,49 @@ with open("hq_cli_unstable.json", "w") as f:
 rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_unstable.json", "--json")
 check(rc != 0 and "unstable" in err, "unstable plant is an error: " + err)
 
+# Issue 15: a model in body axes gives the pilot-sign results and says so.
+rc, out, err = run("model", "show", "--aircraft", "utility-uav", "--json")
+show = json.loads(out)
+for sign, name in [(1, "hq_cli_pilot.json"), (-1, "hq_cli_body.json")]:
+    with open(name, "w") as f:
+        json.dump({"name": "uav", "A": show["A"], "B": [[sign * x for x in r] for r in show["B"]], "C": show["C"],
+                   "D": [[sign * x for x in r] for r in show["D"]], "delay_s": show["delay_s"]}, f)
+for crit in [["bandwidth"], ["neal-smith"], ["ocm"]]:
+    docs = []
+    for name in ["hq_cli_pilot.json", "hq_cli_body.json"]:
+        rc, out, err = run("hq", *crit, "--model", name, "--delays", "0:0.2:0.1", "--json")
+        check(rc == 0, "%s %s exit 0: %s" % (crit, name, err))
+        docs.append(json.loads(out))
+    check(docs[0]["input_sign"] == 1 and docs[1]["input_sign"] == -1, "input_sign %s" % crit)
+    check(docs[1]["sign_convention"] == "body" and docs[1]["sign_from"] == "detected", "body detected %s" % crit)
+    check(docs[0]["points"] == docs[1]["points"], "body-axis points equal the pilot-sign ones: %s" % crit)
+rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_body.json")
+check(rc == 0 and "input_sign -1" in out and "5.4776" in out, "text note and omega_180 5.48: " + out)
+# Undecidable: a non-minimum-phase zero at 0.5 rad/s, (0.5 - s)/(s (s + 2)).
+with open("hq_cli_nmp.json", "w") as f:
+    json.dump({"name": "nmp", "A": [[0, 1], [0, -2]], "B": [[0], [1]], "C": [[0.5, -1]], "D": [[0]]}, f)
+rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_nmp.json")
+check(rc != 0 and err.startswith("reckon: sign") or "sign =" in err, "undecidable sign names the field: " + err)
+# The simulation flies the same aircraft from a TOML in the pilot's sign.
+import os
+src = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "data", "aircraft",
+                        "utility-uav.toml")).read()
+src = src.replace("CL_delta_e_per_deg = 0.0031", "CL_delta_e_per_deg = -0.0031").replace(
+    "Cm_delta_e_per_deg = -0.018", "Cm_delta_e_per_deg = 0.018")
+open("hq_cli_uav_pilot.toml", "w").write(src)
+sims = []
+for ac in ['aircraft = "utility-uav"', 'aircraft_file = "hq_cli_uav_pilot.toml"']:
+    with open("hq_cli_exp.toml", "w") as f:
+        f.write('name = "sign"\n%s\nseed = 3\nruns = 2\n[delays]\nadditional_ms = 100\n'
+                '[pilot]\nmodel = "crossover"\nomega_c_rad_s = 1.5\ndelay_s = 0.25\nneuromuscular_s = 0.1\n'
+                '[task]\nname = "mil1797a-1a"\n' % ac)
+    rc, out, err = run("simulate", "hq_cli_exp.toml", "--json")
+    check(rc == 0, "simulate exit 0: " + err)
+    sims.append(json.loads(out) if rc == 0 else {})
+strip = lambda d: {k: v for k, v in d.items() if k not in ("aircraft", "experiment", "file")}
+check("rmste_deg" in sims[0] and sims[0]["rmste_deg"] and strip(sims[0]) == strip(sims[1]),
+      "simulation (RMS errors, overshoot, PIO counts) of the pilot-sign TOML equals the catalogue aircraft's")
+
 # Reproduction summary.
 rc, out, err = run("reproduce", "hq", "--json")
 check(rc == 0, "reproduce hq exit 0: " + err)
