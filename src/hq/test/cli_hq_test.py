@@ -143,6 +143,14 @@ for crit in [["bandwidth"], ["neal-smith"], ["ocm"]]:
     check(docs[0]["input_sign"] == 1 and docs[1]["input_sign"] == -1, "input_sign %s" % crit)
     check(docs[1]["sign_convention"] == "body" and docs[1]["sign_from"] == "detected", "body detected %s" % crit)
     check(docs[0]["points"] == docs[1]["points"], "body-axis points equal the pilot-sign ones: %s" % crit)
+# Several models in one process: one document per model, as each alone.
+rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_pilot.json", "--model", "hq_cli_body.json", "--delays",
+                   "0:0.2:0.1", "--json")
+check(rc == 0, "two --model exit 0: " + err)
+many = json.loads(out)["models"] if rc == 0 else []
+rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_body.json", "--delays", "0:0.2:0.1", "--json")
+check(len(many) == 2 and many[1] == json.loads(out) and many[0]["points"] == many[1]["points"],
+      "--model repeated gives each model's own document")
 rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_body.json")
 check(rc == 0 and "input_sign -1" in out and "5.4776" in out, "text note and omega_180 5.48: " + out)
 # Undecidable: a non-minimum-phase zero at 0.5 rad/s, (0.5 - s)/(s (s + 2)).
