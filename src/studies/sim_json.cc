@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "studies/json.h"
+#include "studies/model_source.h"
 
 namespace reckon::studies {
 
@@ -83,7 +84,7 @@ json point_json(const sm::PointResult& r, const sm::LoopConfig& c) {
 }
 
 json experiment_header(const sm::Experiment& e) {
-  return json{{"experiment", e.name},
+  json h{{"experiment", e.name},
               {"file", e.file.string()},
               {"aircraft", e.aircraft_name},
               {"seed", e.seed},
@@ -91,6 +92,9 @@ json experiment_header(const sm::Experiment& e) {
               {"task", task_json(e.config.task)},
               {"pilot", pilot_json(e.config)},
               {"turbulence", sm::to_string(e.config.turbulence.kind)}};
+  // The aircraft file's sign convention (issue 15; airframe/input_sign.h).
+  add_sign_keys(h, e.config.aircraft.input_sign);
+  return h;
 }
 
 json reproduction_json(const sm::Reproduction& r, const std::string& plots_dir, const std::vector<std::string>& plot_files) {

@@ -174,7 +174,8 @@ for ac in ['aircraft = "utility-uav"', 'aircraft_file = "hq_cli_uav_pilot.toml"'
     rc, out, err = run("simulate", "hq_cli_exp.toml", "--json")
     check(rc == 0, "simulate exit 0: " + err)
     sims.append(json.loads(out) if rc == 0 else {})
-strip = lambda d: {k: v for k, v in d.items() if k not in ("aircraft", "experiment", "file")}
+strip = lambda d: {k: v for k, v in d.items() if k not in ("aircraft", "experiment", "file", "input_sign", "sign_convention")}
+check(sims[0].get("input_sign") == 1 and sims[1].get("input_sign") == -1, "simulate says which sign it used")
 check("rmste_deg" in sims[0] and sims[0]["rmste_deg"] and strip(sims[0]) == strip(sims[1]),
       "simulation (RMS errors, overshoot, PIO counts) of the pilot-sign TOML equals the catalogue aircraft's")
 
