@@ -57,7 +57,7 @@ std::string fmt_hex(std::uint8_t b) {
 json fields_json(const Message& m) {
   json f = json::object();
   for (const auto& fd : m.def->fields) {
-    if (fd.type == FieldType::chr) f[std::string(fd.name)] = m.get_text(fd.name);
+    if (fd.type == FieldType::chr) f[std::string(fd.name)] = escape_wire_text(m.get_text(fd.name));
     else if (fd.type == FieldType::f32) f[std::string(fd.name)] = m.read(fd);
     else f[std::string(fd.name)] = static_cast<std::int64_t>(m.read(fd));
   }

@@ -244,6 +244,25 @@ std::string Message::get_text(std::string_view field) const {
   return std::string(p, strnlen(p, f.count));
 }
 
+std::string escape_wire_text(std::string_view bytes) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(bytes.size());
+  for (const char c : bytes) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b == '\\') {
+      out += "\\\\";
+    } else if (b >= 0x20 && b < 0x7f) {
+      out += c;
+    } else {
+      out += "\\x";
+      out += kHex[b >> 4];
+      out += kHex[b & 15];
+    }
+  }
+  return out;
+}
+
 void Message::set_text(std::string_view field, std::string_view text) {
   const FieldDef& f = require_field(*this, field);
   if (f.type != T::chr) throw InputError(std::string(field), std::string(text), "is a number field");

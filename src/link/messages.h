@@ -59,7 +59,8 @@ struct Message {
   // name, a char field, or (set) a value the field type cannot hold exactly.
   double get(std::string_view field) const;
   void set(std::string_view field, double value);
-  // char[] fields (NUL-padded on the wire).
+  // char[] fields (NUL-padded on the wire). get_text gives the bytes as
+  // received: anything a sender put there, not necessarily text.
   std::string get_text(std::string_view field) const;
   void set_text(std::string_view field, std::string_view text);
 
@@ -71,6 +72,12 @@ struct Message {
   std::int64_t read_integer(const FieldDef& f) const;  // integer fields only
   void write_integer(const FieldDef& f, std::int64_t value);
 };
+
+// Bytes from the wire made safe to print or put in JSON: printable ASCII
+// stays (a backslash doubled), every other byte becomes \xNN. MAVLink's
+// char fields are ASCII; a datagram from any host may hold anything, and a
+// JSON writer refuses bytes that are not UTF-8 (issue 16, class 8).
+std::string escape_wire_text(std::string_view bytes);
 
 // "FIELD=VALUE,FIELD=VALUE" applied to m; char fields take text, the rest
 // numbers. Throws InputError naming the field.

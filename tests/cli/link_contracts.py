@@ -89,4 +89,32 @@ expect_error(["reproduce", "link", "--runs", "2", "--compensator", "velocity"], 
 expect_error(["reproduce", "link", "--runs", "2", "--compensator", "bogus"], "compensator")
 expect_error(["reproduce", "link", "--runs", "2", "--horizon-offset", "5"], "horizon_offset_s", "5")
 
+# `link listen` survives a char field that is not text (issue 16, class 8): a
+# NAMED_VALUE_FLOAT whose name holds bytes 0xff 0xfe, then a HEARTBEAT; both
+# are listed, the name escaped as \\xNN, and the JSON document is whole.
+import json  # noqa: E402
+import socket  # noqa: E402
+import subprocess  # noqa: E402
+import time  # noqa: E402
+
+probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+probe.bind(("127.0.0.1", 0))
+port = probe.getsockname()[1]
+probe.close()
+listener = subprocess.Popen([RECKON, "link", "listen", "--port", str(port), "--count", "2", "--timeout", "10", "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+time.sleep(0.5)
+subprocess.run([RECKON.encode(), b"link", b"send", b"--to", f"127.0.0.1:{port}".encode(), b"--message",
+                b"NAMED_VALUE_FLOAT", b"--set", b"name=A\xff\xfe,value=1"], capture_output=True)
+subprocess.run([RECKON, "link", "send", "--to", f"127.0.0.1:{port}", "--message", "HEARTBEAT"], capture_output=True)
+try:
+    out, err = listener.communicate(timeout=20)
+    doc = json.loads(out) if listener.returncode == 0 else {}
+    got = [(m["name"], m["fields"].get("name")) for m in doc.get("messages", [])]
+    if got != [("NAMED_VALUE_FLOAT", "A\\xff\\xfe"), ("HEARTBEAT", None)]:
+        fail(f"link listen with a non-text name: exit {listener.returncode}, messages {got}, {err.decode()[-200:]}")
+except subprocess.TimeoutExpired:
+    listener.kill()
+    fail("link listen with a non-text name did not end")
+
 contract.finish("link_contracts")

@@ -212,6 +212,25 @@ TEST(Decode, StreamSplitAnywhereGivesTheSameMessages) {
   }
 }
 
+// A char field from any host may hold any bytes (issue 16): they arrive as
+// sent, and escape_wire_text makes them printable ASCII that any JSON
+// writer takes.
+TEST(Messages, WireTextOfAnyBytesIsEscapedToPrintableAscii) {
+  Message m("NAMED_VALUE_FLOAT");
+  const std::string raw("A\xff\\\x01\x7f\"z", 7);
+  m.set_text("name", raw);
+  FrameParser p;
+  const auto got = parse_all(p, encode_frame(with_header(m, 3, 1, 1)));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].get_text("name"), raw);
+  EXPECT_EQ(escape_wire_text(raw), "A\\xff\\\\\\x01\\x7f\"z");
+  EXPECT_EQ(escape_wire_text("AOA"), "AOA");
+  for (int b = 0; b < 256; ++b) {
+    const std::string e = escape_wire_text(std::string(1, static_cast<char>(b)));
+    for (char c : e) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "byte " << b;
+  }
+}
+
 TEST(Messages, SetRejectsValuesTheFieldCannotHold) {
   Message m("MANUAL_CONTROL");
   EXPECT_THROW(m.set("x", 40000), reckon::InputError);
