@@ -41,6 +41,25 @@ std::unique_ptr<PilotDisplay> make_pilot_display(const StationOptions& o, const 
   return std::make_unique<PilotDisplay>(d, recording);
 }
 
+PassSummary in_process_pass_summary(const InProcessPassResult& r, double planned_delay_s, double downlink_s) {
+  constexpr double kDeg = 180.0 / M_PI;
+  const sim::RunMetrics& m = r.run.metrics;
+  PassSummary ps;
+  ps.rmste_deg = m.rmste_rad * kDeg;
+  ps.rmsde_deg = m.rmsde_rad * kDeg;
+  ps.percent_desired = m.pct_desired;
+  ps.percent_adequate = m.pct_adequate;
+  ps.pio = m.pio;
+  ps.diverged = m.diverged;
+  ps.frames = r.frames;
+  ps.missed_frames = r.late_frames;
+  ps.planned_delay_s = planned_delay_s;
+  ps.achieved_delay_s = r.achieved_delay_s;
+  ps.measured_latency_s = downlink_s;
+  ps.link_lost_s = r.link_lost_s;
+  return ps;
+}
+
 void record_pass_end(StationRecording& recording, const PassSummary& ps) {
   if (!ps.completed) recording.note("aborted", "the pass was stopped before its end");
   record::PassMetrics m;

@@ -11,6 +11,7 @@
 #include "sim/experiment.h"
 #include "station/display_frame.h"
 #include "station/frame_pipe.h"
+#include "station/inprocess_flight.h"
 #include "station/pilot_display.h"
 #include "station/station_options.h"
 #include "station/station_recording.h"
@@ -43,6 +44,10 @@ std::unique_ptr<StickInput> make_person_stick(const StationOptions& o, std::vect
 // The pilot's window and the conductor's panel, unless headless (null).
 std::unique_ptr<PilotDisplay> make_pilot_display(const StationOptions& o, const sim::Experiment& e,
                                                  const StickInput* stick, StationRecording* recording);
+
+// An in-process pass's summary (metrics in degrees, frames, delays); the
+// caller sets pass_id and completed.
+PassSummary in_process_pass_summary(const InProcessPassResult& r, double planned_delay_s, double downlink_s);
 
 // Ends the open pass in the database: aborted ones noted, diverged ones voided.
 void record_pass_end(StationRecording& recording, const PassSummary& ps);

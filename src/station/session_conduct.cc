@@ -28,7 +28,6 @@
 namespace reckon::station {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 constexpr int kMaxAttempts = 5;  // of one pass: beyond, the session stops and says which
 
 void refuse_point_flags(const StationOptions& o) {
@@ -291,18 +290,8 @@ StationSummary run_session(const StationOptions& o) {
         const InProcessPassResult r = flight.fly(seed);
         if (window) pipe.drain(5.0);  // the pass's last frames are drawn and recorded before it ends
         const sim::RunMetrics& m = r.run.metrics;
-        PassSummary ps;
+        PassSummary ps = in_process_pass_summary(r, tp.added_delay_s, se.experiment.config.delays.downlink_s);
         ps.pass_id = rec.pass();
-        ps.rmste_deg = m.rmste_rad * kDeg;
-        ps.rmsde_deg = m.rmsde_rad * kDeg;
-        ps.percent_desired = m.pct_desired;
-        ps.percent_adequate = m.pct_adequate;
-        ps.pio = m.pio;
-        ps.diverged = m.diverged;
-        ps.frames = r.frames;
-        ps.missed_frames = r.late_frames;
-        ps.planned_delay_s = tp.added_delay_s;
-        ps.achieved_delay_s = r.achieved_delay_s;
         ps.completed = !(controls.stop || interrupted() || controls.abort_pass);
         ++flown;
         sum.passes.push_back(ps);

@@ -20,7 +20,6 @@
 namespace reckon::station {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted = true; }
@@ -133,20 +132,8 @@ StationSummary run_in_process(const StationOptions& o) {
       InProcessFlight flight(sim, po);
       // Pass k flies run k-1 of `reckon simulate`'s single point.
       InProcessPassResult r = flight.fly(sim::derive_seed(e.seed, 0, static_cast<std::uint64_t>(pass - 1)));
-      PassSummary ps;
+      PassSummary ps = in_process_pass_summary(r, sum.planned_delay_s, e.config.delays.downlink_s);
       ps.pass_id = rec ? rec->pass() : 0;
-      ps.rmste_deg = r.run.metrics.rmste_rad * kDeg;
-      ps.rmsde_deg = r.run.metrics.rmsde_rad * kDeg;
-      ps.percent_desired = r.run.metrics.pct_desired;
-      ps.percent_adequate = r.run.metrics.pct_adequate;
-      ps.pio = r.run.metrics.pio;
-      ps.diverged = r.run.metrics.diverged;
-      ps.frames = r.frames;
-      ps.missed_frames = r.late_frames;
-      ps.planned_delay_s = sum.planned_delay_s;
-      ps.achieved_delay_s = r.achieved_delay_s;
-      ps.measured_latency_s = e.config.delays.downlink_s;
-      ps.link_lost_s = r.link_lost_s;
       ps.completed = !(stop || g_interrupted || abort_pass);
       for (double v : r.estimator_us.values()) estimator_us.add(v);
       for (double v : r.loop_late_s.values()) loop_late_ms.add(v * 1e3);
