@@ -229,40 +229,45 @@ struct Candidates {
   int unstable = 0;
 };
 
-// Every phi where the droop meets the rule (a sign change of droop - rule on
-// 120 steps per range, refined by Brent), split into closed-loop stable
+// Every root of f over the ranges: sign changes on 120 steps per range,
+// refined by Brent; visit(root) for each.
+template <class F, class Visit>
+void for_each_root(const std::vector<std::pair<double, double>>& ranges, const F& f, const Visit& visit) {
+  for (const auto& [lo, hi] : ranges) {
+    const int n = 120;
+    double prev_phi = lo, prev = f(lo);
+    for (int i = 1; i <= n; ++i) {
+      const double phi = lo + (hi - lo) * i / n;
+      const double g = f(phi);
+      if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) visit(brent_root(f, prev_phi, phi, 1e-9));
+      prev_phi = phi;
+      prev = g;
+    }
+  }
+}
+
+// Every phi where the droop meets the rule, split into closed-loop stable
 // pilots (with their resonance) and unstable ones.
 Candidates droop_solutions(const PilotSearch& search, const std::vector<std::pair<double, double>>& ranges,
                            double droop_db, int integrators, double w_lo) {
   Candidates out;
   auto excess = [&search, droop_db](double phi) { return search.droop(phi) - droop_db; };
-  for (const auto& [lo, hi] : ranges) {
-    const int n = 120;
-    double prev_phi = lo, prev = excess(lo);
-    for (int i = 1; i <= n; ++i) {
-      const double phi = lo + (hi - lo) * i / n;
-      const double g = excess(phi);
-      if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) {
-        const double root = brent_root(excess, prev_phi, phi, 1e-9);
-        search.set_pilot(root);
-        if (closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
-          double w_res = 0;
-          const double res = search.resonance(root, &w_res);
-          out.stable.push_back({root, res, w_res});
-        } else {
-          ++out.unstable;
-        }
-      }
-      prev_phi = phi;
-      prev = g;
+  for_each_root(ranges, excess, [&](double root) {
+    search.set_pilot(root);
+    if (closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
+      double w_res = 0;
+      const double res = search.resonance(root, &w_res);
+      out.stable.push_back({root, res, w_res});
+    } else {
+      ++out.unstable;
     }
-  }
+  });
   return out;
 }
 
 // The 2 dB relaxation: stable pilots whose resonance equals `target_db`
-// (sign changes on the same scan as droop_solutions, refined by Brent) with a
-// droop no worse than `droop_db`; the one with the least droop, if any.
+// (roots found as droop_solutions finds its own) with a droop no worse than
+// `droop_db`; the one with the least droop, if any.
 std::optional<Candidate> relaxed_solution(const PilotSearch& search, const std::vector<std::pair<double, double>>& ranges,
                                           double droop_db, double target_db, int integrators, double w_lo) {
   std::optional<Candidate> best;
@@ -271,27 +276,16 @@ std::optional<Candidate> relaxed_solution(const PilotSearch& search, const std::
     double w = 0;
     return search.resonance(phi, &w) - target_db;
   };
-  for (const auto& [lo, hi] : ranges) {
-    const int n = 120;
-    double prev_phi = lo, prev = excess(lo);
-    for (int i = 1; i <= n; ++i) {
-      const double phi = lo + (hi - lo) * i / n;
-      const double g = excess(phi);
-      if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) {
-        const double root = brent_root(excess, prev_phi, phi, 1e-9);
-        const double d = search.droop(root);
-        search.set_pilot(root);
-        if (d >= droop_db && d > best_droop && closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
-          double w_res = 0;
-          const double res = search.resonance(root, &w_res);
-          best = Candidate{root, res, w_res};
-          best_droop = d;
-        }
-      }
-      prev_phi = phi;
-      prev = g;
+  for_each_root(ranges, excess, [&](double root) {
+    const double d = search.droop(root);
+    search.set_pilot(root);
+    if (d >= droop_db && d > best_droop && closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
+      double w_res = 0;
+      const double res = search.resonance(root, &w_res);
+      best = Candidate{root, res, w_res};
+      best_droop = d;
     }
-  }
+  });
   return best;
 }
 
