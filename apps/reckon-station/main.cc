@@ -7,6 +7,8 @@
 #include <iostream>
 
 #include "common/error.h"
+#include "common/error_line.h"
+#include "common/option_checks.h"
 #include "common/number.h"
 #include "lti/blas_threads.h"
 #include "record/record_error.h"
@@ -171,28 +173,30 @@ int main(int argc, char** argv) {
   app.add_option("--session", o.session, "fly a session file's whole test conduct (examples/sessions) into --db; resumes where the database stopped");
   app.add_option("--rp", a.rp, "with --session: fly only this research pilot's points (default: every pilot)");
   app.add_flag("--json", a.json, "print one JSON document");
+  namespace L = reckon::limits;
+  check_every_option(app, {{"--delay", L::delay_s},
+                           {"--rate", {1, 1000, false, "Hz", "a display rate"}},
+                           {"--telemetry-hz", L::rate_hz},
+                           {"--stick-hz", L::rate_hz},
+                           {"--sigma-w", L::gust_ft_s},
+                           {"--duration", L::duration_s},
+                           {"--passes", {1, 10000, false, "", "passes in one run"}},
+                           {"--width", {64, 16384, false, "px", "a window size"}},
+                           {"--height", {64, 16384, false, "px", "a window size"}},
+                           {"--pilot-hours", {0, 1e5, false, "h", "a pilot's experience"}}});
   try {
     app.parse(argc, argv);
     a.aircraft_given = aircraft_opt->count() > 0;
     return run(a);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "reckon-station: error: " << e.what() << "\n";
-    return 2;
-  } catch (const InputError& e) {
-    std::cerr << "reckon-station: error: " << e.what() << "\n";
-    return 2;
+    return report_usage_error("reckon-station", e.what());
   } catch (const station::DisplayUnavailable& e) {
-    std::cerr << "reckon-station: error: no display for the pilot's window (" << e.what() << "); use --headless with a --pilot model\n";
-    return 2;
+    return report_usage_error("reckon-station", std::string("no display for the pilot's window (") + e.what() +
+                                                    "); use --headless with a --pilot model");
   } catch (const station::VideoUnavailable& e) {
-    std::cerr << "reckon-station: error: --video = " << o.video << ": " << e.what() << "\n";
-    return 2;
-  } catch (const NumericalError& e) {
-    std::cerr << "reckon-station: numerical error: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "reckon-station: error: " << e.what() << "\n";
-    return 1;
+    return report_usage_error("reckon-station", "--video = " + o.video + ": " + e.what());
+  } catch (...) {
+    return report_error("reckon-station", std::current_exception());
   }
 }

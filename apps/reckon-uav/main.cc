@@ -15,6 +15,8 @@
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/error_line.h"
+#include "common/option_checks.h"
 #include "common/number.h"
 #include "link/clock.h"
 #include "link/clock_sync.h"
@@ -97,8 +99,13 @@ int run(const Args& a) {
   // Everything waiting on the socket: the stick is flown from the next step,
   // a TIMESYNC request is answered at once, tc1 = now on the clock
   // time_boot_ms is stamped from (monotonic_ns, link/clock.h).
+  // At most a budget of datagrams per call: under a flood the step loop (and
+  // with it the telemetry rate) goes on; the excess is counted by the kernel.
+  std::uint64_t ignored_messages = 0;
   auto receive_all = [&] {
-    while (auto d = sock.receive(rx)) {
+    for (int budget = UdpSocket::kReceiveBudget; budget > 0; --budget) {
+      auto d = sock.receive(rx);
+      if (!d) break;
       parser.feed_datagram(d->bytes);
       while (parser.next(in))
         if (in.def->id == 69) {
@@ -110,6 +117,8 @@ int run(const Args& a) {
             ++sent;
             ++timesync_answered;
           }
+        } else {
+          ++ignored_messages;
         }
     }
   };
@@ -162,7 +171,15 @@ int run(const Args& a) {
                                 {"manual_control_received", stick_msgs}, {"link_losses", link_losses},
                                 {"timesync_answered", timesync_answered},
                                 {"duration_s", monotonic_s() - start},
-                                {"dropped_bad_crc", parser.dropped().bad_crc}};
+                                {"dropped_bad_crc", parser.dropped().bad_crc},
+                                {"dropped", {{"bad_crc", parser.dropped().bad_crc},
+                                             {"truncated", parser.dropped().truncated},
+                                             {"unknown_id", parser.dropped().unknown_id},
+                                             {"signed", parser.dropped().signed_frames},
+                                             {"bad_flags", parser.dropped().bad_flags},
+                                             {"garbage_bytes", parser.dropped().garbage_bytes},
+                                             {"ignored_messages", ignored_messages},
+                                             {"kernel_overflow", sock.kernel_drops()}}}};
     std::cout << doc.dump(1) << std::endl;
   }
   return 0;
@@ -186,16 +203,19 @@ int main(int argc, char** argv) {
   app.add_option("--sysid", a.sysid, "MAVLink system id (default 1)");
   app.add_option("--duration", a.duration, "stop after S seconds (default 0: until interrupted)");
   app.add_flag("--json", a.json_out, "print a JSON summary at exit");
+  namespace L = reckon::limits;
+  check_every_option(app, {{"--rate", L::rate_hz},
+                           {"--duration", L::duration_or_forever_s},
+                           {"--noise-deg", {0, 90, false, "deg", "a sensor noise"}},
+                           {"--rate-noise-deg-s", {0, 1000, false, "deg/s", "a sensor noise"}},
+                           {"--stick-timeout", {0, 3600, true, "s", "a stick timeout"}}});
   try {
     app.parse(argc, argv);
     return run(a);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const InputError& e) {
-    std::cerr << "reckon-uav: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "reckon-uav: error: " << e.what() << "\n";
-    return 1;
+    if (e.get_exit_code() == 0) return app.exit(e);
+    return reckon::report_usage_error("reckon-uav", e.what());
+  } catch (...) {
+    return reckon::report_error("reckon-uav", std::current_exception());
   }
 }

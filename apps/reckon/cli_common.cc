@@ -6,10 +6,21 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/json_file.h"
 
 namespace reckon::cli {
 
-void print_json(const nlohmann::json& doc) { std::cout << doc.dump(1) << std::endl; }
+void require_finite(const nlohmann::json& doc) {
+  // Undefined results are null with their reason beside them (studies/json.h);
+  // a NaN or infinity that reaches here is a failure, and is reported as one.
+  const std::string where = first_non_finite(doc);
+  if (!where.empty()) throw NumericalError(where + " is not a finite number (the computation overflowed or is undefined)");
+}
+
+void print_json(const nlohmann::json& doc) {
+  require_finite(doc);
+  std::cout << doc.dump(1) << std::endl;
+}
 
 void print_matrix(const char* name, const Eigen::MatrixXd& m) {
   std::printf("  %s =\n", name);
@@ -34,10 +45,29 @@ std::vector<double> parse_range(const std::string& field, const std::string& tex
   if (step <= 0) throw InputError(field, "'" + text + "'", "STEP must be positive");
   if (b < a) throw InputError(field, "'" + text + "'", "STOP must not be less than START");
   const double n = std::floor((b - a) / step + 1e-6);
-  if (n > 1e6) throw InputError(field, "'" + text + "'", "more than a million points");
+  if (n + 1 > static_cast<double>(limits::grid_points))
+    throw InputError(field, "'" + text + "'", "has more than " + std::to_string(limits::grid_points) + " points");
   std::vector<double> out;
   for (int i = 0; i <= static_cast<int>(n); ++i) out.push_back(a + i * step);
   return out;
+}
+
+reckon::OptionRanges option_ranges() {
+  namespace L = reckon::limits;
+  return {
+      {"--delay", L::delay_s},
+      {"--pilot-delay", L::delay_s},
+      {"--quantum", L::delay_s},
+      {"--rate", L::rate_hz},
+      {"--runs", L::runs},
+      {"--threads", {0, 1024, false, "", "worker threads (0: all cores)"}},
+      {"--sigma-w", L::gust_ft_s},
+      {"--wc", L::frequency_rad_s},
+      {"--tau", {0, 1e4, true, "s", "a washout time constant"}},
+      {"--duration", L::duration_or_forever_s},
+      {"--timeout", {0, 1e7, true, "s", "a listening time"}},
+      {"--count", {0, 1e9, false, "", "a message count (0: no limit)"}},
+  };
 }
 
 std::string flag_for_field(const std::string& field) {

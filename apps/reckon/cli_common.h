@@ -7,13 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "common/limits.h"
 #include "common/number.h"
+#include "common/option_checks.h"
 #include "studies/json.h"
 
 namespace reckon::cli {
 
-// Prints one JSON document on stdout (NaN/Inf become null, never a number).
+// Prints one JSON document on stdout; NumericalError naming the first NaN or
+// infinity in it instead (require_finite).
 void print_json(const nlohmann::json& doc);
+// NumericalError("PATH is not a finite number") for the first NaN or
+// infinity in doc; text output printed from a document calls it first.
+void require_finite(const nlohmann::json& doc);
 
 // Numbers from flags: common/number.h (reckon::parse_number,
 // reckon::parse_number_list), the one parser; JSON conventions:
@@ -33,5 +39,9 @@ CLI::App* reproduce_parent(CLI::App& app);
 // apps/reckon/cli_common.cc): "sensitivity.delay_s" -> "--delay"; the field
 // itself when the CLI shows it as it is ("compensator.delay").
 std::string flag_for_field(const std::string& field);
+
+// The documented range of each numeric flag (common/limits.h), by name: a
+// name means the same quantity in every reckon command.
+reckon::OptionRanges option_ranges();
 
 }  // namespace reckon::cli

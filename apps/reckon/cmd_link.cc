@@ -1,7 +1,9 @@
 // reckon link listen | send | relay | messages: MAVLink v2 over UDP.
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -74,10 +76,14 @@ json emulation_json(const EmulationStats& s) {
           {"delivered", s.delivered},
           {"lost", s.lost},
           {"duplicated", s.duplicated},
-          {"reordered", s.reordered}};
+          {"reordered", s.reordered},
+          {"overflowed", s.overflowed}};
 }
 
 // ---- listen ---------------------------------------------------------------
+
+// Messages `listen --json` keeps in its document (a flood must not exhaust memory).
+constexpr std::size_t kMaxKeptMessages = 100000;
 
 struct ListenArgs {
   std::string host = "127.0.0.1", port, count = "0", timeout = "10", link_timeout = "0.3";
@@ -103,14 +109,18 @@ void run_listen(const ListenArgs& a) {
   json messages = json::array();
   const double start = monotonic_s();
   std::vector<std::uint8_t> rx(kMaxDatagramBytes);
-  while (!g_stop && (count == 0 || static_cast<long>(messages.size()) < count)) {
+  long received = 0;
+  while (!g_stop && (count == 0 || received < count)) {
     const double left = start + timeout - monotonic_s();
     if (left <= 0) break;
     sock.wait_readable(std::min(left, 0.01));
     monitor.update(monotonic_s());
-    while (auto d = sock.receive(rx)) {
+    // A budget per wake-up: under a flood the timeout and the count still end the listen.
+    for (int budget = UdpSocket::kReceiveBudget; budget > 0; --budget) {
+      auto d = sock.receive(rx);
+      if (!d) break;
       parser.feed_datagram(d->bytes);
-      while (parser.next(m) && (count == 0 || static_cast<long>(messages.size()) < count)) {
+      while (parser.next(m) && (count == 0 || received < count)) {
         monitor.on_sample(true, d->rx_time_s);
         const FieldDef* stamp = m.def->field("time_boot_ms");
         if (a.same_clock && stamp) {
@@ -121,21 +131,26 @@ void run_listen(const ListenArgs& a) {
                   {"compid", m.compid},   {"seq", m.seq},          {"fields", fields_json(m)},
                   {"rx_time_s", d->rx_time_s - start}, {"from", d->from.str()}};
         if (!a.json_out) std::cout << j.dump() << "\n";
-        messages.push_back(std::move(j));
+        // The JSON document keeps a bounded number of messages; the rest are counted.
+        if (messages.size() < kMaxKeptMessages) messages.push_back(std::move(j));
+        ++received;
       }
-      if (count != 0 && static_cast<long>(messages.size()) >= count) break;
+      if (count != 0 && received >= count) break;
     }
   }
   const json drops = drops_json(parser.dropped());
   if (a.json_out) {
-    json doc = {{"port", port}, {"duration_s", monotonic_s() - start}, {"messages", messages}, {"dropped", drops}};
+    json doc = {{"port", port},         {"duration_s", monotonic_s() - start},
+                {"received", received}, {"messages_not_kept", received - static_cast<long>(messages.size())},
+                {"messages", messages}, {"dropped", drops},
+                {"kernel_drops", sock.kernel_drops()}};
     monitor.update(monotonic_s());
     doc["link"] = {{"state", to_string(monitor.state())}, {"losses", monitor.losses()},
                    {"timeout_s", link_timeout}};
     if (a.same_clock) doc["latency"] = latency_json(latency);
     print_json(doc);
   } else {
-    std::cout << messages.size() << " messages; dropped " << drops.dump() << "\n";
+    std::cout << received << " messages; dropped " << drops.dump() << "; kernel drops " << sock.kernel_drops() << "\n";
   }
 }
 
@@ -164,24 +179,31 @@ void run_send(const SendArgs& a) {
   stop_on_signals();
   const double start = monotonic_s();
   long sent = 0, failed = 0;
-  std::string first_hex;
+  std::string first_hex, first_failure;
   for (long i = 0; i < count && !g_stop; ++i) {
     if (a.stamp) m.write(*stamp, monotonic_ms32());
     const auto frame = encode_frame(m);
     if (i == 0)
       for (auto b : frame) first_hex += fmt_hex(b);
-    if (sock.send_to(to, frame)) ++sent;
-    else ++failed;
+    if (sock.send_to(to, frame)) {
+      ++sent;
+    } else {
+      if (!failed) first_failure = std::strerror(errno);
+      ++failed;
+    }
     m.seq = static_cast<std::uint8_t>(m.seq + 1);
-    if (i + 1 < count) sleep_until_s(start + static_cast<double>(i + 1) / rate);
+    // Interrupted by SIGINT/SIGTERM, the wait ends at once and so does the loop.
+    if (i + 1 < count) sleep_until_s_or_signal(start + static_cast<double>(i + 1) / rate);
   }
+  if (failed)
+    throw InputError("--to", to.str(), std::to_string(failed) + " of " + std::to_string(sent + failed) +
+                                           " datagrams could not be sent: " + first_failure);
   if (a.json_out) {
     print_json({{"to", to.str()}, {"message", m.def->name}, {"sent", sent}, {"failed", failed},
                 {"fields", fields_json(m)}, {"first_frame_hex", first_hex}});
   } else {
     std::cout << "sent " << sent << " " << m.def->name << " to " << to.str() << "\n";
   }
-  if (failed) throw std::runtime_error(std::to_string(failed) + " datagrams could not be sent");
 }
 
 // ---- relay ----------------------------------------------------------------
@@ -223,7 +245,8 @@ void run_relay_command(const RelayArgs& a) {
                     {"loss", e.loss},                     {"duplicate", e.duplicate},
                     {"quantum_s", e.quantum_s},           {"reorder", e.reorder},
                     {"direction", a.direction},           {"up", emulation_json(s.up)},
-                    {"down", emulation_json(s.down)},     {"send_failures", s.send_failures}};
+                    {"down", emulation_json(s.down)},     {"send_failures", s.send_failures},
+                    {"kernel_drops", s.kernel_drops}};
   if (a.json_out) print_json(doc);
   else std::cout << doc.dump() << "\n";
 }

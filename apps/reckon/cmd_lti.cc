@@ -43,6 +43,7 @@ void register_lti_commands(CLI::App& app) {
                   {"Dd", lti::matrix_to_json(d.Dd)},
                   {"delay_s", m.sys.delay_s()},
                   {"delay_samples", m.sys.delay_s() * *rate}};
+      require_finite(doc);
       if (*json_out) {
         print_json(doc);
         return;
@@ -126,6 +127,7 @@ void register_lti_commands(CLI::App& app) {
       if (!std::isfinite(*delay) || *delay < 0) throw InputError("--delay", format_number(*delay), "delay must be finite and >= 0 s");
       const LoadedModel m = load_model(*opts);
       const std::vector<double> t = parse_number_list("--t", *t_text);
+      for (double tk : t) check_range("--t", tk, {0, limits::duration_s.hi, false, "s", "a time within one pass"});
       const lti::Matrix y = lti::step_response(m.sys, t, *delay);
       json doc = {{"name", m.name}, {"t_s", t}, {"delay_s", *delay}, {"total_delay_s", m.sys.delay_s() + *delay}};
       if (y.rows() == 1) {
@@ -139,6 +141,7 @@ void register_lti_commands(CLI::App& app) {
         doc["effective_delay_s"] = nullptr;
         doc["effective_delay_note"] = e.what();
       }
+      require_finite(doc);
       if (*json_out) {
         print_json(doc);
         return;

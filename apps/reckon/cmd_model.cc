@@ -157,6 +157,7 @@ void register_model_commands(CLI::App& app) {
       require_delay(*delay);
       const LoadedModel m = load_model(*opts);
       const std::vector<double> w = parse_number_list("--w", *w_text);
+      for (double wk : w) check_range("--w", wk, limits::frequency_rad_s);
       const lti::Bode b = lti::bode(m.sys, w, *delay);
       json doc = {{"name", m.name},
                   {"w_rad_s", b.w_rad_s},
@@ -164,6 +165,7 @@ void register_model_commands(CLI::App& app) {
                   {"phase_deg", b.phase_deg},
                   {"delay_s", *delay},
                   {"total_delay_s", m.sys.delay_s() + *delay}};
+      require_finite(doc);
       if (*json_out) {
         print_json(doc);
         return;
@@ -198,6 +200,7 @@ void register_model_commands(CLI::App& app) {
                   {"C_phi", lti::matrix_to_json(m.sys.C() * d.phi)},
                   {"C_gamma", lti::matrix_to_json(m.sys.C() * d.gamma)}};
       studies::add_sign_keys(doc, m.input_sign);
+      require_finite(doc);
       if (*json_out) {
         print_json(doc);
         return;

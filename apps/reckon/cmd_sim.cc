@@ -11,6 +11,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "common/error.h"
+#include "common/json_file.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
 #include "sim/reproduce.h"
@@ -149,29 +150,32 @@ void merge(const std::vector<std::string>& files, bool as_json) {
   std::map<std::uint64_t, json> points;
   std::size_t grid_size = 0;
   for (const std::string& f : files) {
-    std::ifstream in(f);
-    if (!in) throw InputError("FILES", f, "cannot be read");
-    json j;
-    try {
-      j = json::parse(in);
-    } catch (const std::exception& ex) {
-      throw InputError(f, "JSON", ex.what());
-    }
-    if (!j.contains("points") || !j.contains("grid") || !j.contains("shard"))
+    const json j = read_json_file("FILES", f);
+    if (!j.is_object() || !j.contains("points") || !j.contains("grid") || !j.contains("shard"))
       throw InputError(f, "keys", "is not a `reckon sweep --json` output");
     json head = j;
     head.erase("points");
     head.erase("shard");
-    if (out.is_null()) {
-      out = head;
-      grid_size = j["grid"]["delays_s"].size();
-    } else if (head != out) {
-      throw InputError(f, "header", "comes from a different experiment, grid, seed or run count");
-    }
-    for (const auto& p : j["points"]) {
-      const auto idx = p["index"].get<std::uint64_t>();
-      if (points.count(idx)) throw InputError(f, "point " + std::to_string(idx), "appears in two shards");
-      points[idx] = p;
+    try {
+      if (out.is_null()) {
+        out = head;
+        grid_size = j.at("grid").at("delays_s").size();
+      } else if (head != out) {
+        throw InputError(f, "header", "comes from a different experiment, grid, seed or run count");
+      }
+      for (const auto& p : j.at("points")) {
+        const auto idx = p.at("index").get<std::uint64_t>();
+        // The keys the text table reads, checked here so a malformed shard
+        // is named instead of failing later.
+        (void)p.at("additional_delay_ms").get<double>();
+        (void)p.at("rmste_deg").at("mean").get<double>();
+        (void)p.at("rmsde_deg").at("mean").get<double>();
+        (void)p.at("pio_runs").get<int>();
+        if (points.count(idx)) throw InputError(f, "point " + std::to_string(idx), "appears in two shards");
+        points[idx] = p;
+      }
+    } catch (const json::exception& e) {
+      throw InputError("FILES", f, "is not a `reckon sweep --json` output (" + json_error_reason(e) + ")");
     }
   }
   json arr = json::array();

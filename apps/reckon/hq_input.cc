@@ -2,6 +2,7 @@
 
 #include "cli_common.h"
 #include "common/error.h"
+#include "common/limits.h"
 
 namespace reckon::cli {
 
@@ -31,8 +32,7 @@ std::vector<double> HqInput::delays() const {
   if (!delay_text.empty()) out.push_back(parse_number("--delay", delay_text));
   else if (!delays_text.empty()) out = parse_range("--delays", delays_text);
   else out.push_back(0.0);
-  for (double d : out)
-    if (d < 0) throw InputError(delay_text.empty() ? "--delays" : "--delay", format_number(d), "delay must be >= 0 s");
+  for (double d : out) check_range(delay_text.empty() ? "--delays" : "--delay", d, limits::delay_s);
   return out;
 }
 

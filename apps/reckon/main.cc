@@ -1,13 +1,16 @@
 // reckon: the command line. Every analysis command takes --json and then
 // prints exactly one JSON document on stdout; errors are one line on stderr
 // and a non-zero exit.
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include "cli_common.h"
 #include "commands.h"
-#include "common/error.h"
+#include "common/error_line.h"
+#include "common/option_checks.h"
+#include "common/output_file.h"
 #include "lti/blas_threads.h"
 
 int main(int argc, char** argv) {
@@ -24,28 +27,21 @@ int main(int argc, char** argv) {
   reckon::cli::register_sim_commands(app);
   reckon::cli::register_link_study_commands(app);
   reckon::cli::register_record_commands(app);
+  reckon::check_every_option(app, reckon::cli::option_ranges());
+  // A closed pipe on stdout is a write error reported on the error line
+  // (finish_standard_output), not a silent death by SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
   try {
     app.parse(argc, argv);
+    reckon::finish_standard_output();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    // A usage error (unknown option, unconvertible value) is one line too.
-    std::cerr << "reckon: error: " << e.what() << "\n";
-    return e.get_exit_code();
-  } catch (const reckon::InputError& e) {
+    // A usage error (unknown option, unconvertible value, excluded
+    // combination) is invalid input: exit 2 like every other, not CLI11's own.
+    return reckon::report_usage_error("reckon", e.what());
+  } catch (...) {
     // The library names its own fields; the line names the flag (cli_common.h).
-    const std::string flag = reckon::cli::flag_for_field(e.field());
-    const std::string what = e.what(), head = e.field() + " = ";
-    if (flag != e.field() && what.compare(0, head.size(), head) == 0)
-      std::cerr << "reckon: error: " << flag << " = " << what.substr(head.size()) << "\n";
-    else
-      std::cerr << "reckon: error: " << what << "\n";
-    return 2;
-  } catch (const reckon::NumericalError& e) {
-    std::cerr << "reckon: numerical error: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "reckon: error: " << e.what() << "\n";
-    return 1;
+    return reckon::report_error("reckon", std::current_exception(), reckon::cli::flag_for_field);
   }
   return 0;
 }

@@ -10,6 +10,7 @@
 #include "airframe/units.h"
 #include "airframe/validate.h"
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace reckon::airframe {
 
@@ -377,11 +378,7 @@ Aircraft parse_aircraft_toml(std::string_view text, const std::string& source_na
 }
 
 Aircraft load_aircraft_toml(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("model", path.string(), "cannot open the aircraft file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_aircraft_toml(ss.str(), path.string());
+  return parse_aircraft_toml(read_input_file("model", path.string()), path.string());
 }
 
 }  // namespace reckon::airframe

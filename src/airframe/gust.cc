@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "common/limits.h"
 
 namespace reckon::airframe {
 
@@ -42,7 +43,11 @@ GustShape gust_shape_from_string(const std::string& field, const std::string& s)
 }
 
 void GustSpec::validate() const {
+  // A gust may blow either way; its size has the documented bound.
   if (!std::isfinite(peak_m_s)) throw InputError("gust.peak", format_number(peak_m_s), "must be finite");
+  check_range("gust.peak", std::fabs(peak_m_s), limits::gust_m_s);
+  check_range("gust.omega_rad_s", omega_rad_s, limits::frequency_rad_s);
+  check_range("gust.start_s", start_s, {0, limits::duration_s.hi, false, "s", "within one pass"});
   if (!(start_s >= 0) || !std::isfinite(start_s)) throw InputError("gust.start_s", format_number(start_s), "must be >= 0");
   if (!(omega_rad_s > 0) || !std::isfinite(omega_rad_s))
     throw InputError("gust.omega_rad_s", format_number(omega_rad_s), "must be > 0");

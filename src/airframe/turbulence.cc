@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "lti/lyapunov.h"
 #include "lti/transfer_function.h"
 
@@ -35,9 +36,10 @@ void TurbulenceSpec::validate() const {
   if (kind == TurbulenceKind::thesis_monic_5_1) {
     if (!(intensity >= 0) || !std::isfinite(intensity))
       throw InputError("turbulence.intensity", format_number(intensity), "must be finite and >= 0");
-  } else if (!(sigma_w_m_s >= 0) || !std::isfinite(sigma_w_m_s)) {
-    throw InputError("turbulence.sigma_w", format_number(sigma_w_m_s), "must be finite and >= 0");
+  } else {
+    check_range("turbulence.sigma_w", sigma_w_m_s, limits::gust_m_s);
   }
+  check_range("turbulence.scale_length", scale_length_m, {0, 1e5, true, "m", "a turbulence scale length"});
 }
 
 namespace {

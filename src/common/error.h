@@ -9,13 +9,15 @@ namespace reckon {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& field, const std::string& value, const std::string& why)
-      : std::runtime_error(field + " = " + value + ": " + why), field_(field), value_(value) {}
+      : std::runtime_error(field + " = " + value + ": " + why), field_(field), value_(value), why_(why) {}
   const std::string& field() const { return field_; }
   const std::string& value() const { return value_; }
+  const std::string& why() const { return why_; }
 
  private:
   std::string field_;
   std::string value_;
+  std::string why_;
 };
 
 // A numerical routine failed (no convergence, singular system) on input that

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/number.h"
 
 namespace reckon::compensate {
@@ -28,6 +29,18 @@ double number(const std::string& key, const std::string& text) {
   if (!v) throw InputError(field(key), text, "must be a finite number");
   return *v;
 }
+
+// A number with its documented range (common/limits.h), named by the key:
+// a 1e308 horizon or a 1e-300 s washout is refused here, before any matrix
+// exponential of it is attempted.
+double number(const std::string& key, const std::string& text, const Range& range) {
+  const double v = number(key, text);
+  const std::string why = range_violation(v, range);
+  if (!why.empty()) throw InputError(field(key), text, why);
+  return v;
+}
+
+constexpr Range kWashoutTau{1e-3, 1e4, false, "s", "a washout time constant"};
 
 bool on_off(const std::string& key, const std::string& text) {
   if (text == "on" || text == "true" || text == "1") return true;
@@ -86,7 +99,7 @@ const std::string* find(const Stage& st, const std::string& key) {
 CompensatedDelay delay_key(const Stage& st) {
   const std::string* d = find(st, "delay");
   if (!d || *d == "auto") return std::nullopt;
-  return number("delay", *d);
+  return number("delay", *d, limits::delay_s);
 }
 
 // The keys predictor, observer and kalman share.
@@ -95,7 +108,7 @@ void model_keys(const Stage& st, ModelPredictorSpec& m) {
   if (const auto* v = find(st, "model")) m.model = *v;
   if (const auto* v = find(st, "deadband")) m.deadband = on_off("deadband", *v);
   if (const auto* v = find(st, "limits")) m.limits = on_off("limits", *v);
-  if (const auto* v = find(st, "washout")) m.washout_tau_s = number("washout", *v);
+  if (const auto* v = find(st, "washout")) m.washout_tau_s = number("washout", *v, kWashoutTau);
 }
 
 std::set<std::string> with_model_keys(std::set<std::string> extra) {
@@ -106,7 +119,7 @@ std::set<std::string> with_model_keys(std::set<std::string> extra) {
 double washout_tau(const Stage& st) {
   allow_keys(st, {"tau"});
   const std::string* t = find(st, "tau");
-  return t ? number("washout", *t) : 1.0;
+  return t ? number("washout", *t, kWashoutTau) : 1.0;
 }
 
 CompensatorSpec stage_spec(const Stage& st) {
@@ -118,8 +131,8 @@ CompensatorSpec stage_spec(const Stage& st) {
     allow_keys(st, {"method", "wc", "delay", "pole_limit", "kd"});
     LeadLagSpec s;
     if (const auto* v = find(st, "method")) s.method = parse_lead_lag_method(field("method"), *v);
-    if (const auto* v = find(st, "wc")) s.wc_rad_s = number("wc", *v);
-    if (const auto* v = find(st, "pole_limit")) s.pole_limit_rad_s = number("pole_limit", *v);
+    if (const auto* v = find(st, "wc")) s.wc_rad_s = number("wc", *v, limits::frequency_rad_s);
+    if (const auto* v = find(st, "pole_limit")) s.pole_limit_rad_s = number("pole_limit", *v, limits::frequency_rad_s);
     if (const auto* v = find(st, "kd")) s.kd = number("kd", *v);
     s.delay_s = delay_key(st);
     return s;
@@ -127,8 +140,8 @@ CompensatorSpec stage_spec(const Stage& st) {
   if (st.kind == "velocity") {
     allow_keys(st, {"delay", "rate", "tuning"});
     VelocitySpec s;
-    if (const auto* v = find(st, "rate")) s.rate_hz = number("rate", *v);
-    if (const auto* v = find(st, "tuning")) s.tuning_hz = number("tuning", *v);
+    if (const auto* v = find(st, "rate")) s.rate_hz = number("rate", *v, limits::rate_hz);
+    if (const auto* v = find(st, "tuning")) s.tuning_hz = number("tuning", *v, limits::rate_hz);
     s.delay_s = delay_key(st);
     return s;
   }

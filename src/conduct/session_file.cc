@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/toml_table.h"
 #include "compensate/spec_grammar.h"
 
@@ -299,11 +300,7 @@ SessionSpec parse_session(const std::string& text, const std::string& source) {
 }
 
 SessionSpec read_session_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("session", path, "cannot be read (no such file?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  SessionSpec s = parse_session(ss.str(), path);
+  SessionSpec s = parse_session(read_input_file("session", path), path);
   if (!s.aircraft_file.empty() && s.aircraft_file.front() != '/') {
     const auto slash = path.find_last_of('/');
     if (slash != std::string::npos) s.aircraft_file = path.substr(0, slash + 1) + s.aircraft_file;

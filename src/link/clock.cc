@@ -32,4 +32,11 @@ void sleep_until_s(double t_s) {
   }
 }
 
+bool sleep_until_s_or_signal(double t_s) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(std::floor(t_s));
+  ts.tv_nsec = static_cast<long>((t_s - std::floor(t_s)) * 1e9);
+  return clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != EINTR;
+}
+
 }  // namespace reckon::link

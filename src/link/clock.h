@@ -20,5 +20,8 @@ constexpr std::uint32_t ms32_of_ns(std::int64_t ns) { return static_cast<std::ui
 double ms32_difference_s(std::uint32_t a, std::uint32_t b);
 // Sleeps until the monotonic clock reads t_s (returns at once if past).
 void sleep_until_s(double t_s);
+// As sleep_until_s, but a signal ends the wait early (false); the caller
+// checks its stop flag. True when t_s was reached.
+bool sleep_until_s_or_signal(double t_s);
 
 }  // namespace reckon::link

@@ -5,14 +5,20 @@
 #include <cstdlib>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "common/number.h"
 
 namespace reckon::link {
 namespace {
 
-void require_delay(const std::string& field, double v) {
-  if (!std::isfinite(v) || v < 0.0) throw InputError(field, format_number(v), "must be a finite delay >= 0 s");
-}
+void require_delay(const std::string& field, double v) { check_range(field, v, limits::delay_s); }
+
+// A square wave's breakpoints are expanded over a pass (breakpoints()): a
+// period shorter than a millisecond is no link a pilot flies, and would make
+// that table unbounded.
+constexpr Range kSquarePeriod{1e-3, 1e7, false, "s", "a square wave's period"};
+// Breakpoints one expansion may hold (a 1 ms square wave over an hour).
+constexpr double kMaxBreakpoints = 4.0 * 3.6e6 + 8;
 
 double number(const std::string& field, const std::string& whole, const std::string& part) {
   const auto v = to_finite_number(part);
@@ -85,8 +91,7 @@ DelayProfile DelayProfile::steps(std::vector<std::pair<double, double>> schedule
 DelayProfile DelayProfile::square(double low_s, double high_s, double period_s) {
   require_delay("square low delay_s", low_s);
   require_delay("square high delay_s", high_s);
-  if (!(period_s > 0) || !std::isfinite(period_s))
-    throw InputError("square period_s", format_number(period_s), "must be positive and finite");
+  check_range("square period_s", period_s, kSquarePeriod);
   DelayProfile p;
   p.kind_ = Kind::square;
   p.a_ = low_s;
@@ -101,7 +106,7 @@ DelayProfile DelayProfile::points(std::vector<std::pair<double, double>> table, 
     const auto [t, d] = table[i];
     if (!std::isfinite(t)) throw InputError(field + " t_s", format_number(t), "must be finite");
     if (i > 0 && t < table[i - 1].first) throw InputError(field + " t_s", format_number(t), "times must not decrease");
-    if (!std::isfinite(d) || d < 0 || d > 10) throw InputError(field + " delay_s", format_number(d), "must be in [0, 10] s");
+    check_range(field + " delay_s", d, limits::delay_s);
   }
   DelayProfile p;
   p.kind_ = Kind::points;
@@ -194,6 +199,8 @@ std::vector<std::pair<double, double>> DelayProfile::breakpoints(double t_end) c
       break;
     case Kind::points: p = steps_; break;
     case Kind::square: {
+      if (4.0 * (t_end / c_ + 1) > kMaxBreakpoints)
+        throw InputError("t_end_s", format_number(t_end), "is too long for a square wave of period " + format_number(c_) + " s");
       p.emplace_back(0.0, a_);
       for (long k = 0; static_cast<double>(k) * c_ <= t_end; ++k) {
         const double mid = (static_cast<double>(k) + 0.5) * c_, next = static_cast<double>(k + 1) * c_;

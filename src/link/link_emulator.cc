@@ -12,6 +12,7 @@ void EmulationConfig::validate() const {
   probability("duplicate", duplicate);
   if (!(jitter_s >= 0.0) || !std::isfinite(jitter_s))
     throw InputError("jitter_s", format_number(jitter_s), "must be finite and >= 0");
+  if (max_in_flight < 1) throw InputError("max_in_flight", std::to_string(max_in_flight), "must be >= 1");
   if (!(quantum_s >= 0.0) || !std::isfinite(quantum_s))
     throw InputError("quantum_s", format_number(quantum_s), "must be finite and >= 0");
 }

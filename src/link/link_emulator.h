@@ -23,12 +23,16 @@ struct EmulationConfig {
   double duplicate = 0.0;  // probability an item is delivered twice
   bool reorder = false;
   std::uint64_t seed = 1;
+  // Items held at once; a push beyond it is dropped and counted (overflowed):
+  // a flood into a long delay stays within memory (4096 x 64 KiB at most).
+  // 4096 holds 10 s (the delay bound) of 130 Hz telemetry, three messages a frame.
+  std::size_t max_in_flight = 4096;
   // Throws InputError naming the offending field.
   void validate() const;
 };
 
 struct EmulationStats {
-  std::uint64_t pushed = 0, lost = 0, duplicated = 0, delivered = 0, reordered = 0;
+  std::uint64_t pushed = 0, lost = 0, duplicated = 0, delivered = 0, reordered = 0, overflowed = 0;
 };
 
 template <class T>
@@ -47,8 +51,12 @@ class LinkEmulator {
       ++stats_.lost;
       return;
     }
+    if (queue_.size() >= cfg_.max_in_flight) {
+      ++stats_.overflowed;
+      return;
+    }
     schedule(item, now_s, index);
-    if (cfg_.duplicate > 0 && uniform_(rng_) < cfg_.duplicate) {
+    if (cfg_.duplicate > 0 && uniform_(rng_) < cfg_.duplicate && queue_.size() < cfg_.max_in_flight) {
       ++stats_.duplicated;
       schedule(item, now_s, index);
     }

@@ -29,12 +29,18 @@ RelayStats run_relay(const RelayConfig& cfg, const std::atomic<bool>* stop) {
     if (wait > 0) wait_any(sockets, wait);
 
     // The emulators hold a copy of each datagram until it is due.
-    while (auto d = listen.receive(rx)) {
+    // A budget per socket and iteration: a flood cannot starve the deliveries below.
+    for (int k = 0; k < UdpSocket::kReceiveBudget; ++k) {
+      auto d = listen.receive(rx);
+      if (!d) break;
       client = d->from;
       up.push(std::vector<std::uint8_t>(d->bytes.begin(), d->bytes.end()), d->rx_time_s);
     }
-    while (auto d = toward.receive(rx))
+    for (int k = 0; k < UdpSocket::kReceiveBudget; ++k) {
+      auto d = toward.receive(rx);
+      if (!d) break;
       if (d->from == cfg.forward) down.push(std::vector<std::uint8_t>(d->bytes.begin(), d->bytes.end()), d->rx_time_s);
+    }
 
     const double t = monotonic_s();
     while (up.pop(t, item))
@@ -44,6 +50,7 @@ RelayStats run_relay(const RelayConfig& cfg, const std::atomic<bool>* stop) {
   }
   stats.up = up.stats();
   stats.down = down.stats();
+  stats.kernel_drops = listen.kernel_drops() + toward.kernel_drops();
   return stats;
 }
 

@@ -23,6 +23,7 @@ struct RelayConfig {
 struct RelayStats {
   EmulationStats up, down;
   std::uint64_t send_failures = 0;
+  std::uint64_t kernel_drops = 0;  // datagrams the kernel dropped on the relay's two sockets (SO_RXQ_OVFL)
 };
 
 // Runs until duration_s passes or *stop is set. Throws InputError if the

@@ -21,7 +21,9 @@ namespace {
 
 int open_socket() {
   int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
+  if (fd < 0) throw NumericalError(std::string("cannot open a UDP socket: ") + std::strerror(errno));
+  const int on = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on);  // best effort: the count stays 0 where unsupported
   return fd;
 }
 
@@ -98,12 +100,13 @@ UdpSocket::~UdpSocket() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-UdpSocket::UdpSocket(UdpSocket&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+UdpSocket::UdpSocket(UdpSocket&& o) noexcept : fd_(o.fd_), kernel_drops_(o.kernel_drops_) { o.fd_ = -1; }
 
 UdpSocket& UdpSocket::operator=(UdpSocket&& o) noexcept {
   if (this != &o) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = o.fd_;
+    kernel_drops_ = o.kernel_drops_;
     o.fd_ = -1;
   }
   return *this;
@@ -119,8 +122,24 @@ std::optional<Datagram> UdpSocket::receive(std::span<std::uint8_t> buffer) {
   sockaddr_in from{};
   socklen_t from_len = sizeof from;
   // MSG_TRUNC: the datagram's real length is returned even when it is longer than the buffer.
-  const ssize_t n = ::recvfrom(fd_, buffer.data(), buffer.size(), MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &from_len);
+  iovec iov{buffer.data(), buffer.size()};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t))];
+  msghdr msg{};
+  msg.msg_name = &from;
+  msg.msg_namelen = from_len;
+  msg.msg_iov = &iov;
+  msg.msg_iovlen = 1;
+  msg.msg_control = control;
+  msg.msg_controllen = sizeof control;
+  const ssize_t n = ::recvmsg(fd_, &msg, MSG_TRUNC);
   if (n < 0) return std::nullopt;  // EAGAIN, or an ICMP error from an earlier send
+  // The kernel's cumulative overflow count rides on each datagram (a u32).
+  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c))
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+      std::uint32_t drops = 0;
+      std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
+      kernel_drops_ = drops;
+    }
   Datagram d;
   d.rx_time_s = monotonic_s();
   const auto len = static_cast<std::size_t>(n);

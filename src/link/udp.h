@@ -47,6 +47,11 @@ class UdpSocket {
   UdpSocket(const UdpSocket&) = delete;
   UdpSocket& operator=(const UdpSocket&) = delete;
   UdpSocket(UdpSocket&& o) noexcept;
+  // At most this many datagrams are read per call of a service loop (relay,
+  // reckon-uav): a flood then delays the next read, never the loop's own work
+  // (telemetry, deliveries); the excess waits in, or overflows, the kernel's
+  // buffer and is counted there.
+  static constexpr int kReceiveBudget = 256;
   UdpSocket& operator=(UdpSocket&& o) noexcept;
 
   // Never blocks; returns false if the kernel would not take the datagram.
@@ -63,9 +68,14 @@ class UdpSocket {
   bool wait_readable_until(double deadline_s) const;
   std::uint16_t local_port() const;
   int fd() const { return fd_; }
+  // Datagrams the kernel dropped because this socket's receive buffer was
+  // full (SO_RXQ_OVFL), as last reported with a received datagram: what a
+  // flood cost, counted rather than lost silently.
+  std::uint64_t kernel_drops() const { return kernel_drops_; }
 
  private:
   int fd_ = -1;
+  std::uint64_t kernel_drops_ = 0;
 };
 
 // Waits until any of the sockets is readable or timeout_s passes; returns

@@ -5,16 +5,14 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/json_file.h"
 
 namespace reckon::lti {
 
 namespace {
 using nlohmann::json;
 
-std::string short_dump(const json& j) {
-  std::string s = j.dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
-}
+std::string short_dump(const json& j) { return short_json(j); }
 
 // A JSON matrix: a list of rows of numbers. A bare number is a 1x1 matrix
 // and a flat list of numbers a single row (what people type for SISO C).
@@ -93,14 +91,7 @@ StateSpace state_space_from_json(const json& doc, const std::string& source) {
 }
 
 StateSpace load_state_space_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--model", path.string(), "cannot open file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError("--model", path.string(), std::string("malformed JSON: ") + e.what());
-  }
+  const json doc = read_json_file("--model", path.string());
   try {
     return state_space_from_json(doc, path.string());
   } catch (const json::exception& e) {

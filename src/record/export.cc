@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/error.h"
+#include "common/output_file.h"
 #include "record/export_table.h"
 #include "record/record_error.h"
 
@@ -42,25 +43,9 @@ ExportWhat parse_export_what(const std::string& field, const std::string& text) 
 
 namespace exporting {
 
-std::ofstream open_for_writing(const std::string& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    const int err = errno;
-    const std::filesystem::path p(path);
-    std::error_code ec;
-    std::string why = std::strerror(err);
-    if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path(), ec))
-      why = "the folder " + p.parent_path().string() + " does not exist";
-    else if (std::filesystem::is_directory(p, ec)) why = "is a folder";
-    throw InputError("out", path, "cannot be written: " + why);
-  }
-  return out;
-}
+std::ofstream open_for_writing(const std::string& path) { return open_output_file("out", path, true); }
 
-void finish_writing(std::ofstream& out, const std::string& path) {
-  out.close();
-  if (!out) throw InputError("out", path, std::string("cannot be written: ") + std::strerror(errno));
-}
+void finish_writing(std::ofstream& out, const std::string& path) { close_output_file(out, "out", path); }
 
 }  // namespace exporting
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/limits.h"
 
 namespace reckon::sim {
 
@@ -28,7 +29,7 @@ double Delays::additional_effective_s(int display_hz) const {
 
 void Delays::validate() const {
   auto check = [](double v, const char* f) {
-    if (!(v >= 0) || !std::isfinite(v) || v > 10.0) throw InputError(f, format_number(v), "must be in [0, 10] s");
+    check_range(f, v, limits::delay_s);
   };
   check(uplink_s, "delays.uplink_s");
   check(downlink_s, "delays.downlink_s");
@@ -45,8 +46,10 @@ void LoopConfig::validate() const {
   turbulence.validate();
   gust.validate();
   metrics.validate();
-  if (!(duration_s >= 0) || !std::isfinite(duration_s))
-    throw InputError("duration_s", format_number(duration_s), "must be finite and >= 0");
+  // 0 takes the task's own length; either way one pass has the documented
+  // bound, which keeps a pass's buffers within memory.
+  if (duration_s != 0.0) check_range("duration_s", duration_s, limits::duration_s);
+  else check_range("task duration_s", task.duration_s(), limits::duration_s);
   link.validate();
   if (link.active() && delays.mode == AdditionalDelayMode::frames)
     throw InputError("delays.mode", "frames", "a time-varying link (delay schedule or dropouts) needs mode = interpolated");

@@ -12,6 +12,8 @@
 #include "airframe/aircraft_toml.h"
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/input_file.h"
+#include "common/limits.h"
 #include "common/toml_table.h"
 
 namespace reckon::sim {
@@ -281,10 +283,8 @@ void read_run(Table& top, Experiment& ex) {
   const std::int64_t seed = top.integer64("seed", 1);
   if (seed < 0) throw InputError("seed", std::to_string(seed), "must be a whole number >= 0");
   ex.seed = static_cast<std::uint64_t>(seed);
-  ex.runs = top.integer("runs", 1);
-  if (ex.runs < 1 || ex.runs > 10000000) throw InputError("runs", std::to_string(ex.runs), "must be in 1..10000000");
+  ex.runs = static_cast<int>(check_count("runs", top.integer64("runs", 1), limits::runs));
   ex.config.duration_s = top.number("duration_s", 0.0);
-  if (ex.config.duration_s < 0) throw InputError("duration_s", format_number(ex.config.duration_s), "must be >= 0");
 }
 
 // aircraft (catalogue) or aircraft_file (relative to the experiment).
@@ -365,11 +365,7 @@ PilotSpec resolve_requested_pilot(PilotRequest rq, const PilotResolver& resolver
 }
 
 Experiment load_experiment(const std::filesystem::path& path, const PilotResolver& resolver) {
-  std::ifstream in(path);
-  if (!in) throw InputError("experiment file", path.string(), "cannot be read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Experiment e = parse_experiment(ss.str(), path.parent_path(), path.filename().string(), resolver);
+  Experiment e = parse_experiment(read_input_file("experiment file", path.string()), path.parent_path(), path.filename().string(), resolver);
   e.file = path;
   return e;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "studies/sim_pilots.h"
 
 namespace reckon::station {
@@ -50,11 +51,7 @@ std::string experiment_toml(const StationOptions& o) {
 StationExperiment station_experiment(const StationOptions& o) {
   StationExperiment out;
   if (!o.experiment_file.empty()) {
-    std::ifstream in(o.experiment_file);
-    if (!in) throw InputError("--experiment", o.experiment_file, "cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    out.toml = text.str();
+    out.toml = read_input_file("--experiment", o.experiment_file);
     const auto dir = std::filesystem::absolute(o.experiment_file).parent_path();
     out.experiment = sim::parse_experiment(out.toml, dir, o.experiment_file, studies::sim_pilot_resolver());
   } else {

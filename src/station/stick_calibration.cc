@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/json_file.h"
 
 namespace reckon::station {
 
@@ -43,7 +44,7 @@ StickCalibration read_entry(const json& j, const std::string& where) {
   StickCalibration c;
   const auto number = [&](const char* key, double& out) {
     if (!j.contains(key)) return;
-    if (!j[key].is_number()) throw InputError(where + "." + key, j[key].dump(), "must be a number");
+    if (!j[key].is_number()) throw InputError(where + "." + key, j[key].dump(-1, ' ', false, json::error_handler_t::replace), "must be a number");
     out = j[key].get<double>();
   };
   number("centre_counts", c.centre_counts);
@@ -51,15 +52,14 @@ StickCalibration read_entry(const json& j, const std::string& where) {
   number("forward_counts", c.forward_counts);
   number("dead_zone", c.dead_zone);
   if (j.contains("axis")) {
-    if (!j["axis"].is_number_integer()) throw InputError(where + ".axis", j["axis"].dump(), "must be an integer");
+    if (!j["axis"].is_number_integer()) throw InputError(where + ".axis", j["axis"].dump(-1, ' ', false, json::error_handler_t::replace), "must be an integer");
     c.axis = j["axis"].get<int>();
   }
   try {
     c.validate();
   } catch (const InputError& e) {
     // Renamed to the file's key: "calibration.dead_zone" -> "<path>: devices.<guid>.dead_zone".
-    const std::string why = std::string(e.what()).substr(e.field().size() + e.value().size() + 5);
-    throw InputError(where + "." + e.field().substr(std::string("calibration.").size()), e.value(), why);
+    throw InputError(where + "." + e.field().substr(std::string("calibration.").size()), e.value(), e.why());
   }
   return c;
 }
@@ -67,19 +67,13 @@ StickCalibration read_entry(const json& j, const std::string& where) {
 }  // namespace
 
 CalibrationStore::CalibrationStore(std::string path) : path_(std::move(path)) {
-  std::ifstream in(path_);
-  if (!in) return;
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::exception& e) {
-    throw InputError(path_, "(file)", std::string("is not valid JSON: ") + e.what());
-  }
+  if (!std::filesystem::exists(path_)) return;
+  const json doc = read_json_file("--stick-calibration", path_);
   if (!doc.is_object() || !doc.contains("devices") || !doc["devices"].is_object())
-    throw InputError(path_ + ": devices", doc.is_object() && doc.contains("devices") ? doc["devices"].dump() : "missing",
+    throw InputError(path_ + ": devices", doc.is_object() && doc.contains("devices") ? short_json(doc["devices"]) : "missing",
                      "must be an object of device GUID -> calibration");
   for (const auto& [guid, entry] : doc["devices"].items()) {
-    if (!entry.is_object()) throw InputError(path_ + ": devices." + guid, entry.dump(), "must be an object");
+    if (!entry.is_object()) throw InputError(path_ + ": devices." + guid, entry.dump(-1, ' ', false, json::error_handler_t::replace), "must be an object");
     const std::string name = entry.contains("name") && entry["name"].is_string() ? entry["name"].get<std::string>() : "";
     devices_[guid] = {name, read_entry(entry, path_ + ": devices." + guid)};
   }

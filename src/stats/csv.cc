@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace reckon::stats {
 
@@ -45,11 +46,7 @@ Table parse_csv(const std::string& text, const std::string& source) {
 }
 
 Table read_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("data", path, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_csv(ss.str(), path);
+  return parse_csv(read_input_file("data", path), path);
 }
 
 }  // namespace reckon::stats

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/output_file.h"
 #include "plot/gnuplot.h"
 #include "stats/descriptive.h"
 #include "stats/groups.h"
@@ -35,7 +36,7 @@ std::vector<Point> series(const Table& t, const std::string& value) {
 }
 
 void write_dat(const std::filesystem::path& path, const std::vector<Point>& pts, double x_offset) {
-  std::ofstream f(path);
+  std::ofstream f = open_output_file("--figures", path.string());
   f << "# delay_ms mean lower_ci upper_ci min max n\n";
   for (const auto& p : pts) {
     // An undefined interval (N = 1) is drawn as no bar.
@@ -43,6 +44,7 @@ void write_dat(const std::filesystem::path& path, const std::vector<Point>& pts,
     f << p.delay_ms + x_offset << ' ' << *p.d.mean << ' ' << lo << ' ' << hi << ' ' << *p.d.min << ' ' << *p.d.max
       << ' ' << p.d.n << '\n';
   }
+  close_output_file(f, "--figures", path.string());
 }
 
 struct Curve {
@@ -70,7 +72,7 @@ void plot(const std::filesystem::path& dir, const std::string& stem, const std::
   }
   // The script is kept beside the figures (to edit and re-run by hand) and
   // given to gnuplot on its stdin, never through a shell.
-  std::ofstream(gp) << s.str();
+  write_output_file("--figures", gp.string(), s.str());
   fig.files.push_back(gp);
   for (const auto& c : curves) fig.files.push_back(c.dat);
   const reckon::plot::GnuplotRun run = reckon::plot::run_gnuplot(s.str(), {}, gnuplot);
@@ -82,7 +84,7 @@ void plot(const std::filesystem::path& dir, const std::string& stem, const std::
 
 std::vector<FigureFile> write_thesis_figures(const std::filesystem::path& thesis_dir, const std::filesystem::path& out_dir,
                                              const std::string& gnuplot) {
-  std::filesystem::create_directories(out_dir);
+  make_output_folder("--figures", out_dir.string());
   const Table baseline = load_raw_table(thesis_dir, "f3_baseline_processed.csv");
   const Table predictor = load_raw_table(thesis_dir, "f9_f10_predictor.csv");
   std::vector<FigureFile> out;

@@ -11,6 +11,10 @@
 
 namespace reckon::stats {
 
+namespace {
+constexpr double kMaxStatisticValue = 1e100;
+}  // namespace
+
 bool Table::has_column(const std::string& name) const {
   for (const auto& c : columns)
     if (c == name) return true;
@@ -35,6 +39,11 @@ std::optional<double> Table::number(std::size_t row, std::size_t col) const {
   if (!v)
     throw InputError(source + " row " + std::to_string(row + 2) + " column " + columns[col], "'" + cell + "'",
                      "not a finite number");
+  // Sums of squares of the values (variances, chi-square) must stay finite:
+  // a rating, an error or a delay is nowhere near this bound.
+  if (std::fabs(*v) > kMaxStatisticValue)
+    throw InputError(source + " row " + std::to_string(row + 2) + " column " + columns[col], "'" + cell + "'",
+                     "is beyond +/-1e100, where sums of squares overflow");
   return *v;
 }
 

@@ -6,6 +6,7 @@
 #include "airframe/aircraft_toml.h"
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/json_file.h"
 #include "lti/model_json.h"
 
 namespace reckon::studies {
@@ -22,13 +23,7 @@ bool looks_like_json(const std::string& path) {
   return c == '{';
 }
 nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--model", path, "cannot open file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("--model", path, std::string("malformed JSON: ") + e.what());
-  }
+  return read_json_file("--model", path);
 }
 
 // The same system with its first input negated (exact: a sign bit).
@@ -59,7 +54,7 @@ LoadedModel model_from_json(const nlohmann::json& doc, const std::string& source
   int factor = 1;
   if (doc.is_object() && doc.contains("sign")) {
     const auto& v = doc["sign"];
-    if (!v.is_string()) throw InputError("sign", v.dump(), "must be the string \"pilot\" or \"body\"");
+    if (!v.is_string()) throw InputError("sign", short_json(v), "must be the string \"pilot\" or \"body\"");
     out.input_sign.convention = airframe::parse_sign_convention(v.get<std::string>(), "sign");
     out.input_sign.stated = true;
     factor = out.input_sign.convention == airframe::SignConvention::pilot ? 1 : -1;

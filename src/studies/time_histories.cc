@@ -8,6 +8,7 @@
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/output_file.h"
 #include "plot/gnuplot.h"
 #include "sim/experiment.h"
 
@@ -46,18 +47,18 @@ sm::LoopConfig vra_case(const std::string& kind, const std::string& comp, double
 }  // namespace
 
 void write_time_history_csv(const std::string& path, const sm::TimeHistory& h, const sm::Task& task) {
-  std::ofstream out(path);
-  if (!out) throw InputError("time_history.path", path, "cannot be written");
+  std::ofstream out = open_output_file("time_history.path", path);
   out << "# task: " << task.label << (task.synthetic ? " (synthetic)" : "") << "\n";
   out << "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg\n";
   out.precision(10);
   for (std::size_t k = 0; k < h.t.size(); ++k)
     out << h.t[k] << "," << h.theta_T[k] * kDeg << "," << h.theta_D[k] * kDeg << "," << h.theta_shown[k] * kDeg << ","
         << h.stick[k] << "," << h.elevator[k] * kDeg << "," << h.gust[k] / 0.3048 << "," << h.theta[k] * kDeg << "\n";
+  close_output_file(out, "time_history.path", path);
 }
 
 std::vector<std::string> write_vra_time_histories(const std::string& dir, int stick_hz) {
-  std::filesystem::create_directories(dir);
+  make_output_folder("--plots", dir);
   std::vector<std::string> files;
   const double delays[] = {0.1, 0.2, 0.3, 0.4};
   std::ostringstream gp;
@@ -86,7 +87,7 @@ std::vector<std::string> write_vra_time_histories(const std::string& dir, int st
   }
   // The script stays beside the data (to re-run by hand); gnuplot reads it
   // on stdin in `dir`, where its relative file names resolve.
-  std::ofstream(std::filesystem::path(dir) / "plots.gp") << gp.str();
+  write_output_file("--plots", (std::filesystem::path(dir) / "plots.gp").string(), gp.str());
   if (!plot::run_gnuplot(gp.str(), dir).ok()) files.push_back("(gnuplot not run: plots.gp written)");
   return files;
 }
