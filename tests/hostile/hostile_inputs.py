@@ -38,9 +38,11 @@ def cases(d):
     garbage = write(d, "garbage.bin", bytes(range(256)) * 20, binary=True)
     newline_name = "utility\nuav"
     exp = "src/sim/examples/baseline-1a.toml"
-    long_exp = write(d, "long.toml", open(exp).read().replace("[experiment]", "[experiment]\nduration_s = 1e12", 1)
-                     if "duration_s" not in open(exp).read() else re.sub(r"duration_s\s*=.*", "duration_s = 1e12", open(exp).read()))
-    gust_exp = write(d, "gust.toml", open(exp).read() + "\n")
+    base = open(exp).read()
+    long_exp = write(d, "long.toml", base.replace("runs = 20", "runs = 20\nduration_s = 1e12", 1))
+    runs_exp = write(d, "runs.toml", base.replace("runs = 20", "runs = 50000000", 1))
+    gust_exp = write(d, "gust.toml", re.sub(r"\[gust\][^\[]*", "[gust]\npeak_ft_s = 1e300\n\n", base))
+    stats_data = write(d, "stats.csv", "config,delay_ms,rating\nA,100,1e308\nA,100,2\nB,100,3\nB,100,4\n")
     sweep_bad = write(d, "sweep_bad.json", '{"points": 3, "grid": {"delays_s": 1}, "shard": 1}')
     garbage_dir = os.path.join(d, "garbage_dir")
     os.makedirs(garbage_dir, exist_ok=True)
@@ -61,18 +63,19 @@ def cases(d):
         (["model", "show", "--model", huge_num], "class 3: 1e999 in a model"),
         (["simulate", exp, "--runs", "2000000000"], "class 3: bad_alloc runs"),
         (["sweep", "merge", sweep_bad], "class 3: malformed sweep shard"),
-        (["reproduce", "sim", "--figures", a_file], "class 3: --figures at a file"),
-        (["link", "send", "--to", "255.255.255.255:9", "--message", "heartbeat"], "class 3: broadcast send"),
+        (["reproduce", "sim", "--plots", a_file], "class 3: --plots at a file"),
+        (["reproduce", "stats", "--figures", a_file], "class 3: --figures at a file"),
+        (["link", "send", "--to", "255.255.255.255:9", "--message", "HEARTBEAT"], "class 3: broadcast send"),
         (["freq", "--model", zero_gain, "--w", "1"], "class 4: freq of zero gain"),
         (["freq", "--aircraft", "utility-uav", "--w", "1e-320"], "class 4: denormal frequency"),
         (["freq", "--aircraft", "utility-uav", "--w", "1,1e300"], "class 4: huge frequency"),
         (["freq", "--aircraft", "utility-uav", "--w", "1", "--delay", "1e308"], "class 4: huge delay in freq"),
-        (["lti", "step", "--model", unstable], "class 4: step of an unstable model"),
+        (["lti", "step", "--model", unstable, "--t", "0,1,10"], "class 4: step of an unstable model"),
         (["lti", "c2d", "--model", unstable, "--rate", "0.001"], "class 4: c2d of an unstable model at a low rate"),
         (["predictor", "--model", unstable, "--delay", "10"], "class 4: predictor of an unstable model"),
-        (["design", "predictor", "--aircraft", "utility-uav", "--rate", "nan"], "class 5: rate nan"),
-        (["design", "predictor", "--aircraft", "utility-uav", "--rate", "-1"], "class 5: rate -1"),
-        (["design", "predictor", "--aircraft", "utility-uav", "--rate", "0"], "class 5: rate 0"),
+        (["design", "predictor", "--aircraft", "utility-uav", "--delay", "0.2", "--rate", "nan"], "class 5: rate nan"),
+        (["design", "predictor", "--aircraft", "utility-uav", "--delay", "0.2", "--rate", "-1"], "class 5: rate -1"),
+        (["design", "predictor", "--aircraft", "utility-uav", "--delay", "0.2", "--rate", "0"], "class 5: rate 0"),
         (["simulate", exp, "--runs", "-1"], "class 5: runs -1"),
         (["simulate", exp, "--runs", "0"], "class 5: runs 0"),
         (["hq", "bandwidth", "--aircraft", "utility-uav", "--delay", ""], "class 5: empty delay"),
@@ -80,10 +83,16 @@ def cases(d):
         (["simulate", exp, "--csv", "/dev/full"], "class 5: write to a full disk"),
         (["reproduce", "hq", "--data-dir", garbage_dir], "class 5: garbage data dir"),
         (["hq", "bandwidth", "--aircraft", "utility-uav", "--compensator", "ss:" + os.path.join(d, "missing.json")], "class 6: missing compensator file"),
+        (["hq", "bandwidth", "--aircraft", "utility-uav", "--compensator", "predictor:washout=1e-300"], "class 2: tiny washout in the spec"),
         (["hq", "bandwidth", "--aircraft", "utility-uav", "--compensator", "predictor:delay=1e308"], "class 6: predictor delay 1e308"),
         (["design", "sensitivity", "--aircraft", "utility-uav", "--delay", "1e308"], "class 6: sensitivity delay 1e308"),
         (["model", "show", "--aircraft", newline_name], "class 6: newline in a name"),
-        (["stats", "describe", "--data", garbage], "class 6: binary data file"),
+        (["stats", "describe", "--data", garbage, "--value", "rating"], "class 6: binary data file"),
+        (["stats", "describe", "--data", stats_data, "--value", "rating", "--by", "config"], "class 4: a value of 1e308 in stats"),
+        (["stats", "chi2", "--data", stats_data, "--value", "rating", "--compare", "config=A,B", "--by", "delay_ms"], "class 4: chi2 of 1e308"),
+        (["simulate", runs_exp], "class 2: 50,000,000 runs in the file"),
+        (["simulate", gust_exp], "class 4: a 1e300 ft/s gust"),
+        (["link", "relay", "--listen", "47919", "--forward", "127.0.0.1:9", "--delay", "square:0:0.1:1e-9", "--duration", "0.5"], "class 2: square profile 1e-9 s"),
         (["hq", "bandwidth", "--aircraft", "utility-uav", "--delay", "abc"], "class 7: unconvertible value"),
         (["hq", "bandwidth", "--no-such-flag"], "class 7: unknown flag"),
         (["hq", "bandwidth", "--aircraft", "utility-uav", "--aircraft", "vra-86"], "class 7: repeated option"),
