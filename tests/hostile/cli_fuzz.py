@@ -26,7 +26,13 @@ import time
 TIME_LIMIT_S = 10
 MEMORY_LIMIT_BYTES = 4 << 30
 NONNUMBER = re.compile(r"(?<![A-Za-z_])[-+]?(nan|inf|infinity)(?![A-Za-z_])", re.IGNORECASE)
-OPTION_LINE = re.compile(r"^\s+(--[a-z0-9-]+)(?:,\s*-\w)?\s+([A-Z:]+(?:\s[A-Z]+)?)?")
+OPTION_LINE = re.compile(r"^\s+(--[a-z0-9-]+)(?:,\s*-\w)?\s+([A-Z:]+)?")
+
+# Good values for the options a command requires, so that a bad value of
+# another option is what the run tests (not a missing flag).
+GOOD_VALUES = {"--aircraft": "utility-uav", "--delay": "0.1", "--t": "0,0.5,1", "--w": "1,2", "--rate": "30",
+               "--value": "rating", "--by": "config", "--to": "127.0.0.1:9", "--message": "HEARTBEAT",
+               "--measure": "theta", "--q": "0.01", "--r": "0.03", "--port": "0", "--compare": "config=A,B"}
 
 # Values that have broken command lines before: blanks, non-numbers,
 # overflow, denormals, huge counts, control characters, long text.
@@ -83,7 +89,7 @@ def leaf_commands(reckon, path=()):
         elif section == "options":
             m = OPTION_LINE.match(line)
             if m and m.group(1) not in ("--help", "--version"):
-                options.append((m.group(1), (m.group(2) or "FLAG").strip()))
+                options.append((m.group(1), (m.group(2) or "FLAG").strip(), "REQUIRED" in line))
     leaves = []
     if path and options:
         leaves.append((list(path), options))
@@ -151,6 +157,9 @@ def main():
     deadline = time.monotonic() + a.seconds
     with tempfile.TemporaryDirectory() as d:
         files = bad_files(d)
+        good_data = os.path.join(d, "ratings.csv")
+        with open(good_data, "w") as f:
+            f.write("config,delay_ms,rating\nA,0,2\nA,0,3\nB,0,4\nB,0,5\nA,100,3\nA,100,4\nB,100,5\nB,100,6\n")
         # First every option of every command once (coverage), then random
         # combinations until the time is up.
         plan = [(path, [opt]) for path, opts in leaves for opt in opts]
@@ -163,7 +172,11 @@ def main():
                 chosen = rng.sample(opts, k=min(len(opts), rng.randint(1, 3)))
             key = " ".join(path)
             args = [*path, *BASE_ARGS.get(key, [])]
-            for opt, kind in chosen:
+            fuzzed = {o for o, _, _ in chosen}
+            for opt, _, required in dict(leaves_dict(leaves))[key]:
+                if required and opt not in fuzzed and opt not in args and opt in GOOD_VALUES:
+                    args += [opt, GOOD_VALUES[opt].replace("DATA", good_data)]
+            for opt, kind, _ in chosen:
                 if f"{key} {opt}" in SKIP or opt in BASE_ARGS.get(key, []):
                     continue
                 if kind == "FLAG":
@@ -171,8 +184,11 @@ def main():
                     continue
                 pool = files if rng.random() < 0.3 else BAD_VALUES
                 args += [opt, rng.choice(pool)]
-            if rng.random() < 0.3 and "--aircraft" in [o for o, _ in dict(leaves_dict(leaves)).get(key, [])]:
+            if rng.random() < 0.5 and "--aircraft" not in args and "--model" not in fuzzed and \
+                    "--aircraft" in [o for o, _, _ in dict(leaves_dict(leaves))[key]]:
                 args += ["--aircraft", "utility-uav"]
+            if "--data" in [o for o, _, _ in dict(leaves_dict(leaves))[key]] and "--data" not in fuzzed and rng.random() < 0.7:
+                args += ["--data", good_data]
             f = check(a.reckon, args, a.verbose)
             runs += 1
             if f:

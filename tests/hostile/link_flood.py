@@ -67,21 +67,34 @@ def test_listen(reckon, load):
     p = subprocess.Popen([reckon, "link", "listen", "--port", str(port), "--timeout", "2", "--json"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(0.3)
-    sent = flood(port, 3.0, load, 400000)
-    out, err = p.communicate(timeout=15)
-    took = time.monotonic() - t0
+    # The flood outlasts the timeout: the listener must end while it goes on.
+    sent = []
+    th = threading.Thread(target=lambda: sent.append(flood(port, 6.0, load, 10**7)))
+    th.start()
+    try:
+        out, err = p.communicate(timeout=5)
+        took = time.monotonic() - t0
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.communicate()
+        th.join()
+        fail("listen with --timeout 2 did not end within 5 s under a flood")
+        return
+    th.join()
     if p.returncode != 0:
         fail(f"listen under a flood: exit {p.returncode}: {err.strip()}")
         return
     doc = json.loads(out)
-    if took > 6:
-        fail(f"listen with --timeout 2 under a flood took {took:.1f} s")
+    # duration_s is taken when the receive loop ends (printing a large
+    # document takes its own time after that).
+    if doc["duration_s"] > 2.0 + 0.5:
+        fail(f"listen with --timeout 2 received for {doc['duration_s']:.2f} s under a flood")
     if len(doc["messages"]) > 100000:
         fail(f"listen kept {len(doc['messages'])} messages, over its bound")
     if "kernel_drops" not in doc or doc["received"] < 1:
         fail(f"listen summary lacks counts: {list(doc)}")
-    print(f"listen: {sent} datagrams sent, {doc['received']} messages, dropped {doc['dropped']}, "
-          f"kernel drops {doc['kernel_drops']}, {took:.1f} s")
+    print(f"listen: received for {doc['duration_s']:.2f} s, ended after {took:.1f} s of a flood ({sent[0]} datagrams in 6 s), {doc['received']} messages, "
+          f"dropped {doc['dropped']}, kernel drops {doc['kernel_drops']}")
 
 
 def test_relay(reckon, load):
