@@ -26,6 +26,11 @@ PACKAGES=(
   # tools (gst-launch-1.0) plays the camera in the station's end-to-end test.
   libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
   gstreamer1.0-libav gstreamer1.0-plugins-ugly gstreamer1.0-tools
+  # Slurm (examples/slurm, docs/slurm.md): the controller, the node daemon and
+  # the client commands, and munge for their authentication; the slurm_array
+  # test starts a one-node cluster of its own with them (the packages' own
+  # services are not used: nothing is enabled or configured here).
+  slurm-wlm munge
 )
 
 missing=()

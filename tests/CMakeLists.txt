@@ -94,3 +94,12 @@ if(TARGET reckon-station)
   set_tests_properties(station_rating_contracts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
                        ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
 endif()
+
+# examples/slurm on a one-node Slurm cluster the test starts and stops
+# itself (issue 17 item 3): the merged shards of a job array equal the
+# unsharded sweep byte for byte. Skipped (77) when not root or without
+# slurm-wlm and munge, unless RECKON_REQUIRE_SLURM=1 (.ci/run sets it).
+add_test(NAME slurm_array
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.py
+          $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_array PROPERTIES TIMEOUT 150 SKIP_RETURN_CODE 77)
