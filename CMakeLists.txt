@@ -24,6 +24,8 @@ find_package(NLopt REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+# Least squares for identification (src/identify): Debian libceres-dev.
+find_package(Ceres REQUIRED)
 
 # SLICOT is a Fortran library without a CMake package; it is called through
 # extern "C" symbols and needs LAPACK, BLAS and the gfortran runtime

@@ -23,6 +23,7 @@ set(_reckon_find_LAPACK "find_dependency(LAPACK)")
 set(_reckon_find_SDL2 "find_dependency(SDL2)")
 set(_reckon_find_OpenGL "find_dependency(OpenGL)")
 set(_reckon_find_CLI11 "find_dependency(CLI11)")
+set(_reckon_find_Ceres "find_dependency(Ceres)")
 # pkg-config imported targets (record's matio, the station's SDL2/ImGui/stb
 # and GStreamer): the consumer recreates them under the same names.
 set(_reckon_find_PkgConfig "find_dependency(PkgConfig)

@@ -19,6 +19,8 @@ PACKAGES=(
   xdotool
   # The session database export (src/record): MATLAB .mat files.
   libmatio-dev
+  # Identification (src/identify): Ceres Solver's Levenberg-Marquardt.
+  libceres-dev
   # The station's out-front video (GStreamer through appsink): the headers,
   # and base (videotestsrc, videoconvert, appsink, uridecodebin) and good
   # (udpsrc/udpsink, the RTP payloaders) for the loopback test; libav

@@ -1,0 +1,3 @@
+reckon_test(identify_test
+  SOURCES loes_test.cc
+  DEPS reckon_identify)
