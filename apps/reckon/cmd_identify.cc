@@ -1,11 +1,18 @@
 // reckon identify loes|derivatives (src/identify, docs/identify.md).
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 
 #include "cli_common.h"
 #include "commands.h"
+#include "airframe/catalogue.h"
+#include "common/error.h"
+#include "identify/flight_test.h"
+#include "identify/identified_aircraft.h"
 #include "identify/loes.h"
 #include "identify/loes_levels.h"
+#include "identify/output_error.h"
 #include "model_input.h"
 
 namespace reckon::cli {
@@ -74,12 +81,150 @@ void register_loes(CLI::App* identify) {
   });
 }
 
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+// The aircraft an estimation starts from: mass, geometry, flight condition
+// and starting values; InputError unless it is an aircraft (not a JSON model).
+airframe::Aircraft starting_aircraft(const LoadedModel& m) {
+  if (!m.aircraft) throw InputError("--model", m.name, "needs an aircraft TOML (stability derivatives), not a state-space model");
+  return *m.aircraft;
+}
+
+void register_derivatives(CLI::App* identify) {
+  struct Options {
+    ModelOptions model;
+    std::string data, estimate, write_aircraft;
+    bool json_out = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = identify->add_subcommand(
+      "derivatives", "estimate the short-period stability derivatives from flight data (output error)");
+  cmd->add_option("--data", o->data, "CSV: t_s, elevator_deg, alpha_deg, q_deg_s[, theta_deg]")->required();
+  o->model.add_to(cmd);
+  cmd->add_option("--estimate", o->estimate,
+                  "comma list (default: CL_alpha,CL_delta_e,Cm_alpha,Cm_q,Cm_delta_e and the biases)");
+  cmd->add_option("--write-aircraft", o->write_aircraft, "write the identified aircraft TOML here");
+  cmd->add_flag("--json", o->json_out, "print one JSON document");
+  cmd->callback([o] {
+    const LoadedModel m = load_model(o->model);
+    const airframe::Aircraft start = starting_aircraft(m);
+    identify::OutputErrorOptions opts;
+    opts.estimate = identify::parse_parameter_list(o->estimate, "--estimate");
+    const identify::FlightData data = identify::load_flight_data_csv(o->data);
+    const identify::OutputErrorResult r = identify::estimate_output_error(start, data, opts);
+
+    if (!o->write_aircraft.empty()) {
+      const std::filesystem::path source =
+          o->model.model_file.empty()
+              ? airframe::catalogue_dir() / (o->model.aircraft.substr(0, o->model.aircraft.find(':')) + ".toml")
+              : std::filesystem::path(o->model.model_file);
+      std::ofstream out(o->write_aircraft);
+      if (!out) throw InputError("--write-aircraft", o->write_aircraft, "cannot be written");
+      out << identify::identified_aircraft_toml(source, r, start.name + "-identified", o->data);
+    }
+    if (o->json_out) {
+      json params = json::array(), names = json::array();
+      for (const auto& p : r.parameters)
+        params.push_back({{"name", identify::parameter_name(p.parameter)},
+                          {"unit", identify::parameter_unit(p.parameter)},
+                          {"value", p.value},
+                          {"cramer_rao_sd", p.estimated ? json(p.cramer_rao_sd) : json(nullptr)},
+                          {"start", p.start},
+                          {"estimated", p.estimated}});
+      for (auto p : r.estimated) names.push_back(identify::parameter_name(p));
+      json corr = json::array();
+      for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) {
+        json row = json::array();
+        for (Eigen::Index j = 0; j < r.correlation.cols(); ++j) row.push_back(r.correlation(i, j));
+        corr.push_back(row);
+      }
+      json rms{{"alpha_deg", r.residual_rms_alpha_rad * kDeg}, {"q_deg_s", r.residual_rms_q_rad_s * kDeg}};
+      if (data.has_theta()) rms["theta_deg"] = r.residual_rms_theta_rad * kDeg;
+      print_json({{"aircraft", start.name},
+                  {"samples", data.t_s.size()},
+                  {"dt_s", data.dt_s()},
+                  {"parameters", params},
+                  {"correlation_order", names},
+                  {"correlation", corr},
+                  {"residual_rms", rms},
+                  {"iterations", r.iterations},
+                  {"noise_updates", r.noise_updates},
+                  {"converged", r.converged}});
+      return;
+    }
+    std::printf("%s from %s: %zu samples at %.4g s, %d iterations, %d noise updates\n", start.name.c_str(),
+                o->data.c_str(), data.t_s.size(), data.dt_s(), r.iterations, r.noise_updates);
+    std::printf("  %-14s %14s %14s %14s\n", "parameter", "value", "cramer_rao_sd", "start");
+    for (const auto& p : r.parameters)
+      std::printf("  %-14s %14.6g %14s %14.6g  %s\n", identify::parameter_name(p.parameter).c_str(), p.value,
+                  p.estimated ? std::to_string(p.cramer_rao_sd).c_str() : "(held)", p.start,
+                  identify::parameter_unit(p.parameter).c_str());
+    std::printf("  residual rms: alpha %.4g deg, q %.4g deg/s\n", r.residual_rms_alpha_rad * kDeg,
+                r.residual_rms_q_rad_s * kDeg);
+  });
+}
+
+// A simulated identification flight to CSV, for checking an estimator or a
+// test plan before flying.
+void register_fly(CLI::App* identify) {
+  struct Options {
+    ModelOptions model;
+    std::string input = "doublet", csv;
+    double amplitude_deg = 2.0, pulse_width_s = 0.5, start_s = 1.0;
+    identify::SimulatedFlight flight;
+    double noise_alpha_deg = 0, noise_q_deg_s = 0, noise_theta_deg = 0, sigma_w_ft_s = 0;
+    bool json_out = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = identify->add_subcommand("fly", "fly a doublet or 3-2-1-1 on the elevator of a simulated aircraft and write the CSV");
+  o->model.add_to(cmd);
+  cmd->add_option("--input", o->input, "doublet | 3211");
+  cmd->add_option("--amplitude-deg", o->amplitude_deg, "elevator pulse amplitude, deg (body axes), default 2");
+  cmd->add_option("--pulse-width-s", o->pulse_width_s, "width of one unit pulse, s (0.5)");
+  cmd->add_option("--start-s", o->start_s, "when the input starts, s (1)");
+  cmd->add_option("--duration-s", o->flight.duration_s, "record length, s (10)");
+  cmd->add_option("--rate-hz", o->flight.sample_hz, "sample rate, Hz (50)");
+  cmd->add_option("--noise-alpha-deg", o->noise_alpha_deg, "sensor noise sd, deg");
+  cmd->add_option("--noise-q-deg-s", o->noise_q_deg_s, "sensor noise sd, deg/s");
+  cmd->add_option("--noise-theta-deg", o->noise_theta_deg, "sensor noise sd, deg");
+  cmd->add_option("--turbulence-sigma-ft-s", o->sigma_w_ft_s, "Dryden vertical turbulence sd, ft/s");
+  cmd->add_option("--seed", o->flight.seed, "random seed (1)");
+  cmd->add_option("--csv", o->csv, "output CSV")->required();
+  cmd->callback([o] {
+    const LoadedModel m = load_model(o->model);
+    identify::SimulatedFlight f = o->flight;
+    f.input = {identify::parse_input_shape(o->input, "--input"), o->amplitude_deg / kDeg, o->pulse_width_s, o->start_s};
+    for (auto [v, name] : {std::pair{o->noise_alpha_deg, "--noise-alpha-deg"}, std::pair{o->noise_q_deg_s, "--noise-q-deg-s"},
+                           std::pair{o->noise_theta_deg, "--noise-theta-deg"}, std::pair{o->sigma_w_ft_s, "--turbulence-sigma-ft-s"}})
+      if (!std::isfinite(v) || v < 0) throw InputError(name, format_number(v), "must be finite and >= 0");
+    f.noise_alpha_rad = o->noise_alpha_deg / kDeg;
+    f.noise_q_rad_s = o->noise_q_deg_s / kDeg;
+    f.noise_theta_rad = o->noise_theta_deg / kDeg;
+    if (o->sigma_w_ft_s > 0) {
+      f.turbulence.kind = airframe::TurbulenceKind::dryden;
+      f.turbulence.sigma_w_m_s = o->sigma_w_ft_s * 0.3048;
+    }
+    const identify::FlightData d = identify::fly_identification_input(starting_aircraft(m), f);
+    std::ofstream out(o->csv);
+    if (!out) throw InputError("--csv", o->csv, "cannot be written");
+    out.precision(10);
+    out << "t_s,elevator_deg,alpha_deg,q_deg_s,theta_deg\n";
+    for (std::size_t k = 0; k < d.t_s.size(); ++k)
+      out << d.t_s[k] << "," << d.elevator_rad[k] * kDeg << "," << d.alpha_rad[k] * kDeg << "," << d.q_rad_s[k] * kDeg
+          << "," << d.theta_rad[k] * kDeg << "\n";
+    if (o->json_out) print_json({{"csv", o->csv}, {"samples", d.t_s.size()}, {"input", identify::to_string(f.input.shape)}});
+  });
+  cmd->add_flag("--json", o->json_out, "print one JSON document");
+}
+
 }  // namespace
 
 void register_identify_commands(CLI::App& app) {
   auto* identify = app.add_subcommand("identify", "identification: LOES and equivalent delay, derivatives from flight data");
   identify->require_subcommand(1);
   register_loes(identify);
+  register_derivatives(identify);
+  register_fly(identify);
 }
 
 }  // namespace reckon::cli

@@ -1,0 +1,249 @@
+// Output-error estimation (output_error.h).
+#include "identify/output_error.h"
+
+#include <ceres/ceres.h>
+
+#include <array>
+#include <cmath>
+
+#include "airframe/derivatives.h"
+#include "common/error.h"
+#include "identify/model_response.h"
+
+namespace reckon::identify {
+
+namespace {
+
+using Values = std::array<double, kParameterCount>;
+
+Values values_of(const airframe::NondimensionalDerivatives& c, const OutputBiases& b) {
+  return {c.CL_alpha, c.CL_delta_e, c.Cm_alpha, c.Cm_q, c.Cm_delta_e, c.Cm_alpha_dot, b.alpha_rad, b.q_rad_s, b.theta_rad};
+}
+
+airframe::NondimensionalDerivatives derivatives_of(const Values& v, airframe::NondimensionalDerivatives c) {
+  c.CL_alpha = v[0];
+  c.CL_delta_e = v[1];
+  c.Cm_alpha = v[2];
+  c.Cm_q = v[3];
+  c.Cm_delta_e = v[4];
+  c.Cm_alpha_dot = v[5];
+  return c;  // CD0 stays the aircraft's
+}
+
+OutputBiases biases_of(const Values& v) { return {v[6], v[7], v[8]}; }
+
+// Everything fixed about one estimation: the aircraft's mass, geometry,
+// flight condition and the data.
+struct Experiment {
+  airframe::Aircraft aircraft;
+  const FlightData* data = nullptr;
+  int outputs = 2;  // alpha, q[, theta]
+
+  ModelResponse response(const Values& v) const {
+    const airframe::DimensionalDerivatives d =
+        airframe::dimensional_derivatives(derivatives_of(v, *aircraft.stability_derivatives), *aircraft.mass_properties,
+                                          *aircraft.geometry, aircraft.flight_condition);
+    return model_response(d, data->elevator_rad, data->dt_s(), biases_of(v));
+  }
+  // e_k = measured - model, outputs stacked per sample.
+  Eigen::MatrixXd errors(const Values& v) const {
+    const ModelResponse y = response(v);
+    const std::size_t n = data->t_s.size();
+    Eigen::MatrixXd e(outputs, static_cast<Eigen::Index>(n));
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto c = static_cast<Eigen::Index>(k);
+      e(0, c) = data->alpha_rad[k] - y.alpha_rad[k];
+      e(1, c) = data->q_rad_s[k] - y.q_rad_s[k];
+      if (outputs == 3) e(2, c) = data->theta_rad[k] - y.theta_rad[k];
+    }
+    return e;
+  }
+};
+
+// Whitened errors W e_k with W^T W = R^{-1}: 1/2 sum r^2 = J.
+struct WeightedOutputError {
+  const Experiment* experiment;
+  Values fixed;                 // values of the parameters not estimated
+  std::vector<int> free_index;  // which entries the parameter blocks set
+  Eigen::MatrixXd W;
+
+  bool operator()(double const* const* p, double* r) const {
+    Values v = fixed;
+    for (std::size_t i = 0; i < free_index.size(); ++i) v[static_cast<std::size_t>(free_index[i])] = p[i][0];
+    const Eigen::MatrixXd e = W * experiment->errors(v);
+    Eigen::Map<Eigen::MatrixXd>(r, e.rows(), e.cols()) = e;
+    for (Eigen::Index i = 0; i < e.size(); ++i)
+      if (!std::isfinite(r[i])) return false;
+    return true;
+  }
+};
+
+Eigen::MatrixXd noise_covariance(const Eigen::MatrixXd& e) {
+  Eigen::MatrixXd R = e * e.transpose() / static_cast<double>(e.cols());
+  // A floor far below any sensor's noise keeps noise-free data invertible.
+  for (Eigen::Index i = 0; i < R.rows(); ++i) R(i, i) += 1e-20;
+  return R;
+}
+
+}  // namespace
+
+std::string parameter_name(Parameter p) {
+  static const char* names[kParameterCount] = {"CL_alpha", "CL_delta_e", "Cm_alpha",   "Cm_q",      "Cm_delta_e",
+                                               "Cm_alpha_dot", "alpha_bias", "q_bias", "theta_bias"};
+  return names[static_cast<int>(p)];
+}
+
+std::string parameter_unit(Parameter p) {
+  switch (p) {
+    case Parameter::alpha_bias:
+    case Parameter::theta_bias: return "rad";
+    case Parameter::q_bias: return "rad/s";
+    default: return "1/rad";
+  }
+}
+
+std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field) {
+  std::vector<Parameter> out;
+  if (text.empty() || text == "default") return out;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', pos), text.size());
+    const std::string name = text.substr(pos, comma - pos);
+    bool found = false;
+    for (int i = 0; i < kParameterCount; ++i)
+      if (parameter_name(static_cast<Parameter>(i)) == name) {
+        out.push_back(static_cast<Parameter>(i));
+        found = true;
+      }
+    if (!found) {
+      std::string known;
+      for (int i = 0; i < kParameterCount; ++i) known += (i ? ", " : "") + parameter_name(static_cast<Parameter>(i));
+      throw InputError(field, name, "unknown parameter (known: " + known + ")");
+    }
+    pos = comma + 1;
+  }
+  return out;
+}
+
+OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const FlightData& data,
+                                        const OutputErrorOptions& options) {
+  if (!start.stability_derivatives || !start.mass_properties || !start.geometry)
+    throw InputError("aircraft", start.name,
+                     "output-error estimation needs an aircraft given by stability derivatives, mass and geometry");
+  validate(data, "data");
+  Experiment ex{start, &data, data.has_theta() ? 3 : 2};
+
+  std::vector<Parameter> estimate = options.estimate;
+  if (estimate.empty()) {
+    estimate = {Parameter::CL_alpha, Parameter::CL_delta_e, Parameter::Cm_alpha, Parameter::Cm_q,
+                Parameter::Cm_delta_e, Parameter::alpha_bias, Parameter::q_bias};
+    if (data.has_theta()) estimate.push_back(Parameter::theta_bias);
+  }
+  if (!data.has_theta())
+    for (Parameter p : estimate)
+      if (p == Parameter::theta_bias) throw InputError("theta_deg", "absent", "theta_bias needs a theta_deg column");
+
+  // Biases start at the first sample (the trim the model starts in).
+  OutputBiases b0{data.alpha_rad.front(), data.q_rad_s.front(), data.has_theta() ? data.theta_rad.front() : 0.0};
+  const Values start_values = values_of(*start.stability_derivatives, b0);
+  Values v = start_values;
+  std::vector<int> free_index;
+  for (Parameter p : estimate) free_index.push_back(static_cast<int>(p));
+
+  // R starts as the outputs' own variances, so that each counts alike.
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(ex.outputs, ex.outputs);
+  {
+    const Eigen::MatrixXd e = ex.errors(v);
+    const Eigen::VectorXd mean = e.rowwise().mean();
+    for (int i = 0; i < ex.outputs; ++i) R(i, i) = (e.row(i).array() - mean(i)).square().mean() + 1e-20;
+  }
+
+  OutputErrorResult result;
+  std::vector<double> p(free_index.size());
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = v[static_cast<std::size_t>(free_index[i])];
+  ceres::Solver::Summary summary;
+  std::unique_ptr<ceres::Problem> problem;
+  for (int update = 0; update < options.max_noise_updates; ++update) {
+    const Eigen::MatrixXd L = R.llt().matrixL();
+    auto* functor = new WeightedOutputError{&ex, v, free_index, L.triangularView<Eigen::Lower>().solve(
+                                                                    Eigen::MatrixXd::Identity(ex.outputs, ex.outputs))};
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<WeightedOutputError, ceres::CENTRAL>(functor);
+    for (std::size_t i = 0; i < p.size(); ++i) cost->AddParameterBlock(1);
+    cost->SetNumResiduals(ex.outputs * static_cast<int>(data.t_s.size()));
+    problem = std::make_unique<ceres::Problem>();
+    std::vector<double*> blocks;
+    for (double& x : p) blocks.push_back(&x);
+    problem->AddResidualBlock(cost, nullptr, blocks);
+
+    ceres::Solver::Options opts;
+    opts.linear_solver_type = ceres::DENSE_QR;
+    opts.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    opts.max_num_iterations = options.max_iterations;
+    opts.function_tolerance = 1e-12;
+    opts.parameter_tolerance = 1e-12;
+    opts.gradient_tolerance = 1e-14;
+    ceres::Solve(opts, problem.get(), &summary);
+    result.iterations += static_cast<int>(summary.iterations.size()) - 1;
+    result.noise_updates = update + 1;
+    if (summary.termination_type != ceres::CONVERGENCE)
+      throw NumericalError("output-error estimation: Levenberg-Marquardt did not converge (" + summary.message + ")");
+    for (std::size_t i = 0; i < p.size(); ++i) v[static_cast<std::size_t>(free_index[i])] = p[i];
+
+    const Eigen::MatrixXd R_new = noise_covariance(ex.errors(v));
+    const double change = std::abs(R_new.determinant() - R.determinant()) / R.determinant();
+    R = R_new;
+    if (change < options.cost_tolerance) {
+      result.converged = true;
+      break;
+    }
+  }
+  if (!result.converged)
+    throw NumericalError("output-error estimation: the noise covariance did not settle in " +
+                         std::to_string(options.max_noise_updates) + " updates");
+
+  // Cramer-Rao bounds from the last solve, whose weights are the settled R.
+  const auto n_free = static_cast<Eigen::Index>(p.size());
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(n_free, n_free, std::nan(""));
+  {
+    ceres::Covariance::Options copts;
+    copts.algorithm_type = ceres::DENSE_SVD;
+    ceres::Covariance covariance(copts);
+    std::vector<const double*> blocks;
+    for (const double& x : p) blocks.push_back(&x);
+    std::vector<std::pair<const double*, const double*>> pairs;
+    for (const double* a : blocks)
+      for (const double* b : blocks) pairs.emplace_back(a, b);
+    if (covariance.Compute(pairs, problem.get())) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n_free, n_free);
+      covariance.GetCovarianceMatrix(blocks, c.data());
+      cov = c;
+    }
+    // Otherwise the information matrix is singular: some combination of the
+    // parameters has no effect on the outputs, and the bounds are infinite.
+  }
+
+  result.estimated = estimate;
+  result.correlation.resize(n_free, n_free);
+  for (Eigen::Index i = 0; i < n_free; ++i)
+    for (Eigen::Index j = 0; j < n_free; ++j) result.correlation(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+  for (int i = 0; i < kParameterCount; ++i) {
+    EstimatedParameter e{static_cast<Parameter>(i), start_values[static_cast<std::size_t>(i)],
+                         v[static_cast<std::size_t>(i)], 0.0, false};
+    for (Eigen::Index j = 0; j < n_free; ++j)
+      if (free_index[static_cast<std::size_t>(j)] == i) {
+        e.estimated = true;
+        e.cramer_rao_sd = std::isfinite(cov(j, j)) ? std::sqrt(cov(j, j)) : std::numeric_limits<double>::infinity();
+      }
+    if (i == static_cast<int>(Parameter::theta_bias) && !data.has_theta()) continue;
+    result.parameters.push_back(e);
+  }
+  const Eigen::MatrixXd e = ex.errors(v);
+  result.noise_covariance = R;
+  result.residual_rms_alpha_rad = std::sqrt(e.row(0).squaredNorm() / static_cast<double>(e.cols()));
+  result.residual_rms_q_rad_s = std::sqrt(e.row(1).squaredNorm() / static_cast<double>(e.cols()));
+  if (ex.outputs == 3) result.residual_rms_theta_rad = std::sqrt(e.row(2).squaredNorm() / static_cast<double>(e.cols()));
+  result.derivatives = derivatives_of(v, *start.stability_derivatives);
+  return result;
+}
+
+}  // namespace reckon::identify

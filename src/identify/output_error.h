@@ -1,0 +1,66 @@
+#pragma once
+// Output-error estimation of the short-period stability derivatives from
+// flight data (thesis Appendix G.1: pEst; Maine & Iliff, Morelli & Klein).
+// Minimises J = 1/2 sum_k e_k^T R^{-1} e_k, e_k = measured - model output
+// (model_response.h) by Levenberg-Marquardt (Ceres Solver) with central-
+// difference sensitivities through the exact discretised model; the
+// measurement-noise covariance R = (1/N) sum e_k e_k^T is re-estimated
+// between solves (the relaxation of Maine & Iliff) until the cost settles.
+// Cramer-Rao bounds: the square roots of the diagonal of the inverse Fisher
+// information M = sum_k S_k^T R^{-1} S_k, S_k the output sensitivities.
+// They are valid for white measurement noise; turbulence (process noise)
+// makes residuals coloured and the bounds optimistic (docs/identify.md).
+#include <string>
+#include <vector>
+
+#include "airframe/aircraft.h"
+#include "identify/flight_data.h"
+
+namespace reckon::identify {
+
+// The candidates, in this order: the five derivatives of the issue, the
+// optional Cm_alpha_dot and the output biases.
+enum class Parameter { CL_alpha, CL_delta_e, Cm_alpha, Cm_q, Cm_delta_e, Cm_alpha_dot, alpha_bias, q_bias, theta_bias };
+inline constexpr int kParameterCount = 9;
+
+std::string parameter_name(Parameter p);
+std::string parameter_unit(Parameter p);  // "1/rad", "rad", "rad/s"
+// A comma list of names ("CL_alpha,Cm_q,..."); InputError naming `field`
+// and the unknown name. "default" or empty: the five derivatives and the biases.
+std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field = "estimate");
+
+struct OutputErrorOptions {
+  std::vector<Parameter> estimate;  // empty: the five derivatives and the biases measured
+  int max_iterations = 100;         // Levenberg-Marquardt, per solve
+  int max_noise_updates = 20;       // outer loop on R
+  double cost_tolerance = 1e-6;     // relative change of the estimated R's determinant
+};
+
+struct EstimatedParameter {
+  Parameter parameter;
+  double start = 0.0;
+  double value = 0.0;
+  double cramer_rao_sd = 0.0;  // 0 for a parameter held at its start
+  bool estimated = false;
+};
+
+struct OutputErrorResult {
+  std::vector<EstimatedParameter> parameters;  // every candidate, in enum order
+  std::vector<Parameter> estimated;            // the order of `correlation`
+  Eigen::MatrixXd correlation;
+  Eigen::MatrixXd noise_covariance;  // R, outputs alpha (rad), q (rad/s)[, theta (rad)]
+  double residual_rms_alpha_rad = 0.0, residual_rms_q_rad_s = 0.0, residual_rms_theta_rad = 0.0;
+  int iterations = 0;      // Levenberg-Marquardt steps over all solves
+  int noise_updates = 0;   // solves
+  bool converged = false;
+  airframe::NondimensionalDerivatives derivatives;  // start values with the estimates in
+};
+
+// `start` gives mass, geometry, flight condition and the starting values:
+// it must be specified by stability derivatives (InputError "aircraft"
+// otherwise). InputError for bad data (flight_data.h) or asking for
+// theta_bias without theta; NumericalError when the solver does not converge.
+OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const FlightData& data,
+                                        const OutputErrorOptions& options = {});
+
+}  // namespace reckon::identify
