@@ -24,6 +24,9 @@ set_tests_properties(cli_contracts PROPERTIES TIMEOUT 300)
 # simulate / sweep [merge] / reproduce sim (issue 5).
 add_test(NAME sim_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
 set_tests_properties(sim_contracts PROPERTIES TIMEOUT 300)
+# reckon identify loes|derivatives|fly (issue 18).
+add_test(NAME identify_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/identify_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
+set_tests_properties(identify_contracts PROPERTIES TIMEOUT 300)
 
 # The hq -> sim pilot bridge (OCM covariance, Neal-Smith pilot).
 add_subdirectory(sim_pilots)

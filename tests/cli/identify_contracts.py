@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""Command-line contracts of `reckon identify loes|derivatives|fly` (issue 18
+items 3-5). LOES: a state-space JSON that is exactly of the LOES form plus a
+pure delay (built here, in Python) is returned with its own parameters; the
+F-8 DFBW modes report their equivalent delays with the mismatch flag
+consistent with the limit. Derivatives: a noise-free doublet from `identify
+fly` gives back the catalogue's stability derivatives; the keys of the
+issue; --write-aircraft is a TOML (read with Python's tomllib) holding the
+reported values that reckon reads back. Bad data: one error line naming the
+column, exit 2. Usage: identify_contracts.py RECKON DATA_DIR"""
+import csv
+import json
+import math
+import os
+import sys
+import tempfile
+import tomllib
+
+import contract
+from contract import failures, fail, run, run_json, expect_error
+
+contract.RECKON = sys.argv[1]
+DEG = math.pi / 180
+
+
+def check(cond, what):
+    if not cond:
+        fail(what)
+
+
+def expect_input_error(args, *must_contain):
+    expect_error(args, *must_contain)
+    p = run(*args, expect_ok=False)
+    check(p.returncode == 2, f"{' '.join(args)}: exit {p.returncode}, expected 2")
+
+
+tmp = tempfile.mkdtemp(prefix="identify_contracts_")
+
+# --- LOES of a system exactly of the LOES form: theta/F = K (s + 1/T2) e^{-tau s} / (s (s^2 + 2 z w s + w^2))
+K, T2, z, w, tau = 3.1, 0.9, 0.55, 3.7, 0.14
+# Controllable canonical form of K s + K/T2 over s^3 + 2zw s^2 + w^2 s.
+A = [[0, 1, 0], [0, 0, 1], [0, -w * w, -2 * z * w]]
+B = [[0], [0], [1]]
+C = [[K / T2, K, 0]]
+model = {"name": "loes-exact", "A": A, "B": B, "C": C, "D": [[0]], "input": "stick", "output": "theta_rad",
+         "delay_s": tau, "sign": "pilot"}
+mfile = os.path.join(tmp, "loes.json")
+with open(mfile, "w") as f:
+    json.dump(model, f)
+for form in ["theta", "q"]:
+    d = run_json("identify", "loes", "--model", mfile, "--form", form)
+    for key in ["omega_sp_rad_s", "zeta_sp", "T_theta2_s", "K", "tau_e_s", "mismatch"]:
+        check(isinstance(d.get(key), (int, float)), f"loes {form}: {key} = {d.get(key)!r}")
+    if d:
+        for key, want in [("omega_sp_rad_s", w), ("zeta_sp", z), ("T_theta2_s", T2), ("K", K), ("tau_e_s", tau)]:
+            check(abs(d[key] - want) <= 1e-6 * max(1, abs(want)), f"loes {form}: {key} = {d[key]}, built with {want}")
+        check(d["mismatch"] < 1e-9, f"loes {form}: mismatch {d['mismatch']} of an exact LOES")
+        check(d["form"] == form and d["mismatch_exceeds_limit"] is False, f"loes {form}: {d.get('form')}, flag")
+        check(len(d["higher_order"]) == 20 and abs(d["higher_order"][0]["w_rad_s"] - 0.1) < 1e-12
+              and abs(d["higher_order"][-1]["w_rad_s"] - 10) < 1e-9, "loes: not 20 points over 0.1-10 rad/s")
+        check(d["tau_e_level"] == 2, f"loes: tau_e {tau} s should be Level 2, got {d['tau_e_level']}")
+
+# --- the F-8 DFBW modes: a faster prefilter (ISAS 50/(s+50) vs 12/(s+12)) means less equivalent delay.
+tau_e = {}
+for mode in ["direct", "sas", "isas"]:
+    d = run_json("identify", "loes", "--aircraft", f"f8-dfbw-landing:{mode}")
+    if not d:
+        continue
+    tau_e[mode] = d["tau_e_s"]
+    check(d["mismatch_exceeds_limit"] == (d["mismatch"] > d["mismatch_limit"]) and d["mismatch_limit"] == 10,
+          f"f8 {mode}: flag {d['mismatch_exceeds_limit']} for mismatch {d['mismatch']}")
+    # Actuator 1/12.5 s plus prefilter 1/12 or 1/50 s: the lags' sum bounds tau_e from above.
+    lag_sum = 1 / 12.5 + (1 / 50 if mode == "isas" else 1 / 12)
+    check(0.5 * lag_sum < d["tau_e_s"] < lag_sum, f"f8 {mode}: tau_e {d['tau_e_s']} vs lags {lag_sum}")
+if len(tau_e) == 3:
+    check(tau_e["isas"] < tau_e["sas"] - 0.03, f"f8: ISAS tau_e {tau_e['isas']} not below SAS {tau_e['sas']}")
+
+# --- derivatives from a noise-free doublet flown on the catalogue UAV.
+data = os.path.join(tmp, "doublet.csv")
+run("identify", "fly", "--aircraft", "utility-uav", "--input", "doublet", "--pulse-width-s", "0.3",
+    "--duration-s", "6", "--csv", data)
+truth = {"CL_alpha": 0.088 / DEG, "CL_delta_e": 0.0031 / DEG, "Cm_alpha": 0.0005 / DEG, "Cm_q": -24.0,
+         "Cm_delta_e": -0.018 / DEG}  # data/aircraft/utility-uav.toml
+start_file = os.path.join(tmp, "start.toml")
+with open(os.path.join(sys.argv[2], "aircraft", "utility-uav.toml")) as f:
+    text = f.read()
+# Start 30 % off the truth: a user's a-priori values.
+text = text.replace("CL_alpha_per_deg = 0.088", "CL_alpha_per_deg = 0.11").replace(
+    "Cm_q_per_rad = -24.0", "Cm_q_per_rad = -16.0").replace("Cm_delta_e_per_deg = -0.018", "Cm_delta_e_per_deg = -0.013")
+with open(start_file, "w") as f:
+    f.write(text)
+out_toml = os.path.join(tmp, "identified.toml")
+d = run_json("identify", "derivatives", "--data", data, "--model", start_file, "--write-aircraft", out_toml)
+for key in ["parameters", "correlation", "residual_rms", "iterations", "converged"]:
+    check(key in d, f"derivatives: lacks {key}")
+if d:
+    by = {p["name"]: p for p in d["parameters"]}
+    for name, want in truth.items():
+        p = by.get(name, {})
+        check(set(p) >= {"name", "value", "cramer_rao_sd", "start"}, f"derivatives: {name} keys {sorted(p)}")
+        check(abs(p.get("value", 1e9) - want) <= 1e-5 * max(1, abs(want)), f"derivatives: {name} {p.get('value')} vs {want}")
+    check(abs(by["Cm_q"]["start"] + 16) < 1e-12, f"derivatives: Cm_q start {by['Cm_q']['start']}")
+    n = len(d["correlation_order"])
+    check(n == 8 and len(d["correlation"]) == n and all(len(r) == n for r in d["correlation"]),
+          "derivatives: correlation not square over the estimated parameters")
+    check(all(abs(d["correlation"][i][i] - 1) < 1e-9 for i in range(n)), "derivatives: correlation diagonal")
+    check(d["converged"] is True and d["residual_rms"]["q_deg_s"] < 1e-6, f"derivatives: {d['residual_rms']}")
+    with open(out_toml, "rb") as f:
+        written = tomllib.load(f)
+    check(abs(written["stability_derivatives"]["Cm_q_per_rad"] - by["Cm_q"]["value"]) < 1e-9,
+          "write-aircraft: Cm_q differs from the report")
+    # reckon reads it back: the LOES of the identified bare airframe has the catalogue's delay.
+    l = run_json("identify", "loes", "--model", out_toml)
+    check(abs(l.get("tau_e_s", 0) - 0.183) < 1e-6, f"identified aircraft: tau_e {l.get('tau_e_s')}")
+
+# --estimate holds the others at their starts.
+d = run_json("identify", "derivatives", "--data", data, "--aircraft", "utility-uav", "--estimate", "Cm_q,Cm_delta_e")
+if d:
+    check(d["correlation_order"] == ["Cm_q", "Cm_delta_e"], f"--estimate: order {d['correlation_order']}")
+    held = [p for p in d["parameters"] if not p["estimated"]]
+    check(all(p["value"] == p["start"] and p["cramer_rao_sd"] is None for p in held), "--estimate: held values moved")
+
+# --- bad data: one line naming the column.
+with open(data) as f:
+    rows = list(csv.reader(f))
+
+
+def write(name, rs):
+    path = os.path.join(tmp, name)
+    with open(path, "w", newline="") as f:
+        csv.writer(f).writerows(rs)
+    return path
+
+
+missing = write("missing.csv", [[c if c != "q_deg_s" else "r" for c in rows[0]]] + rows[1:])
+expect_input_error(["identify", "derivatives", "--data", missing, "--aircraft", "utility-uav"], "q_deg_s", "missing")
+nan_rows = [r[:] for r in rows]
+nan_rows[40][2] = "nan"
+expect_input_error(["identify", "derivatives", "--data", write("nan.csv", nan_rows), "--aircraft", "utility-uav"],
+                   "alpha_deg", "nan")
+expect_input_error(["identify", "derivatives", "--data", write("short.csv", rows[:20]), "--aircraft", "utility-uav"],
+                   "t_s", "too short")
+flat = [rows[0]] + [[r[0], "0", *r[2:]] for r in rows[1:]]
+expect_input_error(["identify", "derivatives", "--data", write("flat.csv", flat), "--aircraft", "utility-uav"],
+                   "elevator_deg", "no excitation")
+expect_input_error(["identify", "derivatives", "--data", data, "--aircraft", "utility-uav", "--estimate", "Cm_x"],
+                   "--estimate", "Cm_x")
+expect_input_error(["identify", "derivatives", "--data", data, "--model", mfile], "--model", "aircraft TOML")
+expect_input_error(["identify", "loes", "--aircraft", "utility-uav", "--form", "alpha"], "--form", "alpha")
+expect_input_error(["identify", "fly", "--aircraft", "utility-uav", "--input", "triplet", "--csv",
+                    os.path.join(tmp, "x.csv")], "--input", "triplet")
+
+contract.finish("identify_contracts")
