@@ -102,15 +102,15 @@ void register_derivatives(CLI::App* identify) {
   cmd->add_option("--data", o->data, "CSV: t_s, elevator_deg, alpha_deg, q_deg_s[, theta_deg]")->required();
   o->model.add_to(cmd);
   cmd->add_option("--estimate", o->estimate,
-                  "comma list (default: CL_alpha,CL_delta_e,Cm_alpha,Cm_q,Cm_delta_e and the biases)");
+                  "comma list (default: CL_alpha,CL_delta_e,Cm_alpha,Cm_q,Cm_delta_e and the biases; e.g. default,input_delay)");
   cmd->add_option("--write-aircraft", o->write_aircraft, "write the identified aircraft TOML here");
   cmd->add_flag("--json", o->json_out, "print one JSON document");
   cmd->callback([o] {
     const LoadedModel m = load_model(o->model);
     const airframe::Aircraft start = starting_aircraft(m);
-    identify::OutputErrorOptions opts;
-    opts.estimate = identify::parse_parameter_list(o->estimate, "--estimate");
     const identify::FlightData data = identify::load_flight_data_csv(o->data);
+    identify::OutputErrorOptions opts;
+    opts.estimate = identify::parse_parameter_list(o->estimate, "--estimate", data.has_theta());
     const identify::OutputErrorResult r = identify::estimate_output_error(start, data, opts);
 
     if (!o->write_aircraft.empty()) {
@@ -155,10 +155,12 @@ void register_derivatives(CLI::App* identify) {
     std::printf("%s from %s: %zu samples at %.4g s, %d iterations, %d noise updates\n", start.name.c_str(),
                 o->data.c_str(), data.t_s.size(), data.dt_s(), r.iterations, r.noise_updates);
     std::printf("  %-14s %14s %14s %14s\n", "parameter", "value", "cramer_rao_sd", "start");
-    for (const auto& p : r.parameters)
-      std::printf("  %-14s %14.6g %14s %14.6g  %s\n", identify::parameter_name(p.parameter).c_str(), p.value,
-                  p.estimated ? std::to_string(p.cramer_rao_sd).c_str() : "(held)", p.start,
+    for (const auto& p : r.parameters) {
+      char sd[32] = "(held)";
+      if (p.estimated) std::snprintf(sd, sizeof sd, "%.4g", p.cramer_rao_sd);
+      std::printf("  %-14s %14.6g %14s %14.6g  %s\n", identify::parameter_name(p.parameter).c_str(), p.value, sd, p.start,
                   identify::parameter_unit(p.parameter).c_str());
+    }
     std::printf("  residual rms: alpha %.4g deg, q %.4g deg/s\n", r.residual_rms_alpha_rad * kDeg,
                 r.residual_rms_q_rad_s * kDeg);
   });

@@ -5,7 +5,12 @@
 // (lti::c2d_zoh), started in trim (zero perturbation) at the first sample;
 // the elevator enters as its perturbation from the first sample, and each
 // measured output carries a constant bias (its trim value plus any sensor
-// offset).
+// offset). An input delay tau (either sign: a recorded elevator that lags or
+// leads the one the airframe felt) shifts the held elevator by tau; with
+// tau = m dt + f, 0 <= f < dt, the exact step is
+//   x_{k+1} = Phi(dt) x_k + Gamma(dt - f) u_{k-m} + Phi(dt - f) Gamma(f) u_{k-m-1}
+// (Phi, Gamma the ZOH pair of lti::c2d_zoh; samples before the first and
+// after the last are held).
 #include <vector>
 
 #include "airframe/derivatives.h"
@@ -22,6 +27,7 @@ struct ModelResponse {
 
 // elevator_rad in body axes, sampled every dt_s.
 ModelResponse model_response(const airframe::DimensionalDerivatives& d, const std::vector<double>& elevator_rad,
-                             double dt_s, const OutputBiases& biases = {});
+                             double dt_s, const OutputBiases& biases = {},
+                             double input_delay_s = 0.0);
 
 }  // namespace reckon::identify

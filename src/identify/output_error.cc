@@ -17,7 +17,7 @@ namespace {
 using Values = std::array<double, kParameterCount>;
 
 Values values_of(const airframe::NondimensionalDerivatives& c, const OutputBiases& b) {
-  return {c.CL_alpha, c.CL_delta_e, c.Cm_alpha, c.Cm_q, c.Cm_delta_e, c.Cm_alpha_dot, b.alpha_rad, b.q_rad_s, b.theta_rad};
+  return {c.CL_alpha, c.CL_delta_e, c.Cm_alpha, c.Cm_q, c.Cm_delta_e, c.Cm_alpha_dot, b.alpha_rad, b.q_rad_s, b.theta_rad, 0.0};
 }
 
 airframe::NondimensionalDerivatives derivatives_of(const Values& v, airframe::NondimensionalDerivatives c) {
@@ -43,7 +43,7 @@ struct Experiment {
     const airframe::DimensionalDerivatives d =
         airframe::dimensional_derivatives(derivatives_of(v, *aircraft.stability_derivatives), *aircraft.mass_properties,
                                           *aircraft.geometry, aircraft.flight_condition);
-    return model_response(d, data->elevator_rad, data->dt_s(), biases_of(v));
+    return model_response(d, data->elevator_rad, data->dt_s(), biases_of(v), v[9]);
   }
   // e_k = measured - model, outputs stacked per sample.
   Eigen::MatrixXd errors(const Values& v) const {
@@ -89,7 +89,7 @@ Eigen::MatrixXd noise_covariance(const Eigen::MatrixXd& e) {
 
 std::string parameter_name(Parameter p) {
   static const char* names[kParameterCount] = {"CL_alpha", "CL_delta_e", "Cm_alpha",   "Cm_q",      "Cm_delta_e",
-                                               "Cm_alpha_dot", "alpha_bias", "q_bias", "theta_bias"};
+                                               "Cm_alpha_dot", "alpha_bias", "q_bias", "theta_bias", "input_delay"};
   return names[static_cast<int>(p)];
 }
 
@@ -98,18 +98,30 @@ std::string parameter_unit(Parameter p) {
     case Parameter::alpha_bias:
     case Parameter::theta_bias: return "rad";
     case Parameter::q_bias: return "rad/s";
+    case Parameter::input_delay: return "s";
     default: return "1/rad";
   }
 }
 
-std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field) {
+std::vector<Parameter> default_parameters(bool theta_measured) {
+  std::vector<Parameter> d{Parameter::CL_alpha,   Parameter::CL_delta_e, Parameter::Cm_alpha, Parameter::Cm_q,
+                           Parameter::Cm_delta_e, Parameter::alpha_bias, Parameter::q_bias};
+  if (theta_measured) d.push_back(Parameter::theta_bias);
+  return d;
+}
+
+std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field, bool theta_measured) {
   std::vector<Parameter> out;
-  if (text.empty() || text == "default") return out;
+  if (text.empty()) return out;
   std::size_t pos = 0;
   while (pos <= text.size()) {
     const std::size_t comma = std::min(text.find(',', pos), text.size());
     const std::string name = text.substr(pos, comma - pos);
     bool found = false;
+    if (name == "default") {
+      for (Parameter q : default_parameters(theta_measured)) out.push_back(q);
+      found = true;
+    }
     for (int i = 0; i < kParameterCount; ++i)
       if (parameter_name(static_cast<Parameter>(i)) == name) {
         out.push_back(static_cast<Parameter>(i));
@@ -134,11 +146,10 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
   Experiment ex{start, &data, data.has_theta() ? 3 : 2};
 
   std::vector<Parameter> estimate = options.estimate;
-  if (estimate.empty()) {
-    estimate = {Parameter::CL_alpha, Parameter::CL_delta_e, Parameter::Cm_alpha, Parameter::Cm_q,
-                Parameter::Cm_delta_e, Parameter::alpha_bias, Parameter::q_bias};
-    if (data.has_theta()) estimate.push_back(Parameter::theta_bias);
-  }
+  if (estimate.empty()) estimate = default_parameters(data.has_theta());
+  for (std::size_t i = 0; i < estimate.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (estimate[i] == estimate[j]) throw InputError("estimate", parameter_name(estimate[i]), "named twice");
   if (!data.has_theta())
     for (Parameter p : estimate)
       if (p == Parameter::theta_bias) throw InputError("theta_deg", "absent", "theta_bias needs a theta_deg column");
@@ -187,12 +198,19 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
     result.noise_updates = update + 1;
     if (summary.termination_type != ceres::CONVERGENCE)
       throw NumericalError("output-error estimation: Levenberg-Marquardt did not converge (" + summary.message + ")");
-    for (std::size_t i = 0; i < p.size(); ++i) v[static_cast<std::size_t>(free_index[i])] = p[i];
-
+    // Settled when R no longer changes, or when the estimates did not move
+    // under the last R (noise-free data: R is round-off and its determinant
+    // wanders while the parameters stay put).
+    double step = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      double& vi = v[static_cast<std::size_t>(free_index[i])];
+      step = std::max(step, std::abs(p[i] - vi) / std::max(std::abs(vi), 1e-3));
+      vi = p[i];
+    }
     const Eigen::MatrixXd R_new = noise_covariance(ex.errors(v));
     const double change = std::abs(R_new.determinant() - R.determinant()) / R.determinant();
     R = R_new;
-    if (change < options.cost_tolerance) {
+    if (change < options.noise_tolerance || (update > 0 && step < 1e-9)) {
       result.converged = true;
       break;
     }

@@ -19,21 +19,32 @@
 namespace reckon::identify {
 
 // The candidates, in this order: the five derivatives of the issue, the
-// optional Cm_alpha_dot and the output biases.
-enum class Parameter { CL_alpha, CL_delta_e, Cm_alpha, Cm_q, Cm_delta_e, Cm_alpha_dot, alpha_bias, q_bias, theta_bias };
-inline constexpr int kParameterCount = 9;
+// optional Cm_alpha_dot, the output biases and an input time delay.
+enum class Parameter {
+  CL_alpha, CL_delta_e, Cm_alpha, Cm_q, Cm_delta_e, Cm_alpha_dot, alpha_bias, q_bias, theta_bias,
+  input_delay  // s, of the airframe's elevator behind the recorded one (model_response.h)
+};
+inline constexpr int kParameterCount = 10;
 
 std::string parameter_name(Parameter p);
-std::string parameter_unit(Parameter p);  // "1/rad", "rad", "rad/s"
+std::string parameter_unit(Parameter p);  // "1/rad", "rad", "rad/s", "s"
 // A comma list of names ("CL_alpha,Cm_q,..."); InputError naming `field`
-// and the unknown name. "default" or empty: the five derivatives and the biases.
-std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field = "estimate");
+// and the unknown name. Empty: the default set (the five derivatives and
+// the biases measured); the name "default" in a list stands for that set
+// (theta_bias in it when theta is measured).
+std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field = "estimate",
+                                            bool theta_measured = true);
+std::vector<Parameter> default_parameters(bool theta_measured);
 
 struct OutputErrorOptions {
   std::vector<Parameter> estimate;  // empty: the five derivatives and the biases measured
   int max_iterations = 100;         // Levenberg-Marquardt, per solve
-  int max_noise_updates = 20;       // outer loop on R
-  double cost_tolerance = 1e-6;     // relative change of the estimated R's determinant
+  int max_noise_updates = 50;       // outer loop on R
+  // Relative change of det R between updates at which R has settled: far
+  // below what the data can tell (a variance's relative standard error is
+  // sqrt(2/N), 0.07 for 400 samples). A deterministic model error (timing,
+  // an unmodelled input) makes the relaxation converge only linearly.
+  double noise_tolerance = 1e-4;
 };
 
 struct EstimatedParameter {

@@ -53,7 +53,7 @@ void LoopConfig::validate() const {
 }
 
 void TimeHistory::resize(std::size_t n) {
-  for (auto* v : {&t, &theta_T, &theta_D, &theta_shown, &stick, &elevator, &gust, &theta, &horizon_s, &data_age_s, &link_lost})
+  for (auto* v : {&t, &theta_T, &theta_D, &theta_shown, &stick, &elevator, &gust, &theta, &alpha, &q, &horizon_s, &data_age_s, &link_lost})
     v->assign(n, 0.0);
 }
 
@@ -460,6 +460,8 @@ bool Simulation::on_stick(RunState& s, double t, int i) {
     h->elevator[k] = plant_.elevator_rad();
     h->gust[k] = s.gust_now;
     h->theta[k] = theta;
+    h->alpha[k] = plant_.alpha();
+    h->q[k] = plant_.q();
     h->horizon_s[k] = link_ ? horizon_now() : shift_s_;
     h->data_age_s[k] = link_ ? age : d.downlink_s + additional_eff_s_;
     h->link_lost[k] = link_ && receiver_.lost() ? 1.0 : 0.0;

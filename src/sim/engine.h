@@ -109,6 +109,7 @@ struct LoopConfig {
 // with --csv).
 struct TimeHistory {
   std::vector<double> t, theta_T, theta_D, theta_shown, stick, elevator, gust, theta;
+  std::vector<double> alpha, q;  // the aircraft's, as theta (for identification from --csv)
   // With an active link: the predictor's horizon (0 without a compensator),
   // the age of the shown sample (display time - its time stamp) and 1 while
   // the link is lost.

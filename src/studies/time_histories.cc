@@ -49,11 +49,12 @@ void write_time_history_csv(const std::string& path, const sm::TimeHistory& h, c
   std::ofstream out(path);
   if (!out) throw InputError("time_history.path", path, "cannot be written");
   out << "# task: " << task.label << (task.synthetic ? " (synthetic)" : "") << "\n";
-  out << "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg\n";
+  out << "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg,alpha_deg,q_deg_s\n";
   out.precision(10);
   for (std::size_t k = 0; k < h.t.size(); ++k)
     out << h.t[k] << "," << h.theta_T[k] * kDeg << "," << h.theta_D[k] * kDeg << "," << h.theta_shown[k] * kDeg << ","
-        << h.stick[k] << "," << h.elevator[k] * kDeg << "," << h.gust[k] / 0.3048 << "," << h.theta[k] * kDeg << "\n";
+        << h.stick[k] << "," << h.elevator[k] * kDeg << "," << h.gust[k] / 0.3048 << "," << h.theta[k] * kDeg << ","
+        << h.alpha[k] * kDeg << "," << h.q[k] * kDeg << "\n";
 }
 
 std::vector<std::string> write_vra_time_histories(const std::string& dir, int stick_hz) {

@@ -120,6 +120,27 @@ if d:
     held = [p for p in d["parameters"] if not p["estimated"]]
     check(all(p["value"] == p["start"] and p["cramer_rao_sd"] is None for p in held), "--estimate: held values moved")
 
+# --- `reckon simulate --csv` writes alpha_deg and q_deg_s: a closed-loop tracking run (no
+# turbulence, no noise) identifies the UAV exactly once the CSV's one-sample elevator timing
+# (recorded at the stick sample before it acts) is estimated as an input delay.
+exp = os.path.join(tmp, "tracking.toml")
+with open(exp, "w") as f:
+    f.write('name = "tracking"\naircraft = "utility-uav"\nseed = 1\nruns = 1\nduration_s = 20\n'
+            '[pilot]\nmodel = "crossover"\nomega_c_rad_s = 1.5\ndelay_s = 0.25\nneuromuscular_s = 0.1\n'
+            '[task]\nname = "mil1797a-1a"\n')
+sim_csv = os.path.join(tmp, "tracking.csv")
+run("simulate", exp, "--csv", sim_csv)
+if os.path.exists(sim_csv):
+    with open(sim_csv) as f:
+        header = [l for l in f if not l.startswith("#")][0].strip().split(",")
+    check({"alpha_deg", "q_deg_s", "theta_deg", "elevator_deg"} <= set(header), f"simulate --csv header {header}")
+    d = run_json("identify", "derivatives", "--data", sim_csv, "--model", start_file, "--estimate", "default,input_delay")
+    if d:
+        by = {p["name"]: p for p in d["parameters"]}
+        for name, want in truth.items():
+            check(abs(by[name]["value"] - want) <= 1e-5 * max(1, abs(want)), f"simulate csv: {name} {by[name]['value']} vs {want}")
+        check(abs(by["input_delay"]["value"] + 1 / 120) < 1e-7, f"simulate csv: input_delay {by['input_delay']['value']}")
+
 # --- bad data: one line naming the column.
 with open(data) as f:
     rows = list(csv.reader(f))

@@ -80,6 +80,38 @@ TEST(OutputError, NoiseFreeDataRecoversTheTruthToSolverTolerance) {
   EXPECT_LT(r.residual_rms_q_rad_s, 1e-8);
 }
 
+TEST(OutputError, InputTimeDelayOfEitherSignIsEstimated) {
+  // The airframe feels the elevator 30 ms before it is recorded (1.5
+  // samples, tau = -0.03 s) or 14 ms after (0.7 samples): flown at 500 Hz
+  // with the pulses shifted by tau, kept at 50 Hz with the unshifted
+  // elevator. The fractional ZOH delay of model_response.h recovers tau and
+  // the derivatives exactly.
+  const airframe::Aircraft ac = uav();
+  SimulatedFlight f;
+  f.input = {InputShape::three_two_one_one, 2.0 * kDeg, 0.3, 1.0};
+  f.duration_s = 6.0;
+  const FlightData recorded = fly_identification_input(ac, f);  // 50 Hz
+  for (double tau : {-0.03, 0.014}) {
+    SCOPED_TRACE(tau);
+    SimulatedFlight g = f;
+    g.sample_hz = 500.0;
+    g.input.start_s = f.input.start_s + tau;
+    const FlightData fast = fly_identification_input(ac, g);
+    FlightData data = recorded;
+    for (std::size_t k = 0; k < data.t_s.size(); ++k) {
+      data.alpha_rad[k] = fast.alpha_rad[10 * k];
+      data.q_rad_s[k] = fast.q_rad_s[10 * k];
+      data.theta_rad[k] = fast.theta_rad[10 * k];
+    }
+    OutputErrorOptions o;
+    o.estimate = parse_parameter_list("default,input_delay");
+    const OutputErrorResult r = estimate_output_error(perturbed(ac), data, o);
+    EXPECT_NEAR(find(r, Parameter::input_delay).value, tau, 1e-7);
+    for (Parameter p : kDerivatives)
+      EXPECT_NEAR(find(r, p).value, truth(*ac.stability_derivatives, p), 1e-5) << parameter_name(p);
+  }
+}
+
 TEST(OutputError, TruthWithinTwoCramerRaoBoundsInMostNoisyRuns) {
   // 10 seeds x 5 derivatives: for white measurement noise 95 % of estimates
   // lie within 2 bounds; light turbulence colours the residuals a little.
@@ -198,6 +230,10 @@ TEST(OutputError, NeedsStabilityDerivativesAndKnownParameterNames) {
   EXPECT_THROW(estimate_output_error(dimensional, d), InputError);
   EXPECT_THROW(parse_parameter_list("CL_alpha,Cm_qq"), InputError);
   EXPECT_EQ(parse_parameter_list("Cm_q,Cm_delta_e").size(), 2u);
+  EXPECT_EQ(parse_parameter_list("default,input_delay", "estimate", false).size(), 8u);
+  OutputErrorOptions twice;
+  twice.estimate = {Parameter::Cm_q, Parameter::Cm_q};
+  EXPECT_THROW(estimate_output_error(uav(), d, twice), InputError);
 }
 
 TEST(InputDesign, DoubletAnd3211Pulses) {

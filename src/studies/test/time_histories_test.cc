@@ -26,6 +26,8 @@ TEST(TimeHistoryCsv, ColumnsInDegreesAndFeetPerSecond) {
   h.elevator = {0.0, -4 * r};
   h.gust = {0.0, 0.3048 * 5};  // 5 ft/s
   h.theta = {0.0, 9 * r};
+  h.alpha = {0.0, 1.5 * r};
+  h.q = {0.0, -7 * r};
   sim::Task task;
   task.label = "unit";
   const auto path = std::filesystem::temp_directory_path() / "reckon_studies_history.csv";
@@ -37,16 +39,16 @@ TEST(TimeHistoryCsv, ColumnsInDegreesAndFeetPerSecond) {
   std::getline(in, first);
   std::getline(in, second);
   EXPECT_EQ(comment, "# task: unit");
-  EXPECT_EQ(header, "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg");
-  double v[8];
+  EXPECT_EQ(header, "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg,alpha_deg,q_deg_s");
+  double v[10];
   char comma;
   std::istringstream row(second);
-  for (int k = 0; k < 8; ++k) {
+  for (int k = 0; k < 10; ++k) {
     row >> v[k];
-    if (k < 7) row >> comma;
+    if (k < 9) row >> comma;
   }
-  const double want[8] = {0.5, 10, 2, 3, 0.25, -4, 5, 9};
-  for (int k = 0; k < 8; ++k) EXPECT_NEAR(v[k], want[k], 1e-8) << "column " << k;
+  const double want[10] = {0.5, 10, 2, 3, 0.25, -4, 5, 9, 1.5, -7};
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(v[k], want[k], 1e-8) << "column " << k;
   std::filesystem::remove(path);
   EXPECT_THROW(write_time_history_csv("/no/such/folder/x.csv", h, task), InputError);
 }
