@@ -14,6 +14,10 @@ if(OCTAVE_EXECUTABLE)
     COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/hq_oracle.m
             $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/hq_octave_work)
   set_tests_properties(hq_octave_oracle PROPERTIES TIMEOUT 900)
+  # reckon identify loes against fminsearch on Octave's own frequency response.
+  add_test(NAME loes_octave_oracle
+    COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/loes_oracle.m $<TARGET_FILE:reckon>)
+  set_tests_properties(loes_octave_oracle PROPERTIES TIMEOUT 600)
 else()
   message(WARNING "octave not found: the Octave oracle test is not registered (scripts/setup.sh installs it)")
 endif()

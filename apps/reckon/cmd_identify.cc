@@ -207,13 +207,7 @@ void register_fly(CLI::App* identify) {
       f.turbulence.sigma_w_m_s = o->sigma_w_ft_s * 0.3048;
     }
     const identify::FlightData d = identify::fly_identification_input(starting_aircraft(m), f);
-    std::ofstream out(o->csv);
-    if (!out) throw InputError("--csv", o->csv, "cannot be written");
-    out.precision(10);
-    out << "t_s,elevator_deg,alpha_deg,q_deg_s,theta_deg\n";
-    for (std::size_t k = 0; k < d.t_s.size(); ++k)
-      out << d.t_s[k] << "," << d.elevator_rad[k] * kDeg << "," << d.alpha_rad[k] * kDeg << "," << d.q_rad_s[k] * kDeg
-          << "," << d.theta_rad[k] * kDeg << "\n";
+    identify::write_flight_data_csv(o->csv, d);
     if (o->json_out) print_json({{"csv", o->csv}, {"samples", d.t_s.size()}, {"input", identify::to_string(f.input.shape)}});
   });
   cmd->add_flag("--json", o->json_out, "print one JSON document");

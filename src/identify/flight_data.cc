@@ -78,6 +78,19 @@ FlightData load_flight_data_csv(const std::string& path) {
   return read_flight_data_csv(in, path);
 }
 
+void write_flight_data_csv(const std::string& path, const FlightData& d) {
+  std::ofstream out(path);
+  if (!out) throw InputError("csv", path, "cannot be written");
+  out.precision(10);
+  out << "t_s,elevator_deg,alpha_deg,q_deg_s" << (d.has_theta() ? ",theta_deg" : "") << "\n";
+  for (std::size_t k = 0; k < d.t_s.size(); ++k) {
+    out << d.t_s[k] << "," << d.elevator_rad[k] / kRadPerDeg << "," << d.alpha_rad[k] / kRadPerDeg << ","
+        << d.q_rad_s[k] / kRadPerDeg;
+    if (d.has_theta()) out << "," << d.theta_rad[k] / kRadPerDeg;
+    out << "\n";
+  }
+}
+
 void validate(const FlightData& d, const std::string& source) {
   const std::size_t n = d.t_s.size();
   if (n < static_cast<std::size_t>(kMinSamples))

@@ -11,7 +11,7 @@
 namespace reckon::studies {
 
 // t_s, theta_T_deg, theta_D_deg, theta_pred_deg, stick, elevator_deg,
-// gust_ft_s, theta_deg; a first comment line names the task.
+// gust_ft_s, theta_deg, alpha_deg, q_deg_s; a first comment line names the task.
 // InputError "time_history.path" when the file cannot be written.
 void write_time_history_csv(const std::string& path, const sim::TimeHistory& h, const sim::Task& task);
 
