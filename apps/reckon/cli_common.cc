@@ -54,6 +54,16 @@ std::string flag_for_field(const std::string& field) {
       {"reproduce.pilot", "--pilot"},
       {"link_study.runs", "--runs"},
       {"link_study.profile", "--profile"},
+      {"output_error.estimate", "--estimate"},
+      {"loes.w_min_rad_s", "--w-min"},
+      {"loes.w_max_rad_s", "--w-max"},
+      {"loes.points", "--points"},
+      {"flight_data.file", "--data"},
+      {"flight_data.csv", "--csv"},
+      {"flight.sample_hz", "--rate-hz"},
+      {"flight.duration_s", "--duration-s"},
+      {"input_design.pulse_width_s", "--pulse-width-s"},
+      {"input_design.start_s", "--start-s"},
   };
   for (const auto& [library, flag] : kTable) {
     const std::string l = library;

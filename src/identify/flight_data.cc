@@ -42,7 +42,7 @@ FlightData read_flight_data_csv(std::istream& in, const std::string& source) {
     header = split(line);
     break;
   }
-  if (header.empty()) throw InputError("data", source, "no header row");
+  if (header.empty()) throw InputError("flight_data.file", source, "no header row");
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
   for (const char* need : {"t_s", "elevator_deg", "alpha_deg", "q_deg_s"})
@@ -74,13 +74,13 @@ FlightData read_flight_data_csv(std::istream& in, const std::string& source) {
 
 FlightData load_flight_data_csv(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("data", path, "cannot be read");
+  if (!in) throw InputError("flight_data.file", path, "cannot be read");
   return read_flight_data_csv(in, path);
 }
 
 void write_flight_data_csv(const std::string& path, const FlightData& d) {
   std::ofstream out(path);
-  if (!out) throw InputError("csv", path, "cannot be written");
+  if (!out) throw InputError("flight_data.csv", path, "cannot be written");
   out.precision(10);
   out << "t_s,elevator_deg,alpha_deg,q_deg_s" << (d.has_theta() ? ",theta_deg" : "") << "\n";
   for (std::size_t k = 0; k < d.t_s.size(); ++k) {

@@ -30,7 +30,7 @@ inline constexpr double kMinDuration_s = 2.0;  // at least a few short-period ti
 // samples or kMinDuration_s), no excitation (an elevator that does not move).
 FlightData read_flight_data_csv(std::istream& in, const std::string& source);
 FlightData load_flight_data_csv(const std::string& path);
-// The same columns (theta_deg when measured); InputError "csv" when the
+// The same columns (theta_deg when measured); InputError "flight_data.csv" when the
 // file cannot be written.
 void write_flight_data_csv(const std::string& path, const FlightData& data);
 

@@ -11,9 +11,9 @@ namespace reckon::identify {
 FlightData fly_identification_input(const airframe::Aircraft& aircraft, const SimulatedFlight& f) {
   f.input.validate();
   if (!(f.sample_hz > 0.0) || !std::isfinite(f.sample_hz))
-    throw InputError("sample_hz", format_number(f.sample_hz), "must be positive and finite");
+    throw InputError("flight.sample_hz", format_number(f.sample_hz), "must be positive and finite");
   if (!(f.duration_s > 0.0) || !std::isfinite(f.duration_s))
-    throw InputError("duration_s", format_number(f.duration_s), "must be positive and finite");
+    throw InputError("flight.duration_s", format_number(f.duration_s), "must be positive and finite");
   const double dt = 1.0 / f.sample_hz;
   sim::PlantOptions po;
   po.deadband = f.deadband;

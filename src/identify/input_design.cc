@@ -30,11 +30,11 @@ std::string to_string(InputShape s) { return s == InputShape::doublet ? "doublet
 
 void InputDesign::validate() const {
   if (!std::isfinite(amplitude) || amplitude == 0.0)
-    throw InputError("input.amplitude", format_number(amplitude), "must be finite and non-zero");
+    throw InputError("input_design.amplitude", format_number(amplitude), "must be finite and non-zero");
   if (!std::isfinite(pulse_width_s) || pulse_width_s <= 0.0)
-    throw InputError("input.pulse_width_s", format_number(pulse_width_s), "must be positive and finite");
+    throw InputError("input_design.pulse_width_s", format_number(pulse_width_s), "must be positive and finite");
   if (!std::isfinite(start_s) || start_s < 0.0)
-    throw InputError("input.start_s", format_number(start_s), "must be finite and >= 0");
+    throw InputError("input_design.start_s", format_number(start_s), "must be finite and >= 0");
 }
 
 double InputDesign::duration_s() const {

@@ -20,7 +20,7 @@ struct InputDesign {
   double amplitude = 1.0;     // in the unit of whatever it drives (rad, stick)
   double pulse_width_s = 0.5;
   double start_s = 1.0;
-  void validate() const;      // InputError naming "input.*"
+  void validate() const;      // InputError naming "input_design.*"
   double value(double t_s) const;
   double duration_s() const;  // of the pulses, from start_s
 };

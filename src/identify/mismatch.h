@@ -22,7 +22,7 @@ inline constexpr double kMismatchLimit = 10.0;           // "unnoticeable" (Hodg
 // Both responses on the same grid; RECKON_DEMAND on differing sizes.
 double mismatch_cost(const std::vector<FrequencyPoint>& higher, const std::vector<FrequencyPoint>& lower);
 
-// n log-spaced frequencies from w_min to w_max inclusive; InputError for
+// n log-spaced frequencies from w_min to w_max inclusive; InputError (loes.*) for
 // w_min <= 0, w_max <= w_min or n < 2.
 std::vector<double> log_spaced(double w_min_rad_s, double w_max_rad_s, int n);
 

@@ -24,6 +24,7 @@ ModelResponse model_response(const airframe::DimensionalDerivatives& d, const st
     G1 = rest.Ad * lti::c2d_zoh(airframe_model, f).Bd.col(0);
   }
   const long n = static_cast<long>(elevator_rad.size());
+  if (n == 0) return {};
   auto u = [&](long j) { return elevator_rad[static_cast<std::size_t>(std::clamp(j, 0L, n - 1))]; };
   ModelResponse r;
   r.alpha_rad.resize(elevator_rad.size());

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
+#include <memory>
 
 #include "airframe/derivatives.h"
 #include "common/error.h"
@@ -149,7 +151,7 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
   if (estimate.empty()) estimate = default_parameters(data.has_theta());
   for (std::size_t i = 0; i < estimate.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (estimate[i] == estimate[j]) throw InputError("estimate", parameter_name(estimate[i]), "named twice");
+      if (estimate[i] == estimate[j]) throw InputError("output_error.estimate", parameter_name(estimate[i]), "named twice");
   if (!data.has_theta())
     for (Parameter p : estimate)
       if (p == Parameter::theta_bias) throw InputError("theta_deg", "absent", "theta_bias needs a theta_deg column");

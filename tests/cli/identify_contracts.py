@@ -168,6 +168,13 @@ expect_input_error(["identify", "derivatives", "--data", data, "--aircraft", "ut
                    "--estimate", "Cm_x")
 expect_input_error(["identify", "derivatives", "--data", data, "--model", mfile], "--model", "aircraft TOML")
 expect_input_error(["identify", "loes", "--aircraft", "utility-uav", "--form", "alpha"], "--form", "alpha")
+expect_input_error(["identify", "loes", "--aircraft", "utility-uav", "--w-min", "0"], "--w-min", "0")
+expect_input_error(["identify", "derivatives", "--data", os.path.join(tmp, "none.csv"), "--aircraft", "utility-uav"],
+                   "--data", "none.csv")
+expect_input_error(["identify", "derivatives", "--data", data, "--aircraft", "utility-uav", "--estimate", "Cm_q,Cm_q"],
+                   "--estimate", "Cm_q")
+expect_input_error(["identify", "fly", "--aircraft", "utility-uav", "--pulse-width-s", "-1", "--csv",
+                    os.path.join(tmp, "x.csv")], "--pulse-width-s", "-1")
 expect_input_error(["identify", "fly", "--aircraft", "utility-uav", "--input", "triplet", "--csv",
                     os.path.join(tmp, "x.csv")], "--input", "triplet")
 
