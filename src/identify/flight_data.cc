@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/number.h"
+#include "common/output_file.h"
 
 namespace reckon::identify {
 
@@ -73,14 +75,12 @@ FlightData read_flight_data_csv(std::istream& in, const std::string& source) {
 }
 
 FlightData load_flight_data_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("flight_data.file", path, "cannot be read");
+  std::istringstream in(read_input_file("flight_data.file", path));
   return read_flight_data_csv(in, path);
 }
 
 void write_flight_data_csv(const std::string& path, const FlightData& d) {
-  std::ofstream out(path);
-  if (!out) throw InputError("flight_data.csv", path, "cannot be written");
+  std::ofstream out = open_output_file("flight_data.csv", path);
   out.precision(10);
   out << "t_s,elevator_deg,alpha_deg,q_deg_s" << (d.has_theta() ? ",theta_deg" : "") << "\n";
   for (std::size_t k = 0; k < d.t_s.size(); ++k) {
@@ -89,6 +89,7 @@ void write_flight_data_csv(const std::string& path, const FlightData& d) {
     if (d.has_theta()) out << "," << d.theta_rad[k] / kRadPerDeg;
     out << "\n";
   }
+  close_output_file(out, "flight_data.csv", path);
 }
 
 void validate(const FlightData& d, const std::string& source) {
