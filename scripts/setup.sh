@@ -37,6 +37,8 @@ done
 
 # gnuplot: any flavour will do (gnuplot-nox on servers, gnuplot-qt on desktops).
 command -v gnuplot >/dev/null 2>&1 || missing+=(gnuplot-nox)
+# Chromium: the study report's test loads report.html in it, headless.
+command -v chromium >/dev/null 2>&1 || missing+=(chromium)
 # Node.js and npm (for the independent MAVLink check): the base image ships
 # them as one package; Debian's own split packages are the fallback.
 command -v node >/dev/null 2>&1 || missing+=(nodejs)

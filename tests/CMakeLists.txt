@@ -94,3 +94,13 @@ if(TARGET reckon-station)
   set_tests_properties(station_rating_contracts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
                        ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
 endif()
+
+# reckon study (issue 17): the report and its numbers against the individual
+# commands, shards, bad input; the report in headless Chromium (skipped, 77,
+# without it).
+add_test(NAME study_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/study_contracts.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/study_work)
+set_tests_properties(study_contracts PROPERTIES TIMEOUT 900)
+add_test(NAME study_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/study_browser.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/study_browser_work)
+set_tests_properties(study_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

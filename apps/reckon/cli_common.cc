@@ -40,6 +40,21 @@ std::vector<double> parse_range(const std::string& field, const std::string& tex
   return out;
 }
 
+std::pair<int, int> parse_shard(const std::string& s) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) throw InputError("--shard", s, "expected I/N");
+  double i = 0, n = 0;
+  try {
+    i = parse_number("--shard", s.substr(0, slash));
+    n = parse_number("--shard", s.substr(slash + 1));
+  } catch (const InputError&) {
+    throw InputError("--shard", s, "expected I/N with 0 <= I < N integers");  // name the whole value
+  }
+  if (n < 1 || i < 0 || i >= n || i != std::floor(i) || n != std::floor(n))
+    throw InputError("--shard", s, "expected I/N with 0 <= I < N integers");
+  return {static_cast<int>(i), static_cast<int>(n)};
+}
+
 std::string flag_for_field(const std::string& field) {
   // Library fields whose flag has another name. A field under one of these
   // ("link_study.profile.ramp") keeps its tail ("--profile.ramp").

@@ -22,6 +22,8 @@ using studies::opt;
 
 // "START:STOP:STEP" inclusive of STOP (within STEP/1e6); throws InputError.
 std::vector<double> parse_range(const std::string& field, const std::string& text);
+// "--shard I/N" (0 <= I < N integers), as sweep and study take it; InputError "--shard".
+std::pair<int, int> parse_shard(const std::string& text);
 // Prints "  NAME =" and the rows of m, for the human-readable output.
 void print_matrix(const char* name, const Eigen::MatrixXd& m);
 

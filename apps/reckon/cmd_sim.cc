@@ -86,21 +86,6 @@ struct SweepArgs {
   bool json = false;
 };
 
-std::pair<int, int> parse_shard(const std::string& s) {
-  const auto slash = s.find('/');
-  if (slash == std::string::npos) throw InputError("--shard", s, "expected I/N");
-  double i = 0, n = 0;
-  try {
-    i = parse_number("--shard", s.substr(0, slash));
-    n = parse_number("--shard", s.substr(slash + 1));
-  } catch (const InputError&) {
-    throw InputError("--shard", s, "expected I/N with 0 <= I < N integers");  // name the whole value
-  }
-  if (n < 1 || i < 0 || i >= n || i != std::floor(i) || n != std::floor(n))
-    throw InputError("--shard", s, "expected I/N with 0 <= I < N integers");
-  return {static_cast<int>(i), static_cast<int>(n)};
-}
-
 void sweep(const SweepArgs& a) {
   if (a.file.empty()) throw InputError("EXPERIMENT", "(missing)", "reckon sweep EXPERIMENT.toml --delays START:STOP:STEP");
   if (a.delays.empty()) throw InputError("--delays", "(missing)", "give START:STOP:STEP in seconds");

@@ -12,4 +12,5 @@ void register_design_commands(CLI::App& app);  // design lead-lag|velocity|predi
 void register_sim_commands(CLI::App& app);     // simulate, sweep [merge], reproduce sim
 void register_link_study_commands(CLI::App& app);  // reproduce link
 void register_record_commands(CLI::App& app);      // record list|export|check
+void register_study_commands(CLI::App& app);       // study [merge]
 }  // namespace reckon::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   reckon::cli::register_sim_commands(app);
   reckon::cli::register_link_study_commands(app);
   reckon::cli::register_record_commands(app);
+  reckon::cli::register_study_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

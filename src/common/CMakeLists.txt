@@ -1,3 +1,3 @@
-reckon_module(common SOURCES error.cc data_dir.cc number.cc toml_table.cc DEPS tomlplusplus::tomlplusplus)
+reckon_module(common SOURCES error.cc data_dir.cc number.cc toml_table.cc progress.cc DEPS tomlplusplus::tomlplusplus)
 target_compile_definitions(reckon_common PRIVATE RECKON_DATA_DIR="${RECKON_DATA_DIR}")
 add_subdirectory(test)

@@ -1,0 +1,119 @@
+#include "plot/chart.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "common/error.h"
+#include "plot/gnuplot.h"
+
+namespace reckon::plot {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A gnuplot string literal: double quotes inside become single ones.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += (c == '"' ? '\'' : c);
+  return out + "\"";
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+std::string range(const std::optional<double>& lo, const std::optional<double>& hi) {
+  return "[" + (lo ? number(*lo) : std::string("*")) + ":" + (hi ? number(*hi) : std::string("*")) + "]";
+}
+
+}  // namespace
+
+std::string figure_script(const Figure& fig, const std::string& terminal, const fs::path& output) {
+  std::ostringstream gp;
+  // Series data first, as named data blocks ($d_P_S), one per series.
+  for (std::size_t p = 0; p < fig.panels.size(); ++p)
+    for (std::size_t s = 0; s < fig.panels[p].series.size(); ++s) {
+      const Series& se = fig.panels[p].series[s];
+      if (se.x.size() != se.y.size() || (!se.y_error.empty() && se.y_error.size() != se.y.size()))
+        throw InputError("plot.series", se.label, "x, y (and y_error) differ in length");
+      gp << "$d_" << p << "_" << s << " << EOD\n";
+      for (std::size_t i = 0; i < se.x.size(); ++i) {
+        gp << number(se.x[i]) << " " << number(se.y[i]);
+        if (!se.y_error.empty()) gp << " " << number(se.y_error[i]);
+        gp << "\n";
+      }
+      gp << "EOD\n";
+    }
+  gp << "set terminal " << (terminal == "png" ? "pngcairo" : "svg") << " size " << fig.width_px << ","
+     << fig.height_px << " enhanced font 'Sans,10' background rgb 'white'\n";
+  gp << "set output " << quoted(output.string()) << "\n";
+  gp << "set datafile missing 'NaN'\n";
+  const std::size_t n = fig.panels.size();
+  if (n > 1) gp << "set multiplot layout " << n << ",1 title " << quoted(fig.title) << "\n";
+  for (std::size_t p = 0; p < n; ++p) {
+    const Panel& pa = fig.panels[p];
+    if (n == 1) gp << "set title " << quoted(fig.title) << "\n";
+    gp << "set grid\nset key outside right\n";
+    gp << (pa.log_x ? "set logscale x\n" : "unset logscale x\n");
+    gp << "set xlabel " << quoted(pa.xlabel) << "\nset ylabel " << quoted(pa.ylabel) << "\n";
+    gp << "set xrange " << range(pa.x_min, pa.x_max) << "\nset yrange " << range(pa.y_min, pa.y_max) << "\n";
+    std::vector<std::string> items;
+    for (std::size_t s = 0; s < pa.series.size(); ++s) {
+      const Series& se = pa.series[s];
+      std::ostringstream it;
+      if (se.y_error.empty()) it << "$d_" << p << "_" << s << " using 1:2 with " << se.style;
+      else it << "$d_" << p << "_" << s << " using 1:2:3 with yerrorlines";
+      it << " lw " << number(se.width);
+      if (!se.dash.empty()) it << " dt " << se.dash;
+      if (!se.color.empty()) it << " lc rgb " << quoted(se.color);
+      if (se.style.find("points") != std::string::npos) it << " pt 7";
+      it << " title " << quoted(se.label);
+      items.push_back(it.str());
+    }
+    for (const Rule& r : pa.rules)
+      items.push_back(number(r.y) + " with lines lw 1.5 dt 3 lc rgb 'black' title " + quoted(r.label));
+    if (items.empty()) items.push_back("NaN notitle");
+    gp << "plot ";
+    for (std::size_t i = 0; i < items.size(); ++i) gp << (i ? ", " : "") << items[i];
+    gp << "\n";
+  }
+  if (n > 1) gp << "unset multiplot\n";
+  gp << "set output\n";
+  return gp.str();
+}
+
+FigureFiles write_figure(const fs::path& dir, const std::string& stem, const Figure& fig) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("plot.dir", dir.string(), "cannot create the folder: " + ec.message());
+  FigureFiles files{dir / (stem + ".png"), dir / (stem + ".svg")};
+  for (const auto& [term, path] : {std::pair{std::string("svg"), files.svg}, std::pair{std::string("png"), files.png}}) {
+    const GnuplotRun run = run_gnuplot(figure_script(fig, term, path));
+    if (!run.ok()) throw NumericalError("gnuplot failed (or is not installed) drawing " + path.string() + ": " + run.output);
+  }
+  return files;
+}
+
+std::string inline_svg(const std::string& svg, const std::string& prefix) {
+  std::string s = svg;
+  const auto start = s.find("<svg");
+  if (start != std::string::npos) s.erase(0, start);
+  // ids and the references to them: id='X', href='#X', url(#X).
+  auto replace_all = [&s](const std::string& from, const std::string& to) {
+    for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos; pos += to.size()) s.replace(pos, from.size(), to);
+  };
+  replace_all("id='", "id='" + prefix);
+  replace_all("id=\"", "id=\"" + prefix);
+  replace_all("href='#", "href='#" + prefix);
+  replace_all("href=\"#", "href=\"#" + prefix);
+  replace_all("url(#", "url(#" + prefix);
+  return s;
+}
+
+}  // namespace reckon::plot
