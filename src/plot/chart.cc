@@ -62,7 +62,18 @@ std::string figure_script(const Figure& fig, const std::string& terminal, const 
     gp << "set grid\nset key outside right\n";
     gp << (pa.log_x ? "set logscale x\n" : "unset logscale x\n");
     gp << "set xlabel " << quoted(pa.xlabel) << "\nset ylabel " << quoted(pa.ylabel) << "\n";
-    gp << "set xrange " << range(pa.x_min, pa.x_max) << "\nset yrange " << range(pa.y_min, pa.y_max) << "\n";
+    // gnuplot refuses to autoscale an axis with no finite point: a panel of
+    // undefined values (a criterion without a solution) is drawn empty.
+    bool finite_x = false, finite_y = false;
+    for (const Series& se : pa.series)
+      for (std::size_t i = 0; i < se.x.size(); ++i)
+        if (std::isfinite(se.x[i]) && std::isfinite(se.y[i])) finite_x = finite_y = true;
+    for (const Rule& r : pa.rules) finite_y = finite_y || std::isfinite(r.y);
+    const auto x_lo = pa.x_min ? pa.x_min : (finite_x ? std::nullopt : std::optional<double>(pa.log_x ? 0.1 : 0.0));
+    const auto x_hi = pa.x_max ? pa.x_max : (finite_x ? std::nullopt : std::optional<double>(pa.log_x ? 10.0 : 1.0));
+    const auto y_lo = pa.y_min ? pa.y_min : (finite_y ? std::nullopt : std::optional<double>(0.0));
+    const auto y_hi = pa.y_max ? pa.y_max : (finite_y ? std::nullopt : std::optional<double>(1.0));
+    gp << "set xrange " << range(x_lo, x_hi) << "\nset yrange " << range(y_lo, y_hi) << "\n";
     std::vector<std::string> items;
     for (std::size_t s = 0; s < pa.series.size(); ++s) {
       const Series& se = pa.series[s];

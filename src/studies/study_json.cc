@@ -253,13 +253,14 @@ json merge_study_shards(const std::vector<json>& docs, const std::vector<std::st
       if (l.contains("monte_carlo")) l["monte_carlo"].erase("points");
     return d;
   };
+  for (std::size_t k = 0; k < docs.size(); ++k)
+    if (!docs[k].is_object() || !docs[k].contains("study") || !docs[k].contains("loops") || !docs[k].contains("shard"))
+      throw InputError(names[k], "keys", "is not a `reckon study --json` document (study.json)");
   const json head = header(docs[0]);
   const int count = docs[0]["shard"]["count"].get<int>();
   std::map<std::pair<std::size_t, std::uint64_t>, json> points;
   for (std::size_t k = 0; k < docs.size(); ++k) {
     const json& d = docs[k];
-    if (!d.contains("study") || !d.contains("loops") || !d.contains("shard"))
-      throw InputError(names[k], "keys", "is not a `reckon study --json` document");
     if (header(d) != head) throw InputError(names[k], "header", "comes from a different study (model, grid, loops, runs or seed)");
     for (std::size_t li = 0; li < d["loops"].size(); ++li) {
       if (!d["loops"][li].contains("monte_carlo")) continue;

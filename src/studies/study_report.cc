@@ -161,8 +161,9 @@ std::vector<fs::path> write_study_plots(const fs::path& dir, const json& doc) {
           n.y.push_back(num(p["resonance_db"]));
           n.delay_s.push_back(num(p["delay_s"]));
         }
-      bw.push_back(b);
-      ns.push_back(n);
+      // A loop without any defined point has no trace (gnuplot has nothing to draw).
+      if (!b.x.empty()) bw.push_back(b);
+      if (!n.x.empty()) ns.push_back(n);
     }
     for (const auto& p : hq::write_bandwidth_chart(dir, "bandwidth_chart", model + ", added delay " +
                                                        std::to_string(static_cast<int>(dms.front())) + "-" +

@@ -58,8 +58,9 @@ if not doc["summary"] or "Neal-Smith" not in doc["summary"][0]:
 # state-space JSON model, which is quick: no simulation, no robustness).
 ss = os.path.join(WORK, "sp.json")
 with open(ss, "w") as fh:
-    json.dump({"name": "short-period", "A": [[-1.2, 1.0], [-6.0, -2.0]], "B": [[0.0], [-8.0]], "C": [[0.0, 1.0]],
-               "D": [[0.0]], "input": "stick", "output": "q", "sign": "pilot", "delay_s": 0.1}, fh)
+    json.dump({"name": "short-period", "A": [[-1.2, 1.0, 0.0], [-6.0, -2.0, 0.0], [0.0, 1.0, 0.0]],
+               "B": [[0.0], [8.0], [0.0]], "C": [[0.0, 0.0, 1.0]], "D": [[0.0]], "input": "stick", "output": "theta",
+               "sign": "pilot", "delay_s": 0.1}, fh)
 ssdoc = run_json("study", "--model", ss, "--compensators", "leadlag", "--out", os.path.join(WORK, "ss"), "--quiet")
 if ssdoc:
     want = [k / 30 for k in range(7)]
@@ -151,6 +152,11 @@ for loop in doc["loops"]:
         elif c["status"] == "beyond_grid":
             if max(lv) >= L:
                 fail(f"{tag}: beyond_grid but Level {max(lv)} on the grid")
+        elif c["status"] == "undefined":
+            # The criterion has no solution at the upper grid point; every point before it is better than L.
+            i = grid.index(c["grid_s"][1])
+            if lv[i] is not None or any(v is None or v >= L for v in lv[:i]):
+                fail(f"{tag}: undefined at {c['grid_s'][1]} s but Levels {lv}")
         else:
             fail(f"{tag}: status {c['status']}")
 if found < 3:
@@ -231,12 +237,12 @@ shards = []
 for i in range(2):
     d = os.path.join(WORK, f"shard{i}")
     s = run_json("study", "--delays", GRID, "--runs", RUNS, "--out", d, "--quiet", "--shard", f"{i}/2",
-                 "--compensators", "kalman")
+                 "--compensators", "leadlag")
     shards.append(os.path.join(d, "study.json"))
     if s and s.get("complete") is not False:
         fail("a shard says it is complete")
 whole = run_json("study", "--delays", GRID, "--runs", RUNS, "--out", os.path.join(WORK, "whole"), "--quiet",
-                 "--compensators", "kalman")
+                 "--compensators", "leadlag")
 merged = run_json("study", "merge", *shards, "--out", os.path.join(WORK, "merged"))
 if merged:
     if not merged.get("complete"):
@@ -251,7 +257,7 @@ if merged:
 expect_error(["study", "merge", shards[0], shards[0], "--out", os.path.join(WORK, "m2")], "appears in two shards")
 
 # --- text output: the report's path and the summary lines ----------------------
-p = run("study", "--delays", GRID, "--runs", "2", "--out", os.path.join(WORK, "text"), "--compensators", "kalman")
+p = run("study", "--delays", GRID, "--runs", "2", "--out", os.path.join(WORK, "text"), "--compensators", "leadlag")
 if "report: " + os.path.join(WORK, "text", "report.html") not in p.stdout or "- Neal-Smith" not in p.stdout:
     fail(f"text output lacks the report path or summary: {p.stdout[:300]!r}")
 if p.stderr.strip():

@@ -1,1 +1,1 @@
-reckon_test(plot_test SOURCES gnuplot_test.cc DEPS reckon_plot)
+reckon_test(plot_test SOURCES gnuplot_test.cc chart_test.cc DEPS reckon_plot)
