@@ -1,6 +1,7 @@
 // reckon hq bandwidth|neal-smith|ocm: handling-qualities prediction with
 // time delay (thesis 2.4, 3.1). One JSON point per additional delay.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "common/error.h"
 #include "hq/bandwidth.h"
 #include "hq_input.h"
+#include "studies/figures.h"
 #include "studies/hq_json.h"
 
 namespace reckon::cli {
@@ -44,6 +46,17 @@ json header(const HqLoop& loop) {
   return h;
 }
 
+// --plot DIR: the figures of this document (a folder per model when several
+// are analysed); their paths go into the JSON under "plots".
+void plot_if_asked(const HqInput& in, const HqLoop& loop, json& doc, bool several) {
+  if (in.plot_dir.empty()) return;
+  const std::filesystem::path dir = several ? std::filesystem::path(in.plot_dir) / loop.name : std::filesystem::path(in.plot_dir);
+  json files = json::array();
+  for (const auto& f : studies::write_hq_plots(dir, loop, doc)) files.push_back(f.string());
+  doc["plots"] = files;
+  if (!in.json) std::printf("plots: %zu files in %s\n", files.size(), dir.string().c_str());
+}
+
 void print_sign_note(const HqLoop& loop) {
   const std::string note = studies::sign_note(loop.input_sign);
   if (!note.empty()) std::printf("%s\n", note.c_str());
@@ -64,6 +77,7 @@ void run_bandwidth(const HqInput& in, const studies::ModelSource& src, json* col
   doc["criterion"] = "bandwidth";
   doc["category"] = hq::to_string(opts.category);
   doc["points"] = points;
+  plot_if_asked(in, loop, doc, collect != nullptr || in.model_files.size() > 1);
   if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
   std::printf("%s, Bandwidth criterion, Category %s\n", loop.name.c_str(), category_text.c_str());
   print_sign_note(loop);
@@ -106,6 +120,7 @@ void run_neal_smith(const HqInput& in, const studies::ModelSource& src, json* co
   doc["variant"] = hq::to_string(opts.variant);
   doc["relax_2db"] = opts.relax_2db;
   doc["points"] = points;
+  plot_if_asked(in, loop, doc, collect != nullptr || in.model_files.size() > 1);
   if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
   std::printf("%s, Neal-Smith (%s)\n", loop.name.c_str(), variant.c_str());
   print_sign_note(loop);
@@ -139,6 +154,7 @@ void run_ocm(const HqInput& in, const studies::ModelSource& src, json* collect) 
                        {"forcing_bandwidth_rad_s", opts.forcing_bandwidth_rad_s},
                        {"pade_order", opts.pade_order}};
   doc["points"] = points;
+  plot_if_asked(in, loop, doc, collect != nullptr || in.model_files.size() > 1);
   if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
   std::printf("%s, Optimal Control Model pilot\n", loop.name.c_str());
   print_sign_note(loop);

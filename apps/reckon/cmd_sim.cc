@@ -14,6 +14,7 @@
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
 #include "sim/reproduce.h"
+#include "studies/figures.h"
 #include "studies/reproduce_sim.h"
 #include "studies/sim_json.h"
 #include "studies/sim_pilots.h"
@@ -44,22 +45,26 @@ struct Progress {
 int default_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 struct SimArgs {
-  std::string file, csv;
+  std::string file, csv, plot;
   int threads = 0, runs = 0;
   long long seed = -1;
   bool json = false;
 };
 
 void simulate(const SimArgs& a) {
+  std::vector<std::string> plot_files;
   sm::Experiment e = sm::load_experiment(a.file, studies::sim_pilot_resolver());
   if (a.runs > 0) e.runs = a.runs;
   if (a.seed >= 0) e.seed = static_cast<std::uint64_t>(a.seed);
   const int threads = a.threads > 0 ? a.threads : default_threads();
-  if (!a.csv.empty()) {
+  if (!a.csv.empty() || !a.plot.empty()) {
     sm::Simulation sim(e.config);
     sm::TimeHistory h;
     sim.run(sm::derive_seed(e.seed, 0, 0), &h);
-    studies::write_time_history_csv(a.csv, h, e.config.task);
+    if (!a.csv.empty()) studies::write_time_history_csv(a.csv, h, e.config.task);
+    if (!a.plot.empty())
+      for (const auto& f : studies::write_simulate_plots(a.plot, e.name + ": first run", h, e.config.delays.additional_s))
+        plot_files.push_back(f.string());
   }
   std::vector<sm::PointSpec> pts{{0, e.config}};
   const Progress progress(a.json);
@@ -67,10 +72,12 @@ void simulate(const SimArgs& a) {
   json doc = experiment_header(e);
   json p = point_json(res[0], e.config);
   for (auto it = p.begin(); it != p.end(); ++it) doc[it.key()] = it.value();
+  if (!a.plot.empty()) doc["plots"] = plot_files;
   if (a.json) {
     print_json(doc);
     return;
   }
+  if (!a.plot.empty()) std::printf("plots: %zu files in %s\n", plot_files.size(), a.plot.c_str());
   std::printf("%s: %d runs, task %s%s, additional delay %.0f ms (total %.0f ms), compensator %s\n", e.name.c_str(),
               e.runs, e.config.task.label.c_str(), e.config.task.synthetic ? " [synthetic]" : "",
               e.config.delays.additional_s * 1000, res[0].total_delay_s * 1000, doc["compensator"].get<std::string>().c_str());
@@ -81,7 +88,7 @@ void simulate(const SimArgs& a) {
 }
 
 struct SweepArgs {
-  std::string file, delays, shard = "0/1";
+  std::string file, delays, shard = "0/1", plot;
   int threads = 0, runs = 0;
   bool json = false;
 };
@@ -115,10 +122,16 @@ void sweep(const SweepArgs& a) {
     points.push_back(p);
   }
   doc["points"] = points;
+  if (!a.plot.empty()) {
+    json files = json::array();
+    for (const auto& f : studies::write_sweep_plots(a.plot, doc)) files.push_back(f.string());
+    doc["plots"] = files;
+  }
   if (a.json) {
     print_json(doc);
     return;
   }
+  if (!a.plot.empty()) std::printf("plots: RMSTE/RMSDE against delay in %s\n", a.plot.c_str());
   std::printf("%s: shard %d/%d, %zu of %zu points, %d runs each; task %s\n", e.name.c_str(), index, count, pts.size(),
               grid.size(), e.runs, e.config.task.label.c_str());
   std::printf("%8s %10s %10s %8s %8s %8s\n", "add_ms", "RMSTE_deg", "RMSDE_deg", "des_%", "adq_%", "PIO");
@@ -259,6 +272,7 @@ void register_sim_commands(CLI::App& app) {
     auto* c = app.add_subcommand("simulate", "fly a pilot model through an experiment file (Monte Carlo)");
     c->add_option("experiment", args->file, "experiment TOML")->required();
     c->add_option("--csv", args->csv, "write the first run's time history");
+    c->add_option("--plot", args->plot, "draw the first run's time history (theta_T, theta_D, theta_pred, stick; SVG, PNG) here");
     c->add_option("--threads", args->threads, "worker threads (default: all cores)");
     c->add_option("--runs", args->runs, "override the file's number of runs");
     c->add_option("--seed", args->seed, "override the file's seed");
@@ -273,6 +287,7 @@ void register_sim_commands(CLI::App& app) {
     c->add_option("--threads", args->threads, "worker threads (default: all cores)");
     c->add_option("--runs", args->runs, "override the file's number of runs");
     c->add_option("--shard", args->shard, "I/N: run grid points with index % N == I");
+    c->add_option("--plot", args->plot, "draw RMSTE and RMSDE against delay with 90% CIs (SVG, PNG) here");
     c->add_flag("--json", args->json, "print one JSON document");
     auto files = std::make_shared<std::vector<std::string>>();
     auto merge_json = std::make_shared<bool>(false);

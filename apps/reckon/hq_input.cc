@@ -16,6 +16,7 @@ void HqInput::add_to(CLI::App* cmd) {
   d->excludes(ds);
   ds->excludes(d);
   cmd->add_option("--compensator", compensator, "compensator SPEC (e.g. predictor:delay=0.2, leadlag:method=crane,wc=3.5), or tf:num=..;den=.. / ss:FILE.json in series");
+  cmd->add_option("--plot", plot_dir, "also draw Bode, Nichols, the criterion's chart and its rating against delay (SVG, PNG) here");
   cmd->add_flag("--json", json, "print one JSON document");
 }
 

@@ -20,6 +20,7 @@ struct HqInput {
   std::string delay_text;   // --delay S
   std::string delays_text;  // --delays START:STOP:STEP
   std::string compensator;  // --compensator SPEC
+  std::string plot_dir;     // --plot DIR (studies/figures.h)
   bool json = false;
 
   void add_to(CLI::App* cmd);

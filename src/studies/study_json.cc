@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "studies/figures.h"
 #include "studies/hq_json.h"
 #include "studies/json.h"
 #include "studies/sensitivity_json.h"
@@ -17,7 +18,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 json crossing_json(const LevelCrossing& c) {
   json j{{"criterion", c.criterion},
@@ -30,23 +30,6 @@ json crossing_json(const LevelCrossing& c) {
          {"evaluations", c.evaluations}};
   j["method"] = c.method.empty() ? json(nullptr) : json(c.method);
   return j;
-}
-
-json time_history_json(const sim::TimeHistory& h, double delay_s) {
-  // Decimated to about the display's 30 Hz: what the eye reads on a plot.
-  const std::size_t n = h.t.size();
-  std::size_t stride = 1;
-  if (n > 1 && h.t.back() > 0) stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(static_cast<double>(n) / (h.t.back() * 30.0))));
-  json t = json::array(), tt = json::array(), td = json::array(), tp = json::array(), st = json::array();
-  for (std::size_t i = 0; i < n; i += stride) {
-    t.push_back(h.t[i]);
-    tt.push_back(h.theta_T[i] * kDeg);
-    td.push_back(h.theta_D[i] * kDeg);
-    tp.push_back(h.theta_shown[i] * kDeg);
-    st.push_back(h.stick[i]);
-  }
-  return {{"additional_delay_s", delay_s}, {"t_s", t}, {"theta_T_deg", tt}, {"theta_D_deg", td},
-          {"theta_pred_deg", tp}, {"stick", st}};
 }
 
 std::string ms(double s) {

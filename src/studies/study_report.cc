@@ -10,6 +10,7 @@
 #include "hq/charts.h"
 #include "hq/neal_smith_levels.h"
 #include "plot/chart.h"
+#include "studies/figures.h"
 
 namespace reckon::studies {
 
@@ -18,29 +19,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
-// One colour per loop, the same in every figure.
-const char* kColours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-
-std::string colour(std::size_t i) { return kColours[i % (sizeof kColours / sizeof kColours[0])]; }
-
-double num(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
+using fig::colour;
+using fig::column;
+using fig::num;
+using fig::panel;
+using fig::series;
 
 std::vector<double> delays_ms(const json& doc) {
   std::vector<double> out;
   for (const auto& d : doc["delays_s"]) out.push_back(d.get<double>() * 1000);
-  return out;
-}
-
-std::vector<double> column(const json& points, const std::string& key) {
-  std::vector<double> out;
-  for (const auto& p : points) out.push_back(p.contains(key) ? num(p[key]) : kNaN);
-  return out;
-}
-
-std::vector<double> as_vector(const json& a, double scale = 1.0) {
-  std::vector<double> out;
-  for (const auto& v : a) out.push_back(num(v) * scale);
   return out;
 }
 
@@ -63,28 +50,6 @@ std::string fmt(const json& v, const char* f) {
   char b[64];
   std::snprintf(b, sizeof b, f, v.get<double>());
   return b;
-}
-
-plot::Panel panel(const std::string& xlabel, const std::string& ylabel, bool log_x = false) {
-  plot::Panel p;
-  p.xlabel = xlabel;
-  p.ylabel = ylabel;
-  p.log_x = log_x;
-  return p;
-}
-
-plot::Series series(const std::string& label, std::vector<double> x, std::vector<double> y, std::vector<double> y_error,
-                    const std::string& style, const std::string& dash, const std::string& colour, double width = 2.0) {
-  plot::Series s;
-  s.label = label;
-  s.x = std::move(x);
-  s.y = std::move(y);
-  s.y_error = std::move(y_error);
-  s.style = style;
-  s.dash = dash;
-  s.color = colour;
-  s.width = width;
-  return s;
 }
 
 std::string level_text(const json& v) { return v.is_number() ? std::to_string(v.get<int>()) : "&ndash;"; }
@@ -175,74 +140,28 @@ std::vector<fs::path> write_study_plots(const fs::path& dir, const json& doc) {
   }
   // Bode (exact delay) and Nichols of what the pilot sees at the largest delay.
   {
-    const double d_ms = num(loops[0]["bode"]["additional_delay_s"]) * 1000;
     char t[160];
-    std::snprintf(t, sizeof t, "%s: pilot's view theta/stick at +%.0f ms (exact delay)", model.c_str(), d_ms);
-    plot::Figure bode;
-    bode.title = t;
-    bode.height_px = 750;
-    plot::Panel mag = panel("omega (rad/s)", "magnitude (dB)", true), ph = panel("omega (rad/s)", "phase (deg)", true);
-    ph.rules = {plot::Rule{-180, "-180 deg"}};
-    plot::Figure nichols;
-    nichols.title = t;
-    plot::Panel nc = panel("phase (deg)", "magnitude (dB)");
-    nc.x_min = -540;
-    nc.x_max = 0;
-    nc.y_min = -40;
-    nc.y_max = 30;
-    for (std::size_t i = 0; i < loops.size(); ++i) {
-      const json& b = loops[i]["bode"];
-      const std::string lab = loops[i]["label"].get<std::string>();
-      mag.series.push_back(series(lab, as_vector(b["w_rad_s"]), as_vector(b["mag_db"]), {}, "lines", "", colour(i)));
-      ph.series.push_back(series(lab, as_vector(b["w_rad_s"]), as_vector(b["phase_deg"]), {}, "lines", "", colour(i)));
-      nc.series.push_back(series(lab, as_vector(b["phase_deg"]), as_vector(b["mag_db"]), {}, "lines", "", colour(i)));
-    }
-    bode.panels = {mag, ph};
-    nichols.panels = {nc};
-    keep(plot::write_figure(dir, "bode", bode));
-    keep(plot::write_figure(dir, "nichols", nichols));
+    std::snprintf(t, sizeof t, "%s: pilot's view theta/stick at +%.0f ms (exact delay)", model.c_str(),
+                  num(loops[0]["bode"]["additional_delay_s"]) * 1000);
+    std::vector<std::pair<std::string, json>> bodes;
+    for (const auto& l : loops) bodes.emplace_back(l["label"].get<std::string>(), l["bode"]);
+    for (const auto& p : write_bode_and_nichols(dir, t, bodes)) files.push_back(p);
   }
   if (doc["simulation"].contains("skipped")) return files;
   // Simulated RMSTE and RMSDE with their 90 % confidence intervals.
   {
-    plot::Figure f;
-    f.title = model + ": simulated tracking (crossover pilot, 90% CI)";
-    f.height_px = 700;
-    plot::Panel te = panel("added delay (ms)", "RMSTE (deg)"), de = panel("added delay (ms)", "RMSDE (deg)");
-    for (std::size_t i = 0; i < loops.size(); ++i) {
-      const json& pts = loops[i]["monte_carlo"]["points"];
-      std::vector<double> x, m1, c1, m2, c2;
-      for (const auto& p : pts) {
-        x.push_back(num(p["additional_delay_ms"]));
-        m1.push_back(num(p["rmste_deg"]["mean"]));
-        c1.push_back(num(p["rmste_deg"]["ci90"]));
-        m2.push_back(num(p["rmsde_deg"]["mean"]));
-        c2.push_back(num(p["rmsde_deg"]["ci90"]));
-      }
-      const std::string lab = loops[i]["label"].get<std::string>();
-      te.series.push_back(series(lab, x, m1, c1, "linespoints", "", colour(i)));
-      de.series.push_back(series(lab, x, m2, c2, "linespoints", "", colour(i)));
-    }
-    f.panels = {te, de};
-    keep(plot::write_figure(dir, "rms_errors", f));
+    std::vector<std::pair<std::string, json>> pts;
+    for (const auto& l : loops) pts.emplace_back(l["label"].get<std::string>(), l["monte_carlo"]["points"]);
+    for (const auto& p : write_rms_figure(dir, "rms_errors", model + ": simulated tracking (crossover pilot, 90% CI)", pts))
+      files.push_back(p);
   }
   // One pass of each loop: theta_T, theta_D, theta_pred and the stick.
-  for (std::size_t i = 0; i < loops.size(); ++i) {
-    const json& h = loops[i]["time_history"];
+  for (const auto& l : loops) {
     char t[200];
-    std::snprintf(t, sizeof t, "%s %s: one pass at +%.0f ms", model.c_str(), loops[i]["title"].get<std::string>().c_str(),
-                  num(h["additional_delay_s"]) * 1000);
-    plot::Figure f;
-    f.title = t;
-    f.height_px = 650;
-    plot::Panel a = panel("t (s)", "pitch (deg)"), b = panel("t (s)", "stick");
-    const std::vector<double> ts = as_vector(h["t_s"]);
-    a.series = {series("theta_T (task)", ts, as_vector(h["theta_T_deg"]), {}, "lines", "", "#000000", 1.5),
-                series("theta_D (delayed)", ts, as_vector(h["theta_D_deg"]), {}, "lines", "", "#1f77b4", 1.5),
-                series("theta_pred (shown)", ts, as_vector(h["theta_pred_deg"]), {}, "lines", "2", "#d62728", 1.5)};
-    b.series = {series("stick", ts, as_vector(h["stick"]), {}, "lines", "", "#2ca02c", 1.5)};
-    f.panels = {a, b};
-    keep(plot::write_figure(dir, "time_history_" + loops[i]["label"].get<std::string>(), f));
+    std::snprintf(t, sizeof t, "%s %s: one pass at +%.0f ms", model.c_str(), l["title"].get<std::string>().c_str(),
+                  num(l["time_history"]["additional_delay_s"]) * 1000);
+    for (const auto& p : write_time_history_figure(dir, "time_history_" + l["label"].get<std::string>(), t, l["time_history"]))
+      files.push_back(p);
   }
   return files;
 }
