@@ -104,3 +104,6 @@ set_tests_properties(study_contracts PROPERTIES TIMEOUT 900)
 add_test(NAME study_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/study_browser.py
          $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/study_browser_work)
 set_tests_properties(study_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+add_test(NAME plot_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/plot_contracts.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/plot_work ${CMAKE_SOURCE_DIR}/src/sim/examples)
+set_tests_properties(plot_contracts PROPERTIES TIMEOUT 300)

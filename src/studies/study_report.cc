@@ -235,7 +235,7 @@ std::string study_html(const json& doc, const fs::path& plots_dir) {
     h << "<h3>" << esc(l["title"].get<std::string>()) << "</h3>\n<table><tr><th>added ms</th><th>omega_180</th><th>omega_BW</th>"
          "<th>limited by</th><th>tau_p (s)</th><th>Level</th><th>CHR eq. 2.16</th></tr>\n";
     for (const auto& p : l["bandwidth"])
-      h << "<tr><td>" << fmt(p["delay_s"], "%.4f").substr(0, 0) << fmt(json(p["delay_s"].get<double>() * 1000), "%.1f")
+      h << "<tr><td>" << fmt(json(p["delay_s"].get<double>() * 1000), "%.1f")
         << "</td><td>" << fmt(p["omega_180_rad_s"], "%.4f") << "</td><td>" << fmt(p["omega_bw_rad_s"], "%.4f") << "</td><td>"
         << (p["limited_by"].is_string() ? esc(p["limited_by"].get<std::string>()) : "&ndash;") << "</td><td>"
         << fmt(p["tau_p_s"], "%.4f") << "</td><td>"
