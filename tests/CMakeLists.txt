@@ -121,3 +121,15 @@ add_test(NAME slurm_array
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.py
           $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_array PROPERTIES TIMEOUT 150 SKIP_RETURN_CODE 77)
+# reckon study (issue 17): the report and its numbers against the individual
+# commands, shards, bad input; the report in headless Chromium (skipped, 77,
+# without it).
+add_test(NAME study_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/study_contracts.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/study_work)
+set_tests_properties(study_contracts PROPERTIES TIMEOUT 900)
+add_test(NAME study_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/study_browser.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/study_browser_work)
+set_tests_properties(study_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+add_test(NAME plot_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/plot_contracts.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/plot_work ${CMAKE_SOURCE_DIR}/src/sim/examples)
+set_tests_properties(plot_contracts PROPERTIES TIMEOUT 300)

@@ -13,4 +13,5 @@ void register_sim_commands(CLI::App& app);     // simulate, sweep [merge], repro
 void register_link_study_commands(CLI::App& app);  // reproduce link
 void register_record_commands(CLI::App& app);      // record list|export|check
 void register_identify_commands(CLI::App& app);    // identify loes|derivatives
+void register_study_commands(CLI::App& app);       // study [merge]
 }  // namespace reckon::cli

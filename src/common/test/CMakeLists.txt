@@ -1,4 +1,4 @@
-reckon_test(common_test SOURCES number_test.cc DEPS reckon_common)
+reckon_test(common_test SOURCES number_test.cc progress_test.cc DEPS reckon_common)
 reckon_test(common_inputs_test SOURCES error_line_test.cc json_file_test.cc limits_test.cc output_file_test.cc
             DEPS reckon_common)
 
