@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "common/error.h"
+#include "common/json_file.h"
 #include "common/progress.h"
 #include "hq/category.h"
 #include "studies/study.h"
@@ -71,15 +72,7 @@ void study(const StudyArgs& a) {
 
 void merge(const std::vector<std::string>& files, const std::string& out, bool as_json) {
   std::vector<json> docs;
-  for (const std::string& f : files) {
-    std::ifstream in(f);
-    if (!in) throw InputError("FILES", f, "cannot be read");
-    try {
-      docs.push_back(json::parse(in));
-    } catch (const std::exception& ex) {
-      throw InputError(f, "JSON", ex.what());
-    }
-  }
+  for (const std::string& f : files) docs.push_back(read_json_file("FILES", f));
   const json doc = studies::merge_study_shards(docs, files);
   print_outcome(doc, studies::write_study(out, doc), as_json);
 }
