@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/json_file.h"
+#include "common/output_file.h"
 #include "hq/charts.h"
 #include "hq/neal_smith_levels.h"
 #include "plot/chart.h"
@@ -53,10 +55,6 @@ std::string fmt(const json& v, const char* f) {
 }
 
 std::string level_text(const json& v) { return v.is_number() ? std::to_string(v.get<int>()) : "&ndash;"; }
-
-void check_written(std::ofstream& out, const fs::path& p) {
-  if (!out) throw InputError("--out", p.string(), "cannot be written");
-}
 
 std::string crossing_cell(const json& c) {
   const std::string s = c["status"].get<std::string>();
@@ -357,31 +355,24 @@ std::string study_html(const json& doc, const fs::path& plots_dir) {
 }
 
 StudyFiles write_study(const fs::path& dir, const json& doc) {
-  std::error_code ec;
-  fs::create_directories(dir / "plots", ec);
-  if (ec) throw InputError("--out", dir.string(), "cannot create the folder: " + ec.message());
+  // study.json first: a NaN in it is a failure to report, not a null to print.
+  const std::string non_finite = first_non_finite(doc);
+  if (!non_finite.empty()) throw NumericalError("study." + non_finite + " is not a finite number");
+  make_output_folder("--out", (dir / "plots").string());
   StudyFiles files;
   files.json = dir / "study.json";
-  {
-    std::ofstream out(files.json);
-    out << doc.dump(1, ' ', false, json::error_handler_t::replace) << "\n";
-    check_written(out, files.json);
-  }
+  write_output_file("--out", files.json.string(), doc.dump(1, ' ', false, json::error_handler_t::replace) + "\n");
   if (!doc["simulation"].contains("skipped")) {
-    fs::create_directories(dir / "experiments", ec);
+    make_output_folder("--out", (dir / "experiments").string());
     for (const auto& l : doc["loops"]) {
       const fs::path p = dir / l["monte_carlo"]["experiment_file"].get<std::string>();
-      std::ofstream out(p);
-      out << l["monte_carlo"]["experiment_toml"].get<std::string>();
-      check_written(out, p);
+      write_output_file("--out", p.string(), l["monte_carlo"]["experiment_toml"].get<std::string>());
       files.experiments.push_back(p);
     }
   }
   files.plots = write_study_plots(dir / "plots", doc);
   files.report = dir / "report.html";
-  std::ofstream out(files.report);
-  out << study_html(doc, dir / "plots");
-  check_written(out, files.report);
+  write_output_file("--out", files.report.string(), study_html(doc, dir / "plots"));
   return files;
 }
 
