@@ -41,13 +41,26 @@ void BM_BandwidthPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_BandwidthPoint)->Unit(benchmark::kMicrosecond);
 
+// 41 delays 0:0.01:0.4 through one hq::BandwidthSweep (one factorisation
+// and one walk, what `reckon hq bandwidth --delays` runs), and the same
+// delays as 41 separate hq::bandwidth calls.
 void BM_BandwidthSweep41(benchmark::State& state) {
+  const lti::StateSpace p = plant("vra-105");
+  for (auto _ : state) {
+    const hq::BandwidthSweep sweep{lti::DelayedSystem(p)};
+    for (int k = 0; k <= 40; ++k) benchmark::DoNotOptimize(sweep.at(0.01 * k));
+  }
+  state.SetItemsProcessed(state.iterations() * 41);
+}
+BENCHMARK(BM_BandwidthSweep41)->Unit(benchmark::kMicrosecond);
+
+void BM_BandwidthSeparate41(benchmark::State& state) {
   const lti::StateSpace p = plant("vra-105");
   for (auto _ : state)
     for (int k = 0; k <= 40; ++k) benchmark::DoNotOptimize(hq::bandwidth(lti::DelayedSystem(p, 0.01 * k)));
   state.SetItemsProcessed(state.iterations() * 41);
 }
-BENCHMARK(BM_BandwidthSweep41)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BandwidthSeparate41)->Unit(benchmark::kMillisecond);
 
 void BM_NealSmithPoint(benchmark::State& state) {
   const lti::DelayedSystem sys(plant("vra-105"), 0.1);

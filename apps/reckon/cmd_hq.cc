@@ -2,6 +2,7 @@
 // time delay (thesis 2.4, 3.1). One JSON point per additional delay.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli_common.h"
@@ -54,8 +55,13 @@ void run_bandwidth(const HqInput& in, const studies::ModelSource& src, json* col
   opts.category = hq::parse_category(category_text);
   const HqLoop loop = make_loop(studies::load_model(src), in.compensator);
   json points = json::array();
+  // Without a compensator every delay is the same loop delayed further: one
+  // factorisation and one walk serve the sweep (hq::BandwidthSweep). A
+  // compensator's view changes with the delay it compensates.
+  std::optional<hq::BandwidthSweep> sweep;
+  if (loop.compensator.empty()) sweep.emplace(loop.at(0.0), opts);
   for (double d : in.delays()) {
-    json p = bandwidth_json(hq::bandwidth(loop.at(d), opts));
+    json p = bandwidth_json(sweep ? sweep->at(d) : hq::bandwidth(loop.at(d), opts));
     p["delay_s"] = d;
     p["total_delay_s"] = loop.model_delay_s + d;
     points.push_back(p);

@@ -1,5 +1,8 @@
 #include "hq_input.h"
 
+#include <filesystem>
+#include <fstream>
+
 #include "cli_common.h"
 #include "common/error.h"
 
@@ -9,8 +12,12 @@ void HqInput::add_to(CLI::App* cmd) {
   auto* a = cmd->add_option("--aircraft", model.aircraft, "built-in aircraft (reckon model list), optionally NAME:MODE");
   auto* m = cmd->add_option("--model", model_files,
                             "aircraft TOML or state-space JSON file; repeat it to analyse several models in one process");
+  auto* l = cmd->add_option("--models", model_list,
+                            "a file listing model files, one per line (# comments; relative paths from the list's folder)");
   a->excludes(m);
   m->excludes(a);
+  a->excludes(l);
+  l->excludes(a);
   auto* d = cmd->add_option("--delay", delay_text, "additional delay on top of the model's own, s");
   auto* ds = cmd->add_option("--delays", delays_text, "additional delays START:STOP:STEP, s");
   d->excludes(ds);
@@ -20,9 +27,27 @@ void HqInput::add_to(CLI::App* cmd) {
 }
 
 std::vector<studies::ModelSource> HqInput::sources() const {
-  if (model_files.empty()) return {model.source()};
+  if (model_files.empty() && model_list.empty()) return {model.source()};
   std::vector<studies::ModelSource> out;
   for (const std::string& f : model_files) out.push_back({model.aircraft, f});
+  if (!model_list.empty()) {
+    std::ifstream in(model_list);
+    if (!in) throw InputError("--models", model_list, "cannot read the list file");
+    const std::filesystem::path folder = std::filesystem::path(model_list).parent_path();
+    std::string line;
+    std::size_t listed = 0;
+    while (std::getline(in, line)) {
+      const auto hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos) continue;
+      line = line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
+      const std::filesystem::path p(line);
+      out.push_back({model.aircraft, p.is_absolute() ? line : (folder / p).string()});
+      ++listed;
+    }
+    if (listed == 0) throw InputError("--models", model_list, "the list names no model file");
+  }
   return out;
 }
 

@@ -17,6 +17,7 @@ using studies::make_loop;
 struct HqInput {
   ModelOptions model;                    // --aircraft, and --model when given once
   std::vector<std::string> model_files;  // --model FILE, repeatable
+  std::string model_list;                // --models LIST: one model file per line
   std::string delay_text;   // --delay S
   std::string delays_text;  // --delays START:STOP:STEP
   std::string compensator;  // --compensator SPEC
@@ -26,8 +27,8 @@ struct HqInput {
   // The additional delays asked for (default: 0). InputError for both/none
   // malformed or negative values.
   std::vector<double> delays() const;
-  // One source per --model (or the --aircraft); load_model() reports
-  // neither or both.
+  // One source per --model, then per line of --models (or the --aircraft);
+  // load_model() reports neither or both.
   std::vector<studies::ModelSource> sources() const;
 };
 

@@ -1,5 +1,6 @@
 #include "hq/bandwidth.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -7,6 +8,7 @@
 #include "hq/bandwidth_levels.h"
 #include "hq/chr_regression.h"
 #include "hq/response_walk.h"
+#include "hq/root_finding.h"
 
 namespace reckon::hq {
 
@@ -29,54 +31,85 @@ int last_downward_crossing(const std::vector<ResponseSample>& s, double w_limit,
 std::string to_string(BandwidthLimit l) { return l == BandwidthLimit::gain ? "gain" : "phase"; }
 
 BandwidthResult bandwidth(const lti::DelayedSystem& sys, const BandwidthOptions& opts) {
+  return BandwidthSweep(sys, opts).at(0.0);
+}
+
+BandwidthSweep::BandwidthSweep(const lti::DelayedSystem& sys, const BandwidthOptions& opts) : opts_(opts) {
+  if (!(opts.w_min_rad_s > 0) || !(opts.w_max_rad_s > opts.w_min_rad_s) || !std::isfinite(opts.w_max_rad_s))
+    throw InputError("w_max_rad_s", format_number(opts.w_max_rad_s), "analysis range must satisfy 0 < w_min < w_max");
+  require_nonzero_response(sys);
   if (!sys.is_stable(true))
     throw InputError("model", "unstable", "the Bandwidth criterion is undefined for a plant with right-half-plane "
                                           "poles (free integrators are allowed)");
-  if (!(opts.w_min_rad_s > 0) || !(opts.w_max_rad_s > opts.w_min_rad_s))
-    throw InputError("w_max_rad_s", format_number(opts.w_max_rad_s), "analysis range must satisfy 0 < w_min < w_max");
+  common_delay_s_ = min_path_delay_s(sys);
+  g1_ = FactoredResponse(sys).with_extra_delay(-common_delay_s_);
+  const double w0 = opts.w_min_rad_s;
+  const double anchor = sys.bode({w0}).phase_deg.at(0) + w0 * common_delay_s_ * kDeg;
+  ResponseWalk walk([this](double w) { return g1_(w); }, w0, anchor, max_path_delay_s(sys) - common_delay_s_);
+  walk.extend_to(2.0 * opts.w_max_rad_s);
+  grid_ = walk.samples();
+  while (grid_[i_max_].w_rad_s < opts.w_max_rad_s) ++i_max_;
+}
+
+BandwidthResult BandwidthSweep::at(double extra_delay_s) const {
+  if (!(extra_delay_s >= 0) || !std::isfinite(extra_delay_s))
+    throw InputError("delay_s", format_number(extra_delay_s), "must be finite and >= 0");
+  const BandwidthOptions& opts = opts_;
+  const double tau = common_delay_s_ + extra_delay_s;
+  const std::vector<ResponseSample>& s = grid_;
+  // The exact-delay phase at a grid sample, and at any w continued from the
+  // sample `from` below it (G1 turns by at most 2 deg across a step).
+  auto phase = [&](std::size_t i) { return s[i].phase_deg - s[i].w_rad_s * tau * kDeg; };
+  auto phase_at = [&](std::size_t from, double w) {
+    return s[from].phase_deg + std::arg(g1_(w) * std::conj(s[from].g)) * kDeg - w * tau * kDeg;
+  };
+  auto mag_at = [&](double w) { return 10.0 * std::log10(std::norm(g1_(w))); };
+  // Brent on ln w inside [a, b] (b within the step above sample `from`).
+  auto refine = [](double a, double b, const auto& f) {
+    return std::exp(brent_root([&](double lnw) { return f(std::exp(lnw)); }, std::log(a), std::log(b), 1e-14));
+  };
+  // The sample at or below w (w inside the grid).
+  auto below = [&](double w) {
+    auto it = std::upper_bound(s.begin(), s.end(), w, [](double x, const ResponseSample& y) { return x < y.w_rad_s; });
+    return static_cast<std::size_t>(it - s.begin()) - 1;
+  };
 
   BandwidthResult r;
   r.category = opts.category;
   auto why = [&r](const std::string& key, const std::string& text) { r.reasons.emplace_back(key, text); };
+  const double phase_start = phase(0);
 
-  ResponseWalk walk(sys, opts.w_min_rad_s);
-  const double phase_start = walk.last().phase_deg;
-
-  // omega_180: the first downward crossing of -180 deg.
+  // omega_180: the first downward crossing of -180 deg below w_max.
   int i180 = -1;
   if (phase_start > -180.0) {
-    while (walk.last().w_rad_s < opts.w_max_rad_s) {
-      walk.step();
-      const auto& s = walk.samples();
-      if (s.back().phase_deg <= -180.0) {
-        i180 = static_cast<int>(s.size()) - 2;
+    for (std::size_t i = 0; i + 1 < s.size() && s[i].w_rad_s < opts.w_max_rad_s; ++i)
+      if (phase(i + 1) <= -180.0) {
+        i180 = static_cast<int>(i);
         break;
       }
-    }
   }
-  auto phase_minus = [](double target) {
-    return [target](const ResponseSample& x) { return x.phase_deg - target; };
-  };
-  double w_limit = walk.last().w_rad_s * 2;  // search range for the bandwidth crossings
+  // The search range for the bandwidth crossings: below omega_180, or the
+  // whole walked range when there is none.
+  double w_limit = s[i_max_].w_rad_s * 2;
+  std::size_t n_scan = i_max_ + 1;
   if (i180 >= 0) {
-    const auto a = walk.samples()[i180], b = walk.samples()[i180 + 1];
-    const double w180 = refine_crossing(walk, a, b, phase_minus(-180.0));
+    const auto a = static_cast<std::size_t>(i180);
+    const double w180 = refine(s[a].w_rad_s, s[a + 1].w_rad_s, [&](double w) { return phase_at(a, w) + 180.0; });
     r.omega_180_rad_s = w180;
     w_limit = w180;
-    walk.extend_to(2.0 * w180);
-    const double phi2 = walk.at(2.0 * w180).phase_deg;
+    n_scan = s.size();
+    const double phi2 = phase_at(below(2.0 * w180), 2.0 * w180);
     r.tau_p_s = -(phi2 + 180.0) / (kDeg * 2.0 * w180);  // eq. 2.14
 
     // omega_BW_gain: 6 dB above the gain at omega_180, searched below omega_180.
-    const double target_db = walk.at(w180).mag_db + 6.0;
+    const double target_db = mag_at(w180) + 6.0;
     auto gain_minus = [target_db](const ResponseSample& x) { return x.mag_db - target_db; };
-    const int ig = last_downward_crossing(walk.samples(), w180, gain_minus);
+    const int ig = last_downward_crossing(s, w180, gain_minus);
     if (ig >= 0) {
-      const auto ga = walk.samples()[ig];
-      const auto gb = walk.samples()[ig + 1];
+      const auto g = static_cast<std::size_t>(ig);
       // Keep the bracket below omega_180.
-      const ResponseSample gb2 = gb.w_rad_s > w180 ? walk.at(ga, w180) : gb;
-      r.omega_bw_gain_rad_s = refine_crossing(walk, ga, gb2, gain_minus);
+      const double wb = std::min(s[g + 1].w_rad_s, w180);
+      r.omega_bw_gain_rad_s = refine(s[g].w_rad_s, wb, [&](double w) { return mag_at(w) - target_db; });
     } else {
       why("omega_bw_gain_rad_s", "the gain never exceeds the gain at omega_180 by 6 dB above w_min");
     }
@@ -91,11 +124,12 @@ BandwidthResult bandwidth(const lti::DelayedSystem& sys, const BandwidthOptions&
   }
 
   // omega_BW_phase: the last downward crossing of -135 deg below omega_180.
-  const int ip = last_downward_crossing(walk.samples(), w_limit, phase_minus(-135.0));
+  int ip = -1;
+  for (std::size_t i = 0; i + 1 < n_scan && s[i].w_rad_s < w_limit; ++i)
+    if (phase(i) + 135.0 >= 0 && phase(i + 1) + 135.0 < 0) ip = static_cast<int>(i);
   if (ip >= 0) {
-    const auto pa = walk.samples()[ip];
-    const auto pb = walk.samples()[ip + 1];
-    r.omega_bw_phase_rad_s = refine_crossing(walk, pa, pb, phase_minus(-135.0));
+    const auto a = static_cast<std::size_t>(ip);
+    r.omega_bw_phase_rad_s = refine(s[a].w_rad_s, s[a + 1].w_rad_s, [&](double w) { return phase_at(a, w) + 135.0; });
   } else if (phase_start < -135.0) {
     why("omega_bw_phase_rad_s", "the phase is already below -135 deg at the lowest analysed frequency");
   } else {

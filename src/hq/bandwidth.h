@@ -7,6 +7,8 @@
 #include <string>
 
 #include "hq/category.h"
+#include "hq/factored_response.h"
+#include "hq/response_walk.h"
 #include "lti/delayed_system.h"
 
 namespace reckon::hq {
@@ -50,8 +52,31 @@ struct BandwidthResult {
 
 // Throws InputError for an unstable rational part (poles in the right half
 // plane; free integrators are allowed) since the open-loop response then says
-// nothing about the steady-state gain and phase the criterion reads.
+// nothing about the steady-state gain and phase the criterion reads, and for
+// a response that is identically zero.
 BandwidthResult bandwidth(const lti::DelayedSystem& sys, const BandwidthOptions& opts = {});
+
+// The criterion over added delays of one system: sys.with_extra_delay(d) for
+// every d, at the cost of one factorisation and one frequency walk. The delay
+// every path shares (sys's least path delay plus d) is kept out of the walk:
+// the walk samples the rest, G1 = G e^{jw tau_common}, with its 2 deg /
+// 0.5 dB guards, and each delay's phase is G1's minus w tau exactly, so a
+// crossing is bracketed by a sign change on that grid (the delay's phase is
+// monotone, G1's turns by at most 2 deg per step) and refined by Brent's
+// method on the exact-delay phase or gain. at(d) equals bandwidth() of the
+// delayed system to round-off; bandwidth() is at(0).
+class BandwidthSweep {
+ public:
+  explicit BandwidthSweep(const lti::DelayedSystem& sys, const BandwidthOptions& opts = {});
+  BandwidthResult at(double extra_delay_s) const;
+
+ private:
+  BandwidthOptions opts_;
+  double common_delay_s_ = 0.0;
+  FactoredResponse g1_;               // G without the common delay
+  std::vector<ResponseSample> grid_;  // G1 walked from w_min to 2 w_max
+  std::size_t i_max_ = 0;             // the first sample at or above w_max
+};
 
 std::string to_string(BandwidthLimit l);
 

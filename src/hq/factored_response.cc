@@ -1,7 +1,9 @@
 #include "hq/factored_response.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 
@@ -25,11 +27,33 @@ FactoredResponse::FactoredResponse(const lti::DelayedSystem& sys) {
       p.H.resize(static_cast<std::size_t>(n * n));
       for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j) p.H[static_cast<std::size_t>(i * n + j)] = j >= i - 1 ? H(i, j) : 0.0;
+      p.h_norm = H.norm();
+      p.cb_norm = b.norm() * c.norm();
       p.b.assign(b.data(), b.data() + n);
       p.c.assign(c.data(), c.data() + n);
     }
     paths_.push_back(std::move(p));
   }
+}
+
+double FactoredResponse::tail_bound(double w) const {
+  double bound = 0.0;
+  for (const Path& p : paths_) {
+    if (p.n > 0 && !(w > p.h_norm)) return std::numeric_limits<double>::infinity();
+    bound += std::abs(p.d) + (p.n > 0 ? p.cb_norm / (w - p.h_norm) : 0.0);
+  }
+  return bound;
+}
+
+double FactoredResponse::tail_lower_bound(double w) const {
+  double sum_d = 0.0, max_d = 0.0, tails = 0.0;
+  for (const Path& p : paths_) {
+    if (p.n > 0 && !(w > p.h_norm)) return 0.0;
+    sum_d += std::abs(p.d);
+    max_d = std::max(max_d, std::abs(p.d));
+    if (p.n > 0) tails += p.cb_norm / (w - p.h_norm);
+  }
+  return std::max(0.0, max_d - (sum_d - max_d) - tails);
 }
 
 FactoredResponse FactoredResponse::with_extra_delay(double extra_delay_s) const {
@@ -92,6 +116,64 @@ cd FactoredResponse::operator()(double w) const {
   cd g = 0.0;
   for (const Path& p : paths_) g += rational(p, w) * std::polar(1.0, -w * p.delay_s);
   return g;
+}
+
+FactoredColumns::FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, const lti::Matrix& c)
+    : n_(static_cast<int>(A.rows())), k_(static_cast<int>(B.cols())) {
+  RECKON_DEMAND(A.cols() == A.rows() && B.rows() == A.rows() && c.rows() == 1 && c.cols() == A.rows(),
+                "FactoredColumns: A n x n, B n x k, c 1 x n");
+  if (n_ == 0) return;
+  const Eigen::HessenbergDecomposition<lti::Matrix> hd(A);
+  const lti::Matrix Q = hd.matrixQ();
+  const lti::Matrix H = hd.matrixH();
+  const lti::Matrix b = Q.transpose() * B;
+  const lti::Matrix cq = c * Q;
+  const auto n = static_cast<Eigen::Index>(n_), k = static_cast<Eigen::Index>(k_);
+  H_.resize(static_cast<std::size_t>(n * n));
+  B_.resize(static_cast<std::size_t>(n * k));
+  c_.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) H_[static_cast<std::size_t>(i * n + j)] = j >= i - 1 ? H(i, j) : 0.0;
+    for (Eigen::Index j = 0; j < k; ++j) B_[static_cast<std::size_t>(i * k + j)] = b(i, j);
+    c_[static_cast<std::size_t>(i)] = cq(0, i);
+  }
+}
+
+void FactoredColumns::operator()(double w, cd* out) const {
+  const int n = n_, k = k_;
+  for (int j = 0; j < k; ++j) out[j] = 0.0;
+  if (n == 0) return;
+  thread_local std::vector<cd> scratch;
+  const auto need = static_cast<std::size_t>(n * n + n * k);
+  if (scratch.size() < need) scratch.resize(need);
+  cd* m = scratch.data();
+  cd* x = m + n * n;  // n x k, row-major
+  for (int i = 0; i < n; ++i) {
+    const int j0 = i > 0 ? i - 1 : 0;
+    for (int j = j0; j < n; ++j) m[i * n + j] = -H_[static_cast<std::size_t>(i * n + j)];
+    m[i * n + i] += cd(0.0, w);
+    for (int j = 0; j < k; ++j) x[i * k + j] = B_[static_cast<std::size_t>(i * k + j)];
+  }
+  for (int r = 0; r + 1 < n; ++r) {
+    cd* r0 = m + r * n;
+    cd* r1 = m + (r + 1) * n;
+    if (r1[r] == 0.0) continue;
+    if (norm2(r1[r]) > norm2(r0[r])) {
+      for (int j = r; j < n; ++j) std::swap(r0[j], r1[j]);
+      for (int j = 0; j < k; ++j) std::swap(x[r * k + j], x[(r + 1) * k + j]);
+    }
+    const cd f = divide(r1[r], r0[r]);
+    for (int j = r + 1; j < n; ++j) r1[j] -= f * r0[j];
+    for (int j = 0; j < k; ++j) x[(r + 1) * k + j] -= f * x[r * k + j];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    for (int j = 0; j < k; ++j) {
+      cd sum = x[i * k + j];
+      for (int q = i + 1; q < n; ++q) sum -= m[i * n + q] * x[q * k + j];
+      x[i * k + j] = divide(sum, m[i * n + i]);
+      out[j] += c_[static_cast<std::size_t>(i)] * x[i * k + j];
+    }
+  }
 }
 
 }  // namespace reckon::hq

@@ -5,9 +5,11 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
 #include "common/error.h"
 #include "hq/factored_response.h"
+#include "hq/grid_maximum.h"
 #include "hq/neal_smith_levels.h"
 #include "hq/response_walk.h"
 #include "hq/root_finding.h"
@@ -47,6 +49,37 @@ struct Loop {
   // The loop the stability check sees: the pilot with his high-frequency
   // roll-off p/(s + p) (NealSmithOptions::stability_pole_rad_s; 0 = none).
   double stability_pole = 0;
+  // An upper bound on |L_rolled_off(jw')| for every w' >= w: the plant's
+  // (FactoredResponse::tail_bound) times the sup over [w, inf) of each
+  // pilot factor's magnitude (each monotone in w).
+  double tail_bound(double w) const {
+    double b = response.tail_bound(w) * std::abs(gain);
+    const double lead_lag_w = std::sqrt((1.0 + w * w * tau1 * tau1) / (1.0 + w * w * tau2 * tau2));
+    if (stability_pole > 0) {
+      const double roll_w = stability_pole / std::hypot(stability_pole, w);
+      // Lead/lag and roll-off together when tau2 = 0 (their product is then monotone).
+      if (tau2 == 0) b *= std::max(lead_lag_w * roll_w, stability_pole * tau1);
+      else b *= std::max(lead_lag_w, tau1 / tau2) * roll_w;
+    } else {
+      b *= tau2 == 0 ? (tau1 == 0 ? 1.0 : std::numeric_limits<double>::infinity()) : std::max(lead_lag_w, tau1 / tau2);
+    }
+    if (integrator) b *= std::sqrt(1.0 / (w * w) + 25.0);
+    return b;
+  }
+  // A lower bound on the same for every w' >= w (0 when none is known).
+  double tail_lower_bound(double w) const {
+    double b = response.tail_lower_bound(w) * std::abs(gain);
+    if (b == 0) return 0;
+    const double lead_lag_w = std::sqrt((1.0 + w * w * tau1 * tau1) / (1.0 + w * w * tau2 * tau2));
+    if (stability_pole > 0) {
+      if (tau2 != 0) return 0;  // the roll-off takes the loop to zero
+      b *= std::min(lead_lag_w * stability_pole / std::hypot(stability_pole, w), stability_pole * tau1);
+    } else {
+      b *= tau2 == 0 ? lead_lag_w : std::min(lead_lag_w, tau1 / tau2);
+    }
+    if (integrator) b *= 5.0;  // |(5jw + 1)/jw| > 5
+    return b;
+  }
   cd open_rolled_off(double w) const {
     const cd l = open(w);
     return stability_pole > 0 ? l * stability_pole / cd(stability_pole, w) : l;
@@ -72,13 +105,29 @@ bool closed_loop_stable(const Loop& loop, int k, double w_lo, double w_bw) {
   const double max_delay = max_path_delay_s(loop.plant) + loop.pilot_delay_s;
   ResponseWalk walk(f, w_lo, std::arg(f(w_lo)) * kDeg, max_delay);
   double w_end = std::max(1e3, 100 * w_bw);
+  auto stable_for = [k](double change) { return std::abs(k * kPi - 2 * change) < kPi; };
   while (walk.last().w_rad_s < w_end || std::abs(walk.last().g - 1.0) > 0.5) {
+    // Where |L(w')| <= B < 1 for every higher w' (loop.tail_bound), 1 + L
+    // stays in the right half plane: the rest of the walk can only move
+    // its argument to some t in [-asin B, asin B]. When the verdict is the
+    // same at both ends of that range it is the full walk's: stop.
+    const double bound = loop.tail_bound(walk.last().w_rad_s);
+    if (bound < 1) {
+      const double t = std::asin(bound);
+      const double base = (walk.last().phase_deg - walk.samples().front().phase_deg) / kDeg - std::arg(walk.last().g);
+      if (stable_for(base - t) == stable_for(base + t)) return stable_for(base + t);
+    }
+    // Where |L(w')| > 1 for every higher w' and the delay turns L without
+    // end, 1 + L encircles the origin again each 2 pi / tau: the count the
+    // walk would reach grows without bound, so the loop is unstable (a
+    // neutral delay loop whose high-frequency gain exceeds one).
+    if (max_delay > 0 && loop.tail_lower_bound(walk.last().w_rad_s) > 1) return false;
     walk.step();
+    if (walk.steps() % 4096 == 0) walk.forget_between();
     if (walk.last().w_rad_s > 1e5) break;
   }
-  const double change = (walk.last().phase_deg - walk.samples().front().phase_deg) / kDeg;
-  const double extra = k * kPi - 2 * change;  // 2 pi per pair of unstable roots
-  return std::abs(extra) < kPi;
+  // 2 pi of the argument per pair of unstable roots.
+  return stable_for((walk.last().phase_deg - walk.samples().front().phase_deg) / kDeg);
 }
 
 }  // namespace
@@ -141,6 +190,15 @@ struct PilotSearch {
   double wbw;
   double w_res_max;  // the resonance is searched up to here
 
+  // The grid's least (sign -1) or largest (sign +1) |theta/theta_c|^2 over
+  // indices first..last and the first index where it occurs (grid_maximum.h:
+  // every 8th of the 800 points per decade, then the points around each
+  // coarse extremum).
+  std::pair<std::size_t, double> grid_extremum(std::size_t first, std::size_t last, double sign) const {
+    const auto [i, v] = grid_maximum(first, last, 8, [&](std::size_t k) { return sign * closed_norm(k); });
+    return {i, sign * v};
+  }
+
   void set_pilot(double phi) const {
     const auto [t1, t2] = neal_smith_lead_lag(phi, wbw);
     loop.tau1 = t1;
@@ -152,21 +210,21 @@ struct PilotSearch {
 
   // The least |theta/theta_c| for w <= wbw, refined by golden section at an
   // interior minimum; its frequency in *w_at when asked.
-  double droop(double phi, double* w_at = nullptr) const {
+  double closed_norm(std::size_t i) const { return loop.closed_norm_fixed(grid.w[i], grid.fixed[i]); }
+
+  // With `band` set, the golden-section refinement runs only when the grid's
+  // minimum is within *band dB above `against`: refining lowers the minimum
+  // by far less than that (the curvature over one 1/800-decade cell), so
+  // the sign of droop - against is the refined one's either way. The
+  // root scan needs only that sign; Brent then uses the refined droop.
+  double droop(double phi, double* w_at = nullptr, const double* band = nullptr, double against = 0.0) const {
     set_pilot(phi);
-    double m_abs = std::numeric_limits<double>::infinity();
-    int im = 0;
-    for (int i = 0; i <= grid.i_bw; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const double c = loop.closed_norm_fixed(grid.w[k], grid.fixed[k]);
-      if (c < m_abs) {
-        m_abs = c;
-        im = i;
-      }
-    }
+    const auto [im_, m_abs] = grid_extremum(0, static_cast<std::size_t>(grid.i_bw), -1.0);
+    const int im = static_cast<int>(im_);
     double m = 10.0 * std::log10(m_abs);
     const auto km = static_cast<std::size_t>(im);
-    if (im > 0 && im < grid.i_bw) {
+    const bool refine = !band || (m - against >= 0 && m - against <= *band);
+    if (refine && im > 0 && im < grid.i_bw) {
       const double x = golden_maximum([this](double lw) { return -loop.closed_db(std::exp(lw)); }, std::log(grid.w[km - 1]),
                                       std::log(grid.w[km + 1]), 1e-12);
       m = std::min(m, loop.closed_db(std::exp(x)));
@@ -184,16 +242,12 @@ struct PilotSearch {
   double resonance(double phi, double* w_at) const {
     double w_droop = 0;
     droop(phi, &w_droop);
-    double m_abs = -std::numeric_limits<double>::infinity();
+    std::size_t first = 0, last = 0;
+    while (first < grid.w.size() && grid.w[first] < w_droop) ++first;
+    while (last + 1 < grid.w.size() && grid.w[last + 1] <= w_res_max) ++last;
     std::size_t im = 0;
-    for (std::size_t i = 0; i < grid.w.size() && grid.w[i] <= w_res_max; ++i) {
-      if (grid.w[i] < w_droop) continue;
-      const double c = loop.closed_norm_fixed(grid.w[i], grid.fixed[i]);
-      if (c > m_abs) {
-        m_abs = c;
-        im = i;
-      }
-    }
+    double m_abs = -std::numeric_limits<double>::infinity();
+    if (first <= last && first < grid.w.size()) std::tie(im, m_abs) = grid_extremum(first, last, 1.0);
     double m = 10.0 * std::log10(m_abs);
     *w_at = grid.w[im];
     if (im > 0 && im + 1 < grid.w.size() && grid.w[im - 1] >= w_droop && grid.w[im + 1] <= w_res_max) {
@@ -231,14 +285,15 @@ struct Candidates {
 
 // Every root of f over the ranges: sign changes on 120 steps per range,
 // refined by Brent; visit(root) for each.
-template <class F, class Visit>
-void for_each_root(const std::vector<std::pair<double, double>>& ranges, const F& f, const Visit& visit) {
+// scan(phi) has f(phi)'s sign (and is finite where f is), at less cost.
+template <class F, class S, class Visit>
+void for_each_root(const std::vector<std::pair<double, double>>& ranges, const F& f, const S& scan, const Visit& visit) {
   for (const auto& [lo, hi] : ranges) {
     const int n = 120;
-    double prev_phi = lo, prev = f(lo);
+    double prev_phi = lo, prev = scan(lo);
     for (int i = 1; i <= n; ++i) {
       const double phi = lo + (hi - lo) * i / n;
-      const double g = f(phi);
+      const double g = scan(phi);
       if ((prev > 0) != (g > 0) && std::isfinite(prev) && std::isfinite(g)) visit(brent_root(f, prev_phi, phi, 1e-9));
       prev_phi = phi;
       prev = g;
@@ -252,7 +307,11 @@ Candidates droop_solutions(const PilotSearch& search, const std::vector<std::pai
                            double droop_db, int integrators, double w_lo) {
   Candidates out;
   auto excess = [&search, droop_db](double phi) { return search.droop(phi) - droop_db; };
-  for_each_root(ranges, excess, [&](double root) {
+  auto excess_sign = [&search, droop_db](double phi) {
+    constexpr double kBandDb = 0.01;
+    return search.droop(phi, nullptr, &kBandDb, droop_db) - droop_db;
+  };
+  for_each_root(ranges, excess, excess_sign, [&](double root) {
     search.set_pilot(root);
     if (closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
       double w_res = 0;
@@ -276,7 +335,7 @@ std::optional<Candidate> relaxed_solution(const PilotSearch& search, const std::
     double w = 0;
     return search.resonance(phi, &w) - target_db;
   };
-  for_each_root(ranges, excess, [&](double root) {
+  for_each_root(ranges, excess, excess, [&](double root) {
     const double d = search.droop(root);
     search.set_pilot(root);
     if (d >= droop_db && d > best_droop && closed_loop_stable(search.loop, integrators, w_lo, search.wbw)) {
@@ -337,6 +396,7 @@ std::optional<double> closed_loop_damping(const lti::DelayedSystem& sys, const L
 }  // namespace
 
 NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions& opts) {
+  require_nonzero_response(sys);
   if (!sys.is_stable(true))
     throw InputError("model", "unstable", "the Neal-Smith criterion is undefined for a plant with right-half-plane poles");
   NealSmithResult r;

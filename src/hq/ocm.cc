@@ -4,10 +4,12 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <map>
 #include <numbers>
 
 #include "common/error.h"
 #include "hq/factored_response.h"
+#include "hq/grid_maximum.h"
 #include "hq/neal_smith_levels.h"
 #include "hq/response_walk.h"
 #include "hq/root_finding.h"
@@ -67,11 +69,16 @@ Matrix covariance_integral(const Matrix& A, const Matrix& W, double tau) {
   return Q;
 }
 
+struct Model;
+Eigen::Index n_chi(const Model& m);
+
 struct Model {
   Matrix A0, B0, E, Ce, Cy;
   int n_plant = 0;
   int iu = 0;  // index of u in chi
 };
+
+Eigen::Index n_chi(const Model& m) { return m.A0.rows(); }
 
 // The converged OCM: model, gains, Kalman filter, covariances, noise.
 struct Solution {
@@ -83,6 +90,7 @@ struct Solution {
 };
 
 Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
+  require_nonzero_response(sys);
   if (!sys.is_stable(true))
     throw InputError("model", "unstable", "the OCM pilot is undefined for a plant with right-half-plane poles");
   auto positive = [](const char* field, double v) {
@@ -135,8 +143,13 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
 
   // Control-rate weight g: the LQ gain on u gives the neuromuscular lag 1/L_u.
   const Matrix Q = m.Ce.transpose() * m.Ce;
-  auto gain_for = [&](double log10_g) {
-    return lti::lqr(m.A0, m.B0, Q, Matrix::Constant(1, 1, std::pow(10.0, log10_g))).K;
+  // Memoised: the bracket's lower end and Brent's answer are asked for again.
+  std::map<double, Matrix> gains;
+  auto gain_for = [&](double log10_g) -> Matrix {
+    auto it = gains.find(log10_g);
+    if (it == gains.end())
+      it = gains.emplace(log10_g, lti::lqr(m.A0, m.B0, Q, Matrix::Constant(1, 1, std::pow(10.0, log10_g))).K).first;
+    return it->second;
   };
   const double target_lu = 1.0 / o.neuromuscular_lag_s;
   // Bracket g in [1e-14, 1e8]. Near-cheap control on a larger internal model
@@ -256,17 +269,18 @@ OcmResult analyse(const lti::DelayedSystem& sys, const OcmOptions& o, const Solu
   //   f1 = K_x (sI - A_e)^{-1} B0, f2 = K_x (sI - A_e)^{-1} Phi B0.
   const Matrix Ac = Ae - Lk * m.Cy;
   const Matrix KxPhi = Kx * Phi;
-  auto factored = [](const Matrix& A, const Matrix& b, const Matrix& c) {
-    return FactoredResponse(lti::DelayedSystem(lti::StateSpace(A, b, c, Matrix::Zero(1, 1))));
-  };
-  const FactoredResponse fa = factored(Ac, m.B0, KxPhi), fn0 = factored(Ac, Lk.col(0), KxPhi),
-                         fn1 = factored(Ac, Lk.col(1), KxPhi), ff1 = factored(Ae, m.B0, Kx),
-                         ff2 = factored(Ae, Phi * m.B0, Kx);
+  Matrix through_ac(n_chi(m), 3), through_ae(n_chi(m), 2);
+  through_ac << m.B0, Lk.col(0), Lk.col(1);
+  through_ae << m.B0, Phi * m.B0;
+  const FactoredColumns fac(Ac, through_ac, KxPhi), fae(Ae, through_ae, Kx);
   auto pilot = [&](double w) -> cd {
+    cd a[3], f[2];
+    fac(w, a);
+    fae(w, f);
     const cd s(0, w);
     const cd d = std::polar(1.0, -w * tau);
-    const cd den = 1.0 + fa(w) * d + ff1(w) - d * ff2(w);
-    const cd num = -(fn0(w) + fn1(w) * s) * d;  // per [e, e_dot]
+    const cd den = 1.0 + a[0] * d + f[0] - d * f[1];
+    const cd num = -(a[1] + a[2] * s) * d;  // per [e, e_dot]
     return num / den / (s + Lu);
   };
   const FactoredResponse plant(sys);
@@ -295,11 +309,15 @@ OcmResult analyse(const lti::DelayedSystem& sys, const OcmOptions& o, const Solu
   }
   // Bacon-Schmidt measures.
   const double wc = *r.crossover_rad_s;
-  double peak = -std::numeric_limits<double>::infinity();
-  for (double w = 1e-2 * wc; w <= 30 * wc; w *= 1.002) {
-    const cd l = loop(w);
-    peak = std::max(peak, 20 * std::log10(std::abs(l / (1.0 + l))));
-  }
+  // The peak on the 1.002-ratio grid, found by grid_maximum (every 8th
+  // point, then the points around each coarse peak).
+  std::vector<double> grid;
+  for (double w = 1e-2 * wc; w <= 30 * wc; w *= 1.002) grid.push_back(w);
+  auto closed_db = [&](std::size_t i) {
+    const cd l = loop(grid[i]);
+    return 20 * std::log10(std::abs(l / (1.0 + l)));
+  };
+  const double peak = grid.empty() ? -std::numeric_limits<double>::infinity() : grid_maximum(0, grid.size() - 1, 8, closed_db).second;
   r.bacon_schmidt_resonance_db = peak;
   double comp = std::arg(pilot(wc) * std::exp(cd(0, wc * tau))) * kDeg;
   r.bacon_schmidt_compensation_deg = comp;

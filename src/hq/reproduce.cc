@@ -122,6 +122,7 @@ HqReproduction reproduce_hq(const std::filesystem::path& dir) {
 
   HqReproduction out;
   std::map<std::string, lti::StateSpace> plants;
+  std::map<std::string, BandwidthSweep> sweeps;
   for (const Flown& f : flown) {
     auto it = plants.find(f.config.aircraft);
     if (it == plants.end())
@@ -133,9 +134,15 @@ HqReproduction reproduce_hq(const std::filesystem::path& dir) {
     p.delay_s = f.delay_s;
     p.total_delay_s = plant.delay_s() + f.delay_s;
     p.flown_chr = f.chr;
-    BandwidthOptions bo;
-    bo.category = f.config.category;
-    p.bandwidth = bandwidth(sys, bo);
+    // One Bandwidth sweep per aircraft and category serves all its delays.
+    const std::string key = f.config.aircraft + "/" + to_string(f.config.category);
+    auto sw = sweeps.find(key);
+    if (sw == sweeps.end()) {
+      BandwidthOptions bo;
+      bo.category = f.config.category;
+      sw = sweeps.emplace(key, BandwidthSweep(lti::DelayedSystem(plant), bo)).first;
+    }
+    p.bandwidth = sw->second.at(f.delay_s);
     NealSmithOptions no;
     no.category = f.config.category;
     p.neal_smith = neal_smith(sys, no);

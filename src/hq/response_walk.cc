@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "hq/factored_response.h"
 #include "hq/root_finding.h"
+#include "lti/analysis.h"
 
 namespace reckon::hq {
 
@@ -23,6 +24,19 @@ double max_path_delay_s(const lti::DelayedSystem& sys) {
   return m;
 }
 
+double min_path_delay_s(const lti::DelayedSystem& sys) {
+  double m = max_path_delay_s(sys);
+  for (const auto& t : sys.terms()) m = std::min(m, t.sys.delay_s() + t.delay_s);
+  return m;
+}
+
+void require_nonzero_response(const lti::DelayedSystem& sys) {
+  for (const auto& t : sys.terms())
+    if (!lti::identically_zero(t.sys)) return;
+  throw InputError("model", "zero gain", "the response is identically zero (B, C or every Markov parameter C A^k B "
+                                         "and D are zero): no criterion can be read from it");
+}
+
 ResponseWalk::ResponseWalk(Response g, double w_start_rad_s, double anchor_phase_deg, double max_delay_s)
     : g_(std::move(g)), max_delay_s_(max_delay_s) {
   RECKON_DEMAND(w_start_rad_s > 0 && std::isfinite(w_start_rad_s),
@@ -32,6 +46,8 @@ ResponseWalk::ResponseWalk(Response g, double w_start_rad_s, double anchor_phase
   s.g = g_(w_start_rad_s);
   s.mag_db = 20.0 * std::log10(std::abs(s.g));
   s.phase_deg = anchor_phase_deg;
+  if (!std::isfinite(s.g.real()) || !std::isfinite(s.g.imag()) || !std::isfinite(anchor_phase_deg))
+    throw NumericalError("frequency walk: the response at " + format_number(w_start_rad_s) + " rad/s is not finite");
   samples_.push_back(s);
 }
 
@@ -60,6 +76,9 @@ ResponseSample ResponseWalk::at(double w_rad_s) const {
 }
 
 void ResponseWalk::step() {
+  if (++steps_ > kMaxSteps)
+    throw NumericalError("frequency walk did not converge: " + std::to_string(kMaxSteps) + " steps reached only " +
+                         format_number(samples_.back().w_rad_s) + " rad/s (a delay too large for the analysed range?)");
   const ResponseSample& p = samples_.back();
   double r = ratio_;
   // The delay alone turns the phase by w (r - 1) tau per step: bound it.
@@ -68,6 +87,8 @@ void ResponseWalk::step() {
     ResponseSample s = make(p.w_rad_s * r, p);
     const bool ok = std::abs(s.phase_deg - p.phase_deg) <= kMaxPhaseStepDeg &&
                     std::abs(s.mag_db - p.mag_db) <= kMaxGainStepDb;
+    if (!std::isfinite(s.g.real()) || !std::isfinite(s.g.imag()))
+      throw NumericalError("frequency walk: the response at " + format_number(s.w_rad_s) + " rad/s is not finite");
     if (ok || tries > 60 || r - 1.0 < 1e-9) {
       if (!std::isfinite(s.mag_db)) s.mag_db = -400.0;  // an exact zero on the axis
       samples_.push_back(s);
@@ -76,6 +97,10 @@ void ResponseWalk::step() {
     }
     r = 1.0 + (r - 1.0) * 0.5;
   }
+}
+
+void ResponseWalk::forget_between() {
+  if (samples_.size() > 2) samples_.erase(samples_.begin() + 1, samples_.end() - 1);
 }
 
 void ResponseWalk::extend_to(double w_rad_s) {

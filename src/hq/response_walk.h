@@ -14,6 +14,12 @@
 namespace reckon::hq {
 // The largest total delay of any path.
 double max_path_delay_s(const lti::DelayedSystem& sys);
+// The least: the delay every path shares.
+double min_path_delay_s(const lti::DelayedSystem& sys);
+// InputError ("model") for a response that is identically zero (every path's
+// Markov parameters and feedthrough zero): no criterion can be read from it,
+// and a walk on it would find no gain or phase to bound its steps.
+void require_nonzero_response(const lti::DelayedSystem& sys);
 }
 
 namespace reckon::hq {
@@ -38,12 +44,19 @@ class ResponseWalk {
   // The samples so far, increasing in frequency.
   const std::vector<ResponseSample>& samples() const { return samples_; }
   const ResponseSample& last() const { return samples_.back(); }
+  std::size_t steps() const { return steps_; }
   // Appends samples until last().w_rad_s >= w_rad_s. Steps are adaptive:
   // no more than 2 deg of phase or 0.5 dB of gain between neighbours, so the
   // continued phase cannot skip a turn.
   void extend_to(double w_rad_s);
-  // Appends one adaptive step.
+  // Appends one adaptive step. NumericalError when the response is not
+  // finite, or when the walk has taken kMaxSteps steps (a delay so large,
+  // or a response so nearly zero, that the guards allow no progress).
   void step();
+  static constexpr std::size_t kMaxSteps = 500000;
+  // Drops every sample but the first and the last (a walk that only needs
+  // its ends keeps its memory bounded).
+  void forget_between();
 
   // The response at w continued from the neighbouring sample `from` (which
   // must be within one grid step of w): phase_deg = from.phase_deg +
@@ -59,6 +72,7 @@ class ResponseWalk {
   double max_delay_s_ = 0.0;
   double ratio_ = 1.005;
   std::vector<ResponseSample> samples_;
+  std::size_t steps_ = 0;
 };
 
 // A downward or upward crossing f(sample) = 0 between two neighbouring samples.

@@ -17,12 +17,16 @@ Eigen::VectorXcd zeros(const StateSpace& sys_in, int output, int input) {
   const StateSpace sys = sys_in.siso(output, input);
   const auto n = sys.n_states();
   if (n == 0) return {};
+  // With B = 0 or C = 0 the channel is the constant D: no finite zeros (and
+  // Eigen's RealQZ does not return on the all-zero pencil this gives).
+  if (sys.B().isZero(0.0) || sys.C().isZero(0.0)) return {};
   // Finite generalised eigenvalues of the Rosenbrock pencil
   // [[A, B], [C, D]] - s [[I, 0], [0, 0]].
   Matrix M(n + 1, n + 1), N = Matrix::Zero(n + 1, n + 1);
   M << sys.A(), sys.B(), sys.C(), sys.D();
   N.topLeftCorner(n, n) = Matrix::Identity(n, n);
   Eigen::GeneralizedEigenSolver<Matrix> ges(M, N, false);
+  if (ges.info() != Eigen::Success) throw NumericalError("lti::zeros: the QZ iteration did not converge");
   const Eigen::VectorXcd alphas = ges.alphas();
   const Vector betas = ges.betas();
   const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
@@ -35,6 +39,20 @@ Eigen::VectorXcd zeros(const StateSpace& sys_in, int output, int input) {
   Eigen::VectorXcd z(static_cast<Eigen::Index>(finite.size()));
   for (std::size_t i = 0; i < finite.size(); ++i) z(static_cast<Eigen::Index>(i)) = finite[i];
   return z;
+}
+
+bool identically_zero(const StateSpace& sys) {
+  if (sys.D().size() > 0 && sys.D()(0, 0) != 0.0) return false;
+  if (sys.n_states() == 0) return true;
+  const double c_norm = sys.C().row(0).norm();
+  Vector v = sys.B().col(0);
+  for (int k = 0; k < sys.n_states(); ++k) {
+    const double m = (sys.C().row(0) * v)(0, 0);
+    if (!std::isfinite(m) || !std::isfinite(v.norm())) return false;  // overflow: not provably zero
+    if (std::abs(m) > 1e-13 * c_norm * v.norm()) return false;
+    v = sys.A() * v;
+  }
+  return true;
 }
 
 std::vector<Mode> damp(const StateSpace& sys) {
@@ -93,6 +111,14 @@ Margins margins(const DelayedSystem& loop, double w_min, double w_max) {
     // Phase crossover: phase = -180 (mod 360).
     const double p0 = b.phase_deg[k - 1], p1 = b.phase_deg[k];
     const double lo = std::min(p0, p1), hi = std::max(p0, p1);
+    // One grid step may cross -180 (mod 360) a few times; a delay so large
+    // that it turns the phase by more than kMaxTurns turns between two of
+    // the 4000 points (or makes it non-finite) cannot be resolved.
+    constexpr double kMaxTurns = 10.0;
+    if (!std::isfinite(lo) || !std::isfinite(hi) || hi - lo > 360.0 * kMaxTurns)
+      throw NumericalError("lti::margins: the phase turns by more than " + format_number(kMaxTurns) +
+                           " revolutions between grid points near " + format_number(w[k]) +
+                           " rad/s (a delay too large to resolve)");
     for (double target = std::ceil((lo - 180.0) / 360.0) * 360.0 + 180.0; target <= hi; target += 360.0) {
       if (std::fmod(std::abs(target), 360.0) != 180.0) continue;
       const double wp = bisect_log([&](double x) { return phase_deg(x) - target; }, w[k - 1], w[k]);

@@ -14,6 +14,11 @@ Eigen::VectorXcd poles(const StateSpace& sys);
 // system matrix), finite ones only.
 Eigen::VectorXcd zeros(const StateSpace& sys, int output = 0, int input = 0);
 
+// True when the SISO system's transfer function is identically zero: D = 0
+// and every Markov parameter C A^k B, k < n, is zero (relative to
+// |C| |A^k B|, so a cancelled mode's round-off counts as zero). No solver.
+bool identically_zero(const StateSpace& siso);
+
 struct Mode {
   std::complex<double> pole;
   double omega_n_rad_s;

@@ -79,10 +79,19 @@ Bode DelayedSystem::bode(const std::vector<double>& w) const {
   std::complex<double> g_prev = response(w_prev);
   double phase = std::arg(g_prev);
 
-  // Phase turned between (wa, ga) and wb, refined recursively.
+  // Phase turned between (wa, ga) and wb, refined recursively; at most
+  // kMaxEvaluations responses in all (a depth-60 recursion alone could ask
+  // for 2^60), and a response that is not finite ends the tracking.
+  constexpr long kMaxEvaluations = 1000000;
+  long evaluations = 0;
   auto turn = [&](auto&& self, double wa, std::complex<double> ga, double wb, std::complex<double> gb, int depth) -> double {
     const double d = std::arg(gb / ga);
+    if (!std::isfinite(d))
+      throw NumericalError("DelayedSystem::bode: the response near " + format_number(wb) + " rad/s is not finite or zero");
     if (std::abs(d) <= kMaxStepRad || depth > 60) return d;
+    if (++evaluations > kMaxEvaluations)
+      throw NumericalError("DelayedSystem::bode: phase tracking did not converge below " + format_number(wb) + " rad/s in " +
+                           std::to_string(kMaxEvaluations) + " evaluations");
     const double wm = std::sqrt(wa * wb);
     const std::complex<double> gm = response(wm);
     return self(self, wa, ga, wm, gm, depth + 1) + self(self, wm, gm, wb, gb, depth + 1);

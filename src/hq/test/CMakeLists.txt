@@ -1,5 +1,5 @@
 reckon_test(hq_test
-  SOURCES bandwidth_test.cc neal_smith_test.cc ocm_test.cc
+  SOURCES bandwidth_test.cc neal_smith_test.cc ocm_test.cc bounded_test.cc
   DEPS reckon_hq)
 
 # Command-line contracts of reckon hq / reproduce hq.

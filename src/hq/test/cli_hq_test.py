@@ -151,6 +151,34 @@ many = json.loads(out)["models"] if rc == 0 else []
 rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_body.json", "--delays", "0:0.2:0.1", "--json")
 check(len(many) == 2 and many[1] == json.loads(out) and many[0]["points"] == many[1]["points"],
       "--model repeated gives each model's own document")
+# The same two models from a list file (--models): the same documents.
+with open("hq_cli_models.txt", "w") as f:
+    f.write("# two models\nhq_cli_pilot.json\n\n  hq_cli_body.json  \n")
+rc, out, err = run("hq", "bandwidth", "--models", "hq_cli_models.txt", "--delays", "0:0.2:0.1", "--json")
+check(rc == 0 and json.loads(out)["models"] == many, "--models LIST equals --model repeated: " + err)
+with open("hq_cli_empty.txt", "w") as f:
+    f.write("# nothing\n")
+rc, out, err = run("hq", "bandwidth", "--models", "hq_cli_empty.txt")
+check(rc == 2 and "--models" in err, "an empty --models list is refused naming the flag: " + err)
+# Degenerate models and huge delays (issue 16 class 2): a one-line error in
+# bounded time, exit 2 for the model, 3 for what did not converge.
+with open("hq_cli_zero_gain.json", "w") as f:
+    json.dump({"name": "zero", "sign": "pilot", "A": [[-1, 0], [0, -2]], "B": [[1], [1]], "C": [[0, 0]], "D": [[0]]}, f)
+with open("hq_cli_all_zero.json", "w") as f:
+    json.dump({"name": "allzero", "sign": "pilot", "A": [[0, 0], [0, 0]], "B": [[0], [0]], "C": [[0, 0]], "D": [[0]]}, f)
+for crit in ["bandwidth", "neal-smith", "ocm"]:
+    for name in ["hq_cli_zero_gain.json", "hq_cli_all_zero.json"]:
+        rc, out, err = run("hq", crit, "--model", name)
+        check(rc == 2 and "zero gain" in err and err.count("\n") == 1, "%s of %s refused: %d %s" % (crit, name, rc, err))
+for args in [["ocm", "--aircraft", "vra-105", "--delay", "1e6"], ["neal-smith", "--aircraft", "vra-105", "--delay", "1e6"],
+             ["bandwidth", "--aircraft", "vra-105", "--delay", "1e6", "--json"],
+             ["bandwidth", "--aircraft", "utility-uav", "--compensator", "predictor:washout=1e-300"]]:
+    p = subprocess.run([RECKON, "hq", *args], capture_output=True, text=True, timeout=10)
+    check(p.returncode in (0, 3) and (p.returncode == 0 or p.stderr.count("\n") == 1),
+          "hq %s ends with a result or one error: %d %s" % (" ".join(args), p.returncode, p.stderr))
+    if args[0] == "bandwidth" and p.returncode == 0 and "--json" in args:
+        pt = json.loads(p.stdout)["points"][0]
+        check(pt["omega_180_rad_s"] is None and pt["level"] is None, "1e6 s of delay: no omega_180 " + p.stdout[:200])
 rc, out, err = run("hq", "bandwidth", "--model", "hq_cli_body.json")
 check(rc == 0 and "input_sign -1" in out and "5.4776" in out, "text note and omega_180 5.48: " + out)
 # Undecidable: a non-minimum-phase zero at 0.5 rad/s, (0.5 - s)/(s (s + 2)).

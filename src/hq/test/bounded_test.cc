@@ -1,0 +1,166 @@
+// Issue 16 class 2 for the criteria: degenerate models are refused before
+// any solver runs, and huge delays end quickly with a result or a
+// NumericalError, never an unbounded walk. Each test also bounds the time.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "airframe/catalogue.h"
+#include "common/error.h"
+#include "hq/bandwidth.h"
+#include "hq/neal_smith.h"
+#include "hq/ocm.h"
+#include "hq/response_walk.h"
+#include "lti/analysis.h"
+#include "lti/frequency_response.h"
+#include "test_models.h"
+
+namespace reckon::hq {
+namespace {
+
+using lti::Matrix;
+
+// Wall time of f() in seconds.
+template <class F>
+double seconds(F f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+lti::DelayedSystem zero_gain() {  // C = 0: stable, but the response is identically zero
+  Matrix A(2, 2), B(2, 1), C = Matrix::Zero(1, 2);
+  A << -1, 0, 0, -2;
+  B << 1, 1;
+  return lti::DelayedSystem(lti::StateSpace(A, B, C, Matrix::Zero(1, 1)));
+}
+
+lti::DelayedSystem all_zero() {
+  return lti::DelayedSystem(lti::StateSpace(Matrix::Zero(2, 2), Matrix::Zero(2, 1), Matrix::Zero(1, 2), Matrix::Zero(1, 1)));
+}
+
+// B reaches only a mode that C does not see: every C A^k B is zero.
+lti::DelayedSystem unobservable() {
+  Matrix A(2, 2), B(2, 1), C(1, 2);
+  A << -1, 0, 0, -3;
+  B << 1, 0;
+  C << 0, 1;
+  return lti::DelayedSystem(lti::StateSpace(A, B, C, Matrix::Zero(1, 1)));
+}
+
+TEST(Bounded, ZeroGainModelIsRefusedByEveryCriterion) {
+  for (const auto& sys : {zero_gain(), all_zero(), unobservable()}) {
+    const double t = seconds([&] {
+      EXPECT_THROW(bandwidth(sys), InputError);
+      EXPECT_THROW(BandwidthSweep{sys}, InputError);
+      EXPECT_THROW(neal_smith(sys), InputError);
+      EXPECT_THROW(ocm(sys), InputError);
+    });
+    EXPECT_LT(t, 1.0);
+  }
+  // A non-zero response is not refused: 1e-200 gain is small, not zero.
+  EXPECT_FALSE(lti::identically_zero(test::tf({1e-200}, {1, 1})));
+  EXPECT_TRUE(lti::identically_zero(unobservable().terms()[0].sys));
+}
+
+TEST(Bounded, ZerosOfAllZeroModelReturnNone) {
+  // Eigen's RealQZ never returned on this pencil; the channel is D = 0.
+  lti::StateSpace s(Matrix::Zero(3, 3), Matrix::Zero(3, 1), Matrix::Zero(1, 3), Matrix::Zero(1, 1));
+  EXPECT_LT(seconds([&] { EXPECT_EQ(lti::zeros(s).size(), 0); }), 1.0);
+}
+
+// 1e6 s of delay: the phase at the lowest analysed frequency is already
+// -1e3 rad, so the Bandwidth criterion's omega_180 is undefined (with its
+// reason), at once, and the sweep answers the same.
+TEST(Bounded, BandwidthWithHugeDelayAnswersAtOnce) {
+  const lti::StateSpace p = airframe::load_catalogue_aircraft("vra-105").pilot_model();
+  BandwidthResult r;
+  const double t = seconds([&] { r = bandwidth(lti::DelayedSystem(p, 1e6)); });
+  EXPECT_LT(t, 1.0);
+  EXPECT_FALSE(r.omega_180_rad_s);
+  EXPECT_FALSE(r.omega_bw_phase_rad_s);
+  EXPECT_FALSE(r.level);
+  ASSERT_FALSE(r.reasons.empty());
+  EXPECT_EQ(r.reasons.front().first, "omega_180_rad_s");
+  const BandwidthResult s = BandwidthSweep(lti::DelayedSystem(p)).at(1e6);
+  EXPECT_FALSE(s.omega_180_rad_s);
+}
+
+TEST(Bounded, NealSmithAndOcmWithHugeDelayReturn) {
+  const lti::DelayedSystem sys(airframe::load_catalogue_aircraft("vra-105").pilot_model(), 1e6);
+  double t = seconds([&] {
+    try {
+      const NealSmithResult r = neal_smith(sys);
+      // No pilot can meet the rules through 1e6 s of delay; every field is
+      // empty with a reason.
+      EXPECT_FALSE(r.level);
+      EXPECT_FALSE(r.reasons.empty());
+    } catch (const NumericalError&) {
+    }
+  });
+  EXPECT_LT(t, 2.0);
+  t = seconds([&] { EXPECT_THROW(ocm(sys), NumericalError); });
+  EXPECT_LT(t, 2.0);
+}
+
+// A walk the guards cannot advance ends in a NumericalError after
+// kMaxSteps, with bounded memory (forget_between), not an endless loop.
+TEST(Bounded, ResponseWalkHasAStepCap) {
+  const double tau = 1e6;
+  ResponseWalk walk([tau](double w) { return std::polar(1.0, -w * tau); }, 1e-3, -1e-3 * tau * 180 / std::numbers::pi, tau);
+  const double t = seconds([&] {
+    EXPECT_THROW(
+        {
+          for (;;) {
+            walk.step();
+            if (walk.steps() % 4096 == 0) walk.forget_between();
+          }
+        },
+        NumericalError);
+  });
+  EXPECT_EQ(walk.steps(), ResponseWalk::kMaxSteps + 1);
+  EXPECT_LT(t, 2.0);
+  // A response that stops being finite ends the walk at once.
+  ResponseWalk bad([](double w) { return w < 2e-3 ? std::complex<double>(1.0, 0.0) : std::complex<double>(NAN, 0.0); },
+                   1e-3, 0.0, 0.0);
+  EXPECT_THROW(bad.extend_to(1.0), NumericalError);
+}
+
+TEST(Bounded, MarginsWithHugeDelayEndInNumericalError) {
+  const lti::StateSpace p = test::tf({2.0}, {1, 2, 1});
+  EXPECT_LT(seconds([&] { EXPECT_THROW(lti::margins(p, 1e308), NumericalError); }), 1.0);
+  // 1 s is resolved as before: the phase crossover of 2/(s+1)^2 e^{-s}.
+  const lti::Margins m = lti::margins(p, 1.0);
+  ASSERT_TRUE(m.phase_crossover_rad_s);
+  const double w = *m.phase_crossover_rad_s;
+  EXPECT_NEAR(-2 * std::atan(w) - w, -std::numbers::pi, 1e-9);
+}
+
+// The sweep's crossings at each delay, checked on lti::bode of the delayed
+// plant (its own phase continuation from poles and zeros, independent of the
+// sweep's walk): phase -180 and -135 deg, the gain 6 dB above that at
+// omega_180, and eq. 2.14's tau_p from the phase at 2 omega_180.
+TEST(BandwidthSweep, CrossingsAgreeWithBodeAtEveryDelay) {
+  for (const char* name : {"utility-uav", "vra-105", "f8-dfbw-landing"}) {
+    const lti::StateSpace p = airframe::load_catalogue_aircraft(name).pilot_model();
+    const BandwidthSweep sweep{lti::DelayedSystem(p)};
+    for (double d : {0.05, 0.07, 0.2, 0.4}) {  // (with none, a VRA's phase never reaches -180 deg)
+      const BandwidthResult r = sweep.at(d);
+      ASSERT_TRUE(r.omega_180_rad_s && r.omega_bw_phase_rad_s && r.omega_bw_gain_rad_s && r.tau_p_s) << name << " " << d;
+      const double w180 = *r.omega_180_rad_s;
+      auto at = [&](double w) { return lti::bode(p, {w}, d); };
+      const lti::Bode gain = at(*r.omega_bw_gain_rad_s), phase = at(*r.omega_bw_phase_rad_s), b180 = at(w180),
+                      b2 = at(2 * w180);
+      EXPECT_NEAR(b180.phase_deg[0], -180.0, 1e-9) << name << " " << d;
+      EXPECT_NEAR(phase.phase_deg[0], -135.0, 1e-9) << name << " " << d;
+      EXPECT_NEAR(gain.mag_db[0] - b180.mag_db[0], 6.0, 1e-9) << name << " " << d;
+      const double tau_p = -(b2.phase_deg[0] + 180.0) / (180.0 / std::numbers::pi * 2 * w180);
+      EXPECT_NEAR(*r.tau_p_s, tau_p, 1e-12) << name << " " << d;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace reckon::hq
