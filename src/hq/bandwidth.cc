@@ -45,10 +45,8 @@ BandwidthSweep::BandwidthSweep(const lti::DelayedSystem& sys, const BandwidthOpt
   g1_ = FactoredResponse(sys).with_extra_delay(-common_delay_s_);
   const double w0 = opts.w_min_rad_s;
   const double anchor = sys.bode({w0}).phase_deg.at(0) + w0 * common_delay_s_ * kDeg;
-  ResponseWalk walk([this](double w) { return g1_(w); }, w0, anchor, max_path_delay_s(sys) - common_delay_s_);
-  walk.extend_to(2.0 * opts.w_max_rad_s);
-  grid_ = walk.samples();
-  while (grid_[i_max_].w_rad_s < opts.w_max_rad_s) ++i_max_;
+  // The walk holds its own copy of G1 (not `this`): a sweep may be moved.
+  walk_.emplace([g1 = g1_](double w) { return g1(w); }, w0, anchor, max_path_delay_s(sys) - common_delay_s_);
 }
 
 BandwidthResult BandwidthSweep::at(double extra_delay_s) const {
@@ -56,14 +54,23 @@ BandwidthResult BandwidthSweep::at(double extra_delay_s) const {
     throw InputError("delay_s", format_number(extra_delay_s), "must be finite and >= 0");
   const BandwidthOptions& opts = opts_;
   const double tau = common_delay_s_ + extra_delay_s;
-  const std::vector<ResponseSample>& s = grid_;
+  ResponseWalk& walk = *walk_;
+  const std::vector<ResponseSample>& s = walk.samples();  // the vector itself: valid as the walk grows
+  auto sample = [&](std::size_t i) -> const ResponseSample& {
+    while (s.size() <= i) walk.step();
+    return s[i];
+  };
   // The exact-delay phase at a grid sample, and at any w continued from the
   // sample `from` below it (G1 turns by at most 2 deg across a step).
-  auto phase = [&](std::size_t i) { return s[i].phase_deg - s[i].w_rad_s * tau * kDeg; };
+  auto phase = [&](std::size_t i) {
+    const ResponseSample& x = sample(i);
+    return x.phase_deg - x.w_rad_s * tau * kDeg;
+  };
   auto phase_at = [&](std::size_t from, double w) {
     return s[from].phase_deg + std::arg(g1_(w) * std::conj(s[from].g)) * kDeg - w * tau * kDeg;
   };
-  auto mag_at = [&](double w) { return 10.0 * std::log10(std::norm(g1_(w))); };
+  // With the delay's unit factor, as G itself is evaluated (the same rounding).
+  auto mag_at = [&](double w) { return 10.0 * std::log10(std::norm(g1_(w) * std::polar(1.0, -w * tau))); };
   // Brent on ln w inside [a, b] (b within the step above sample `from`).
   auto refine = [](double a, double b, const auto& f) {
     return std::exp(brent_root([&](double lnw) { return f(std::exp(lnw)); }, std::log(a), std::log(b), 1e-14));
@@ -82,21 +89,29 @@ BandwidthResult BandwidthSweep::at(double extra_delay_s) const {
   // omega_180: the first downward crossing of -180 deg below w_max.
   int i180 = -1;
   if (phase_start > -180.0) {
-    for (std::size_t i = 0; i + 1 < s.size() && s[i].w_rad_s < opts.w_max_rad_s; ++i)
+    for (std::size_t i = 0; sample(i).w_rad_s < opts.w_max_rad_s; ++i)
       if (phase(i + 1) <= -180.0) {
         i180 = static_cast<int>(i);
         break;
       }
   }
-  // The search range for the bandwidth crossings: below omega_180, or the
-  // whole walked range when there is none.
-  double w_limit = s[i_max_].w_rad_s * 2;
-  std::size_t n_scan = i_max_ + 1;
+  // The search range for the bandwidth crossings: below omega_180; the
+  // range walked to w_max when the phase never reaches -180 deg; none when
+  // it starts below.
+  double w_limit = 0;
+  std::size_t n_scan = 1;
+  if (phase_start > -180.0 && i180 < 0) {
+    std::size_t i_max = 0;  // the first sample at or above w_max
+    while (sample(i_max).w_rad_s < opts.w_max_rad_s) ++i_max;
+    w_limit = s[i_max].w_rad_s * 2;
+    n_scan = i_max + 1;
+  }
   if (i180 >= 0) {
     const auto a = static_cast<std::size_t>(i180);
     const double w180 = refine(s[a].w_rad_s, s[a + 1].w_rad_s, [&](double w) { return phase_at(a, w) + 180.0; });
     r.omega_180_rad_s = w180;
     w_limit = w180;
+    walk.extend_to(2.0 * w180);
     n_scan = s.size();
     const double phi2 = phase_at(below(2.0 * w180), 2.0 * w180);
     r.tau_p_s = -(phi2 + 180.0) / (kDeg * 2.0 * w180);  // eq. 2.14

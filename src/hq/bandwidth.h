@@ -64,7 +64,8 @@ BandwidthResult bandwidth(const lti::DelayedSystem& sys, const BandwidthOptions&
 // crossing is bracketed by a sign change on that grid (the delay's phase is
 // monotone, G1's turns by at most 2 deg per step) and refined by Brent's
 // method on the exact-delay phase or gain. at(d) equals bandwidth() of the
-// delayed system to round-off; bandwidth() is at(0).
+// delayed system to round-off; bandwidth() is at(0). One sweep must not be
+// shared between threads.
 class BandwidthSweep {
  public:
   explicit BandwidthSweep(const lti::DelayedSystem& sys, const BandwidthOptions& opts = {});
@@ -73,9 +74,11 @@ class BandwidthSweep {
  private:
   BandwidthOptions opts_;
   double common_delay_s_ = 0.0;
-  FactoredResponse g1_;               // G without the common delay
-  std::vector<ResponseSample> grid_;  // G1 walked from w_min to 2 w_max
-  std::size_t i_max_ = 0;             // the first sample at or above w_max
+  FactoredResponse g1_;  // G without the common delay
+  // G1 walked from w_min, extended only as far as a delay's crossings need
+  // (at most the first sample past w_max, or 2 omega_180): so one point
+  // costs no more than a walk of its own. Not thread-safe (at() extends it).
+  mutable std::optional<ResponseWalk> walk_;
 };
 
 std::string to_string(BandwidthLimit l);

@@ -104,6 +104,7 @@ bool closed_loop_stable(const Loop& loop, int k, double w_lo, double w_bw) {
   auto f = [&loop](double w) { return 1.0 + loop.open_rolled_off(w); };
   const double max_delay = max_path_delay_s(loop.plant) + loop.pilot_delay_s;
   ResponseWalk walk(f, w_lo, std::arg(f(w_lo)) * kDeg, max_delay);
+  walk.set_max_steps(4000000);  // memory bounded by forget_between below
   double w_end = std::max(1e3, 100 * w_bw);
   auto stable_for = [k](double change) { return std::abs(k * kPi - 2 * change) < kPi; };
   while (walk.last().w_rad_s < w_end || std::abs(walk.last().g - 1.0) > 0.5) {

@@ -76,8 +76,8 @@ ResponseSample ResponseWalk::at(double w_rad_s) const {
 }
 
 void ResponseWalk::step() {
-  if (++steps_ > kMaxSteps)
-    throw NumericalError("frequency walk did not converge: " + std::to_string(kMaxSteps) + " steps reached only " +
+  if (++steps_ > max_steps_)
+    throw NumericalError("frequency walk did not converge: " + std::to_string(max_steps_) + " steps reached only " +
                          format_number(samples_.back().w_rad_s) + " rad/s (a delay too large for the analysed range?)");
   const ResponseSample& p = samples_.back();
   double r = ratio_;

@@ -50,10 +50,13 @@ class ResponseWalk {
   // continued phase cannot skip a turn.
   void extend_to(double w_rad_s);
   // Appends one adaptive step. NumericalError when the response is not
-  // finite, or when the walk has taken kMaxSteps steps (a delay so large,
+  // finite, or when the walk has taken its cap of steps (kMaxSteps unless set) (a delay so large,
   // or a response so nearly zero, that the guards allow no progress).
   void step();
   static constexpr std::size_t kMaxSteps = 500000;
+  // A walk that keeps only its ends (forget_between) may take more steps in
+  // the same memory: the Nyquist count of a delayed loop up to 1e5 rad/s.
+  void set_max_steps(std::size_t n) { max_steps_ = n; }
   // Drops every sample but the first and the last (a walk that only needs
   // its ends keeps its memory bounded).
   void forget_between();
@@ -73,6 +76,7 @@ class ResponseWalk {
   double ratio_ = 1.005;
   std::vector<ResponseSample> samples_;
   std::size_t steps_ = 0;
+  std::size_t max_steps_ = kMaxSteps;
 };
 
 // A downward or upward crossing f(sample) = 0 between two neighbouring samples.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "airframe/catalogue.h"
 #include "common/error.h"
@@ -145,7 +146,11 @@ TEST(Bounded, MarginsWithHugeDelayEndInNumericalError) {
 TEST(BandwidthSweep, CrossingsAgreeWithBodeAtEveryDelay) {
   for (const char* name : {"utility-uav", "vra-105", "f8-dfbw-landing"}) {
     const lti::StateSpace p = airframe::load_catalogue_aircraft(name).pilot_model();
-    const BandwidthSweep sweep{lti::DelayedSystem(p)};
+    // Moved from the sweep that was built, which is then destroyed: the walk
+    // must not refer to it (reproduce hq keeps its sweeps in a map).
+    std::optional<BandwidthSweep> built(std::in_place, lti::DelayedSystem(p));
+    const BandwidthSweep sweep = std::move(*built);
+    built.reset();
     for (double d : {0.05, 0.07, 0.2, 0.4}) {  // (with none, a VRA's phase never reaches -180 deg)
       const BandwidthResult r = sweep.at(d);
       ASSERT_TRUE(r.omega_180_rad_s && r.omega_bw_phase_rad_s && r.omega_bw_gain_rad_s && r.tau_p_s) << name << " " << d;
