@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/output_file.h"
 #include "hq/bandwidth_levels.h"
 #include "plot/gnuplot.h"
 
@@ -20,18 +21,17 @@ std::string quoted(const std::string& s) {
 }
 
 void write_traces(const fs::path& data, const std::vector<ChartTrace>& traces) {
-  std::ofstream out(data);
+  std::ofstream out = open_output_file("--plot", data.string());
   for (const auto& t : traces) {
     out << "# " << t.label << "\n";
     for (std::size_t i = 0; i < t.x.size(); ++i) out << t.x[i] << " " << t.y[i] << " " << t.delay_s[i] * 1000 << "\n";
     out << "\n\n";
   }
+  close_output_file(out, "--plot", data.string());
 }
 
 std::vector<fs::path> render(const fs::path& dir, const std::string& stem, const std::string& body) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("--plot", dir.string(), "cannot create the folder: " + ec.message());
+  make_output_folder("--plot", dir.string());
   std::vector<fs::path> images;
   for (const std::string term : {"png", "svg"}) {
     const fs::path image = dir / (stem + "." + term);
@@ -40,7 +40,7 @@ std::vector<fs::path> render(const fs::path& dir, const std::string& stem, const
     gp << (term == "png" ? "set terminal pngcairo size 900,700 enhanced font 'Sans,10'\n"
                          : "set terminal svg size 900,700 enhanced font 'Sans,10'\n");
     gp << "set output " << quoted(image.string()) << "\n" << body;
-    std::ofstream(script) << gp.str();
+    write_output_file("--plot", script.string(), gp.str());
     // On gnuplot's stdin through plot's runner, never through a shell.
     if (!plot::run_gnuplot(gp.str()).ok()) throw NumericalError("gnuplot failed (or is not installed) on " + script.string());
     images.push_back(image);
@@ -61,18 +61,18 @@ std::string trace_plots(const fs::path& data, const std::vector<ChartTrace>& tra
 
 std::vector<fs::path> write_bandwidth_chart(const fs::path& dir, const std::string& stem, const std::string& title,
                                             Category category, const std::vector<ChartTrace>& traces) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
+  make_output_folder("--plot", dir.string());
   const fs::path data = dir / (stem + ".dat");
   write_traces(data, traces);
   const fs::path bounds = dir / (stem + "_levels.dat");
   {
-    std::ofstream out(bounds);
+    std::ofstream out = open_output_file("--plot", bounds.string());
     for (const auto& b : bandwidth_boundaries(category).boundaries) {
       out << "# Level " << b.level << " boundary\n";
       for (const auto& p : b.points) out << p.omega_bw_rad_s << " " << p.tau_p_s << "\n";
       out << 20.0 << " " << b.points.back().tau_p_s << "\n\n\n";  // the ceiling, drawn to the right edge
     }
+    close_output_file(out, "--plot", bounds.string());
   }
   std::ostringstream body;
   body << "set title " << quoted(title + " (Category " + to_string(category) + ")") << "\n"
@@ -87,18 +87,18 @@ std::vector<fs::path> write_bandwidth_chart(const fs::path& dir, const std::stri
 
 std::vector<fs::path> write_neal_smith_chart(const fs::path& dir, const std::string& stem, const std::string& title,
                                              const NealSmithBoundaries& b, const std::vector<ChartTrace>& traces) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
+  make_output_folder("--plot", dir.string());
   const fs::path data = dir / (stem + ".dat");
   write_traces(data, traces);
   const fs::path bounds = dir / (stem + "_levels.dat");
   {
-    std::ofstream out(bounds);
+    std::ofstream out = open_output_file("--plot", bounds.string());
     out << "# Level 1/2\n";
     for (const auto& p : b.level12) out << p.compensation_deg << " " << p.resonance_db << "\n";
     out << "\n\n# Level 2/3\n";
     for (const auto& p : b.level23) out << p.compensation_deg << " " << p.resonance_db << "\n";
     out << "\n";
+    close_output_file(out, "--plot", bounds.string());
   }
   std::ostringstream body;
   body << "set title " << quoted(title + " (Neal-Smith, '" + b.name + "' boundaries)") << "\n"

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/output_file.h"
 #include "plot/gnuplot.h"
 
 namespace reckon::plot {
@@ -100,9 +101,7 @@ std::string figure_script(const Figure& fig, const std::string& terminal, const 
 }
 
 FigureFiles write_figure(const fs::path& dir, const std::string& stem, const Figure& fig) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("plot.dir", dir.string(), "cannot create the folder: " + ec.message());
+  make_output_folder("plot.dir", dir.string());
   FigureFiles files{dir / (stem + ".png"), dir / (stem + ".svg")};
   for (const auto& [term, path] : {std::pair{std::string("svg"), files.svg}, std::pair{std::string("png"), files.png}}) {
     const GnuplotRun run = run_gnuplot(figure_script(fig, term, path));
