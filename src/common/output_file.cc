@@ -30,7 +30,10 @@ std::ofstream open_output_file(const std::string& field, const std::string& path
 }
 
 void close_output_file(std::ofstream& out, const std::string& field, const std::string& path) {
-  errno = 0;
+  // A write that failed while the content was streamed left its errno
+  // (ENOSPC); otherwise the flush below sets it.
+  const bool failed_before = !out;
+  if (!failed_before) errno = 0;
   out.flush();
   const bool flushed = static_cast<bool>(out);
   const int err = errno;

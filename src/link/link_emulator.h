@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <vector>
@@ -23,10 +24,10 @@ struct EmulationConfig {
   double duplicate = 0.0;  // probability an item is delivered twice
   bool reorder = false;
   std::uint64_t seed = 1;
-  // Items held at once; a push beyond it is dropped and counted (overflowed):
-  // a flood into a long delay stays within memory (4096 x 64 KiB at most).
-  // 4096 holds 10 s (the delay bound) of 130 Hz telemetry, three messages a frame.
-  std::size_t max_in_flight = 4096;
+  // Items held at once; a push beyond it is dropped and counted (overflowed).
+  // Unbounded in process (the simulation pops as it pushes); the relay sets
+  // kRelayMaxInFlight so a flood into a long delay stays within memory.
+  std::size_t max_in_flight = std::numeric_limits<std::size_t>::max();
   // Throws InputError naming the offending field.
   void validate() const;
 };

@@ -12,7 +12,10 @@ RelayStats run_relay(const RelayConfig& cfg, const std::atomic<bool>* stop) {
   UdpSocket listen("--listen", cfg.listen_host, cfg.listen_port);
   UdpSocket toward;  // ephemeral port facing the forward address
   const double start = monotonic_s();
-  LinkEmulator<std::vector<std::uint8_t>> up(cfg.up, start), down(cfg.down, start);
+  EmulationConfig up_cfg = cfg.up, down_cfg = cfg.down;
+  up_cfg.max_in_flight = std::min(up_cfg.max_in_flight, kRelayMaxInFlight);
+  down_cfg.max_in_flight = std::min(down_cfg.max_in_flight, kRelayMaxInFlight);
+  LinkEmulator<std::vector<std::uint8_t>> up(up_cfg, start), down(down_cfg, start);
   std::optional<Endpoint> client;
   RelayStats stats;
   std::vector<std::uint8_t> item, rx(kMaxDatagramBytes);

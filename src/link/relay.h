@@ -11,6 +11,10 @@
 
 namespace reckon::link {
 
+// Datagrams one direction of the relay holds at once (4096 x 64 KiB at most):
+// 10 s (the delay bound) of 130 Hz telemetry, three messages a frame.
+inline constexpr std::size_t kRelayMaxInFlight = 4096;
+
 struct RelayConfig {
   std::string listen_host = "127.0.0.1";
   std::uint16_t listen_port = 0;

@@ -155,10 +155,10 @@ if doc:
 expect_error(["design", "lead-lag", "--delay", "0.22", "--wc", "3.5"], "delay", "0.22")  # beyond one stage's lead
 expect_error(["design", "lead-lag", "--delay", "0.25", "--wc", "3.5"], "delay", "0.25")  # beyond 45 deg: RHP pole
 expect_error(["design", "lead-lag", "--delay", "-0.1"], "--delay", "-0.1")
-expect_error(["design", "lead-lag", "--delay", "nan"], "--delay", "NaN")
+expect_error(["design", "lead-lag", "--delay", "nan"], "--delay", "'nan' is not a finite number")
 expect_error(["design", "lead-lag", "--delay", "0.1", "--method", "lag"], "--method", "lag")
 expect_error(["design", "lead-lag", "--delay", "0.1", "--wc", "0"], "wc", "0")
-expect_error(["design", "lead-lag", "--delay", "0.1", "--wc", "nan"], "wc", "NaN")
+expect_error(["design", "lead-lag", "--delay", "0.1", "--wc", "nan"], "wc", "'nan' is not a finite number")
 
 # ---------------------------------------------------------------- reckon design velocity
 d, rate, tuning = 0.05, 30.0, 2.5
@@ -182,7 +182,7 @@ if doc:
     check_close("velocity gain_at_nyquist", doc["gain_at_nyquist"], abs(pn))
 expect_error(["design", "velocity", "--delay", "-1"], "--delay", "-1")
 expect_error(["design", "velocity", "--delay", "0.1", "--rate", "0"], "rate", "0")
-expect_error(["design", "velocity", "--delay", "0.1", "--rate", "nan"], "rate", "NaN")
+expect_error(["design", "velocity", "--delay", "0.1", "--rate", "nan"], "rate", "'nan' is not a finite number")
 
 # ---------------------------------------------------------------- reckon design predictor
 model = run_json("model", "show", "--aircraft", "utility-uav")
@@ -252,7 +252,7 @@ with tempfile.TemporaryDirectory() as tmp:
         check_close("predictor 1-state total delay", doc["total_delay_s"], 0.35)
 
     expect_error(["design", "predictor", "--aircraft", "utility-uav", "--delay", "-0.2"], "--delay", "-0.2")
-    expect_error(["design", "predictor", "--aircraft", "utility-uav", "--delay", "nan"], "--delay", "NaN")
+    expect_error(["design", "predictor", "--aircraft", "utility-uav", "--delay", "nan"], "--delay", "'nan' is not a finite number")
     expect_error(["design", "predictor", "--aircraft", "utility-uav", "--delay", "0.1", "--predict", "alpha_dot"], "predict", "alpha_dot")
     expect_error(["design", "predictor", "--aircraft", "utility-uav", "--delay", "0.1", "--predictor-model",
                   os.path.join(tmp, "missing.toml")], "--predictor-model", "missing.toml")
@@ -387,7 +387,7 @@ with tempfile.TemporaryDirectory() as tmp:
     expect_error(["design", "sensitivity", "--aircraft", "utility-uav", "--delay", "0.1", "--literal-fraction", "1.5"],
                  "--literal-fraction", "1.5")
     expect_error(["design", "sensitivity", "--aircraft", "utility-uav", "--delay", "0.1", "--derivative-fraction", "nan"],
-                 "--derivative-fraction", "NaN")
+                 "--derivative-fraction", "'nan' is not a finite number")
     expect_error(["design", "sensitivity", "--aircraft", "utility-uav", "--delay", "0.1", "--delay-fraction", "0"],
                  "--delay-fraction", "0")
     expect_error(["design", "sensitivity", "--aircraft", "utility-uav", "--delay", "0.1", "--category", "D"], "--category", "D")
@@ -452,7 +452,7 @@ if doc:
     check_close("washout A tau 2.5 at 50 Hz", doc["A"], math.exp(-0.02 / 2.5))
 expect_error(["design", "washout", "--tau", "0"], "tau", "0")
 expect_error(["design", "washout", "--tau", "-1"], "tau", "-1")
-expect_error(["design", "washout", "--tau", "nan"], "tau", "NaN")
+expect_error(["design", "washout", "--tau", "nan"], "tau", "'nan' is not a finite number")
 expect_error(["design", "washout", "--rate", "0"], "rate", "0")
 expect_error(["design", "washout", "--frobnicate", "1"], "--frobnicate")  # unknown option
 expect_error(["design", "washout", "--tau", "abc"], "--tau", "abc")  # not a number

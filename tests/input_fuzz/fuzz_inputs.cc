@@ -42,7 +42,7 @@ void read_json(const std::string& text) {
 void read_toml(const std::string& text) {
   toml::table root;
   try {
-    root = toml::parse(text, "fuzz.toml");
+    root = toml::parse(std::string_view(text), std::string_view("fuzz.toml"));
   } catch (const toml::parse_error&) {
     return;  // the readers turn this into an InputError naming the line
   }

@@ -174,7 +174,10 @@ for args in [["ocm", "--aircraft", "vra-105", "--delay", "1e6"], ["neal-smith", 
              ["bandwidth", "--aircraft", "vra-105", "--delay", "1e6", "--json"],
              ["bandwidth", "--aircraft", "utility-uav", "--compensator", "predictor:washout=1e-300"]]:
     p = subprocess.run([RECKON, "hq", *args], capture_output=True, text=True, timeout=10)
-    check(p.returncode in (0, 3) and (p.returncode == 0 or p.stderr.count("\n") == 1),
+    # Since issue 16 these delays and this washout are outside the documented
+    # ranges (common/limits.h) and are refused at entry (exit 2); what is
+    # checked is that they end at once with one line, never a hang.
+    check(p.returncode in (0, 2, 3) and (p.returncode == 0 or p.stderr.count("\n") == 1),
           "hq %s ends with a result or one error: %d %s" % (" ".join(args), p.returncode, p.stderr))
     if args[0] == "bandwidth" and p.returncode == 0 and "--json" in args:
         pt = json.loads(p.stdout)["points"][0]
