@@ -98,7 +98,10 @@ if(TARGET reckon-station)
   add_test(NAME station_contracts
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/station_contracts.py
             $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> $<TARGET_FILE:reckon-uav>)
-  set_tests_properties(station_contracts PROPERTIES TIMEOUT 600 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+  # The windowed tests share one X display and find their windows by name
+  # (xdotool), so they must not run at the same time (RESOURCE_LOCK).
+  set_tests_properties(station_contracts PROPERTIES TIMEOUT 600 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}"
+                       RESOURCE_LOCK x_display_windows)
   # Issue 14: session files flown headless, kill -9 and resume, export, stats.
   add_test(NAME session_contracts
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/session_contracts.py
@@ -110,7 +113,7 @@ if(TARGET reckon-station)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/rating_contracts.py
             $<TARGET_FILE:reckon-station>)
   set_tests_properties(station_rating_contracts PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
-                       ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+                       ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}" RESOURCE_LOCK x_display_windows)
 endif()
 
 # examples/slurm on a one-node Slurm cluster the test starts and stops
