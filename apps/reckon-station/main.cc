@@ -8,8 +8,8 @@
 
 #include "common/error.h"
 #include "common/error_line.h"
-#include "common/option_checks.h"
 #include "common/number.h"
+#include "common/option_checks.h"
 #include "lti/blas_threads.h"
 #include "record/record_error.h"
 #include "station/hud_renderer.h"
