@@ -17,6 +17,7 @@
 #include "link/link_monitor.h"
 #include "link/relay.h"
 #include "link/udp.h"
+#include "studies/link_json.h"
 
 namespace reckon::cli {
 namespace {
@@ -54,30 +55,6 @@ double parse_probability(const std::string& field, const std::string& text) {
 std::string fmt_hex(std::uint8_t b) {
   static const char* digits = "0123456789abcdef";
   return {digits[b >> 4], digits[b & 15]};
-}
-
-json fields_json(const Message& m) {
-  json f = json::object();
-  for (const auto& fd : m.def->fields) {
-    if (fd.type == FieldType::chr) f[std::string(fd.name)] = escape_wire_text(m.get_text(fd.name));
-    else if (fd.type == FieldType::f32) f[std::string(fd.name)] = m.read(fd);
-    else f[std::string(fd.name)] = static_cast<std::int64_t>(m.read(fd));
-  }
-  return f;
-}
-
-json drops_json(const DropCounts& d) {
-  return {{"bad_crc", d.bad_crc},         {"truncated", d.truncated},   {"unknown_id", d.unknown_id},
-          {"signed", d.signed_frames},    {"bad_flags", d.bad_flags},   {"garbage_bytes", d.garbage_bytes}};
-}
-
-json emulation_json(const EmulationStats& s) {
-  return {{"pushed", s.pushed},
-          {"delivered", s.delivered},
-          {"lost", s.lost},
-          {"duplicated", s.duplicated},
-          {"reordered", s.reordered},
-          {"overflowed", s.overflowed}};
 }
 
 // ---- listen ---------------------------------------------------------------
@@ -128,7 +105,7 @@ void run_listen(const ListenArgs& a) {
           latency.add_transit(ms32_difference_s(rx_ms, static_cast<std::uint32_t>(m.read(*stamp))));
         }
         json j = {{"msgid", m.def->id},   {"name", m.def->name},   {"sysid", m.sysid},
-                  {"compid", m.compid},   {"seq", m.seq},          {"fields", fields_json(m)},
+                  {"compid", m.compid},   {"seq", m.seq},          {"fields", studies::message_fields_json(m)},
                   {"rx_time_s", d->rx_time_s - start}, {"from", d->from.str()}};
         if (!a.json_out) std::cout << j.dump() << "\n";
         // The JSON document keeps a bounded number of messages; the rest are counted.
@@ -138,7 +115,7 @@ void run_listen(const ListenArgs& a) {
       if (count != 0 && received >= count) break;
     }
   }
-  const json drops = drops_json(parser.dropped());
+  const json drops = studies::drops_json(parser.dropped());
   if (a.json_out) {
     json doc = {{"port", port},         {"duration_s", monotonic_s() - start},
                 {"received", received}, {"messages_not_kept", received - static_cast<long>(messages.size())},
@@ -200,7 +177,7 @@ void run_send(const SendArgs& a) {
                                            " datagrams could not be sent: " + first_failure);
   if (a.json_out) {
     print_json({{"to", to.str()}, {"message", m.def->name}, {"sent", sent}, {"failed", failed},
-                {"fields", fields_json(m)}, {"first_frame_hex", first_hex}});
+                {"fields", studies::message_fields_json(m)}, {"first_frame_hex", first_hex}});
   } else {
     std::cout << "sent " << sent << " " << m.def->name << " to " << to.str() << "\n";
   }
@@ -244,8 +221,8 @@ void run_relay_command(const RelayArgs& a) {
                     {"delay", e.delay.describe()},        {"jitter_s", e.jitter_s},
                     {"loss", e.loss},                     {"duplicate", e.duplicate},
                     {"quantum_s", e.quantum_s},           {"reorder", e.reorder},
-                    {"direction", a.direction},           {"up", emulation_json(s.up)},
-                    {"down", emulation_json(s.down)},     {"send_failures", s.send_failures},
+                    {"direction", a.direction},           {"up", studies::emulation_json(s.up)},
+                    {"down", studies::emulation_json(s.down)},     {"send_failures", s.send_failures},
                     {"kernel_drops", s.kernel_drops}};
   if (a.json_out) print_json(doc);
   else std::cout << doc.dump() << "\n";

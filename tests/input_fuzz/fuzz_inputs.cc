@@ -1,5 +1,5 @@
 // Fuzz target: arbitrary bytes into the readers behind every command's input
-// files, chosen by the first byte - JSON (parse_json_text with its depth
+// files and into the link tools' JSON, chosen by the first byte - JSON (parse_json_text with its depth
 // limit, then every reckon JSON helper on what it returns), a TOML table read
 // as an experiment reader reads it, a CSV table - and the error each one
 // throws rendered as the one error line. The properties: a reader either
@@ -7,6 +7,7 @@
 // printable line within its limit, and ASan/UBSan see no memory error.
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <exception>
 #include <string>
 
@@ -16,7 +17,9 @@
 #include "common/error_line.h"
 #include "common/json_file.h"
 #include "common/toml_table.h"
+#include "link/frame.h"
 #include "stats/csv.h"
+#include "studies/link_json.h"
 
 using namespace reckon;
 
@@ -80,16 +83,30 @@ void read_csv(const std::string& text) {
   for (const auto& row : table.rows) require(row.size() == table.columns.size());
 }
 
+// Hostile datagrams, decoded and printed as listen prints them: the document
+// dumps (valid UTF-8, no exception) and holds no NaN or infinity.
+void render_frames(const std::string& bytes) {
+  link::FrameParser parser;
+  parser.feed_datagram(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+  link::Message m(*link::find_message(0u));
+  nlohmann::json all = nlohmann::json::array();
+  while (parser.next(m)) all.push_back(studies::message_fields_json(m));
+  require(first_non_finite(all).empty());
+  (void)all.dump();
+  (void)studies::drops_json(parser.dropped()).dump();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
-    switch (data[0] % 3) {
+    switch (data[0] % 4) {
       case 0: read_json(text); break;
       case 1: read_toml(text); break;
       case 2: read_csv(text); break;
+      case 3: render_frames(text); break;
     }
   } catch (const InputError& e) {
     check_error_line(e);
