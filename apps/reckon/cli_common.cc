@@ -63,6 +63,7 @@ reckon::OptionRanges option_ranges() {
       {"--threads", {0, 1024, false, "", "worker threads (0: all cores)"}},
       {"--sigma-w", L::gust_ft_s},
       {"--wc", L::frequency_rad_s},
+      {"--pilot-omega-c", L::frequency_rad_s},
       {"--tau", {0, 1e4, true, "s", "a washout time constant"}},
       {"--duration", L::duration_or_forever_s},
       {"--timeout", {0, 1e7, true, "s", "a listening time"}},

@@ -238,9 +238,18 @@ void reproduce(ReproArgs a) {
   else
     std::printf("pilot: %s gain %.4g stick/rad, lead %.3g s, lag %.3g s, delay %.3g s; uncompensated loop margins:\n",
                 sm::to_string(r.pilot.kind).c_str(), r.pilot.gain, r.pilot.lead_s, r.pilot.lag_s, r.pilot.delay_s);
+  // A margin without its crossover (the loop gain never reaches 1) is "-",
+  // as in the JSON's null: never "nan" printed as a number.
+  auto num = [](double v, const char* f) {
+    if (!std::isfinite(v)) return std::string("-");
+    char b[32];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
   for (const auto& m : r.margins)
-    std::printf("  +%3.0f ms: GM %6.2f dB at %.2f rad/s, PM %6.1f deg at %.2f rad/s\n", m.additional_delay_ms, m.gain_margin_db,
-                m.phase_crossover_rad_s, m.phase_margin_deg, m.crossover_rad_s);
+    std::printf("  +%3.0f ms: GM %6s dB at %s rad/s, PM %6s deg at %s rad/s\n", m.additional_delay_ms,
+                num(m.gain_margin_db, "%.2f").c_str(), num(m.phase_crossover_rad_s, "%.2f").c_str(),
+                num(m.phase_margin_deg, "%.1f").c_str(), num(m.crossover_rad_s, "%.2f").c_str());
   std::printf("RMS tracking error (deg): published vs ours\n");
   for (const auto& v : r.variants) print_variant(v);
   for (const auto& v : r.extras) print_variant(v);

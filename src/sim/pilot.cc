@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "lti/discretise.h"
 #include "lti/frequency_response.h"
 
@@ -36,6 +37,7 @@ void PilotSpec::validate() const {
   } else if (kind == PilotKind::crossover) {
     if (!(omega_c_rad_s > 0) || !std::isfinite(omega_c_rad_s))
       throw InputError("pilot.omega_c_rad_s", format_number(omega_c_rad_s), "must be > 0");
+    check_range("pilot.omega_c_rad_s", omega_c_rad_s, limits::frequency_rad_s);
   } else {
     if (!ocm) throw InputError("pilot.model", "ocm", "no OCM solution was provided (the application resolves it from hq)");
     validate_ocm_pilot(*ocm);

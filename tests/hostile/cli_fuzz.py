@@ -49,7 +49,9 @@ BASE_ARGS = {
     "link relay": ["--listen", "0", "--forward", "127.0.0.1:9", "--duration", "0.5"],
     "link send": ["--to", "127.0.0.1:9", "--message", "HEARTBEAT"],
 }
-SKIP = {"link listen --port", "link relay --listen"}  # a real port number picks a real port
+# A real port number picks a real port; --count of `link send` is how long it
+# runs by design (a million messages at 10 Hz is a day), like --duration.
+SKIP = {"link listen --port", "link relay --listen", "link send --count"}
 
 
 def limit_memory():
@@ -133,8 +135,14 @@ def check(reckon, args, verbose):
             problems.append(f"{len(lines)} stderr lines")
         elif len(lines[0]) > 300:
             problems.append(f"an error line of {len(lines[0])} characters")
-    if NONNUMBER.search(out):
-        problems.append("nan/inf on stdout: " + NONNUMBER.search(out).group(0))
+    # A value of ours echoed back (a folder named "-nan") is a name, not a
+    # number the program computed.
+    echoed = out
+    for a in args:
+        if len(a) >= 3 and NONNUMBER.search(a):
+            echoed = echoed.replace(a, "")
+    if NONNUMBER.search(echoed):
+        problems.append("nan/inf on stdout: " + NONNUMBER.search(echoed).group(0))
     if verbose:
         print(f"[{rc} {dt:.1f}s] {shown}: {err.strip()[:150]!r}")
     return f"{shown}: {', '.join(problems)}; stderr {err[:160]!r}" if problems else None
