@@ -74,6 +74,7 @@ void simulate(const SimArgs& a) {
   json p = point_json(res[0], e.config);
   for (auto it = p.begin(); it != p.end(); ++it) doc[it.key()] = it.value();
   if (!a.plot.empty()) doc["plots"] = plot_files;
+  require_finite(doc);  // the text below is printed from the same document
   if (a.json) {
     print_json(doc);
     return;
@@ -128,6 +129,7 @@ void sweep(const SweepArgs& a) {
     for (const auto& f : studies::write_sweep_plots(a.plot, doc)) files.push_back(f.string());
     doc["plots"] = files;
   }
+  require_finite(doc);  // the text below is printed from the same document
   if (a.json) {
     print_json(doc);
     return;
@@ -229,7 +231,9 @@ void reproduce(ReproArgs a) {
   const sm::Reproduction r = studies::reproduce_sim(a.o, a.pilot, a.data_dir);
   std::vector<std::string> plot_files;
   if (!a.plots.empty()) plot_files = studies::write_vra_time_histories(a.plots, 120);
-  if (a.json) return print_json(studies::reproduction_json(r, a.plots, plot_files));
+  const json doc = studies::reproduction_json(r, a.plots, plot_files);
+  require_finite(doc);  // a diverged simulation is a numerical failure in text as in JSON
+  if (a.json) return print_json(doc);
   std::printf("reckon reproduce sim: thesis Section 5.5 (Tables 5.2-5.5), %d runs per point, seed %llu\n", r.runs,
               static_cast<unsigned long long>(r.seed));
   std::printf("task: %s%s\n", r.task_label.c_str(), r.task_synthetic ? " [SYNTHETIC]" : "");
