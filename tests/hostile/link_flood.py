@@ -2,7 +2,7 @@
 count and time: a flood of garbage and valid frames must leave
 `reckon link listen` ending at its timeout, `reckon link relay` within its
 memory bound (drops counted as overflowed), and reckon-uav sending telemetry
-at its rate with the drops counted by cause.
+at its rate with the drops counted by cause; SIGINT must end `link send` at once.
 
     link_flood.py RECKON RECKON_UAV
 """
@@ -167,8 +167,31 @@ def test_uav(reckon, uav, load):
     print(f"reckon-uav: {sent} datagrams sent, telemetry {rate:.0f} Hz during the flood, dropped {doc.get('dropped')}")
 
 
+def test_send_interrupt(reckon):
+    """SIGINT ends `link send` at once, even inside a long wait between messages."""
+    import signal
+    p = subprocess.Popen([reckon, "link", "send", "--to", "127.0.0.1:9", "--message", "HEARTBEAT", "--count", "100",
+                          "--rate", "0.1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(0.5)
+    t0 = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    try:
+        out, err = p.communicate(timeout=5)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        fail("link send did not end within 5 s of SIGINT (it waits 10 s between messages)")
+        return
+    took = time.monotonic() - t0
+    if took > 1.0:
+        fail(f"link send took {took:.2f} s to end after SIGINT")
+    if p.returncode != 0 or not out.startswith("sent 1 HEARTBEAT"):
+        fail(f"link send after SIGINT: exit {p.returncode}, stdout {out!r}, stderr {err!r}")
+    print(f"link send: ended {took * 1000:.0f} ms after SIGINT, {out.strip()!r}")
+
+
 def main():
     reckon, uav = sys.argv[1], sys.argv[2]
+    test_send_interrupt(reckon)
     load = payloads(reckon)
     test_listen(reckon, load)
     test_relay(reckon, load)
