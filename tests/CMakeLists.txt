@@ -27,11 +27,12 @@ add_test(NAME cli_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE
 set_tests_properties(cli_contracts PROPERTIES TIMEOUT 300)
 # Issue 16: the held-out classes of bad input (one example each, in bounded
 # time, exit 2 or 3, one short error line, no nan/inf), and a property-based
-# fuzz of every leaf command's options for a bounded 45 s (its seed printed).
+# fuzz of every leaf command's options for a bounded 45 s, with a fixed seed in
+# CI so a run is repeatable (run it by hand without --seed to explore).
 add_test(NAME cli_hostile_inputs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_inputs.py $<TARGET_FILE:reckon>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_hostile_inputs PROPERTIES TIMEOUT 600)
-add_test(NAME cli_fuzz COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/cli_fuzz.py $<TARGET_FILE:reckon> --seconds 45
+add_test(NAME cli_fuzz COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/cli_fuzz.py $<TARGET_FILE:reckon> --seconds 45 --seed 20261217
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_fuzz PROPERTIES TIMEOUT 300)
 add_test(NAME link_flood COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/link_flood.py $<TARGET_FILE:reckon> $<TARGET_FILE:reckon-uav>)
