@@ -58,11 +58,16 @@ def limit_memory():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT_BYTES, MEMORY_LIMIT_BYTES))
 
 
+# Where the fuzzed commands run: output folders named by bad values
+# ("-nan/", "1,/") land in a temporary folder, never in the source tree.
+WORK_DIR = None
+
+
 def run(reckon, args):
     t0 = time.monotonic()
     try:
         p = subprocess.run([reckon, *args], capture_output=True, timeout=TIME_LIMIT_S, preexec_fn=limit_memory,
-                           stdin=subprocess.DEVNULL)
+                           stdin=subprocess.DEVNULL, cwd=WORK_DIR)
     except subprocess.TimeoutExpired:
         return None, "", "", TIME_LIMIT_S
     return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace"), time.monotonic() - t0
@@ -163,7 +168,10 @@ def main():
         sys.exit(1)
     failures, runs = [], 0
     deadline = time.monotonic() + a.seconds
+    global WORK_DIR
     with tempfile.TemporaryDirectory() as d:
+        WORK_DIR = os.path.join(d, "cwd")
+        os.makedirs(WORK_DIR)
         files = bad_files(d)
         good_data = os.path.join(d, "ratings.csv")
         with open(good_data, "w") as f:
