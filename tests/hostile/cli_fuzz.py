@@ -160,6 +160,7 @@ def main():
     ap.add_argument("--seed", type=int, default=int(os.environ.get("RECKON_FUZZ_SEED", "0")) or random.randrange(1 << 30))
     ap.add_argument("--verbose", action="store_true")
     a = ap.parse_args()
+    a.reckon = os.path.abspath(a.reckon)  # the commands run in a temporary folder
     rng = random.Random(a.seed)
     print(f"cli_fuzz: seed {a.seed}, {a.seconds:.0f} s")
     leaves = leaf_commands(a.reckon)
