@@ -196,9 +196,7 @@ void register_fly(CLI::App* identify) {
     const LoadedModel m = load_model(o->model);
     identify::SimulatedFlight f = o->flight;
     f.input = {identify::parse_input_shape(o->input, "--input"), o->amplitude_deg / kDeg, o->pulse_width_s, o->start_s};
-    for (auto [v, name] : {std::pair{o->noise_alpha_deg, "--noise-alpha-deg"}, std::pair{o->noise_q_deg_s, "--noise-q-deg-s"},
-                           std::pair{o->noise_theta_deg, "--noise-theta-deg"}, std::pair{o->sigma_w_ft_s, "--turbulence-sigma-ft-s"}})
-      if (!std::isfinite(v) || v < 0) throw InputError(name, format_number(v), "must be finite and >= 0");
+    // The noise, turbulence, duration and rate flags are range-checked where they enter (option_ranges).
     f.noise_alpha_rad = o->noise_alpha_deg / kDeg;
     f.noise_q_rad_s = o->noise_q_deg_s / kDeg;
     f.noise_theta_rad = o->noise_theta_deg / kDeg;
