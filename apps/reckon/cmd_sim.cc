@@ -1,17 +1,17 @@
 // reckon simulate | sweep | sweep merge | reproduce sim (issue 5): flags and
-// printing; the runs are sim's, the pilots, JSON and plots studies'.
+// printing; the runs are sim's, the pilots, JSON, shard merge and plots
+// studies'.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <thread>
-#include <unistd.h>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "common/error.h"
 #include "common/json_file.h"
+#include "common/progress.h"
 #include "sim/experiment.h"
 #include "sim/monte_carlo.h"
 #include "sim/reproduce.h"
@@ -19,6 +19,7 @@
 #include "studies/reproduce_sim.h"
 #include "studies/sim_json.h"
 #include "studies/sim_pilots.h"
+#include "studies/sweep_json.h"
 #include "studies/time_histories.h"
 
 namespace reckon::cli {
@@ -31,17 +32,6 @@ using studies::point_json;
 
 namespace {
 
-struct Progress {
-  bool on = false;
-  explicit Progress(bool) { on = isatty(STDERR_FILENO) != 0; }
-  void operator()(long long done, long long total) const {
-    if (!on || total <= 0) return;
-    const int w = 40, f = static_cast<int>(w * done / total);
-    std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld runs", f, "########################################", w - f, "", done, total);
-    if (done == total) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-};
 
 int default_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
@@ -68,8 +58,8 @@ void simulate(const SimArgs& a) {
         plot_files.push_back(f.string());
   }
   std::vector<sm::PointSpec> pts{{0, e.config}};
-  const Progress progress(a.json);
-  const auto res = sm::run_points(pts, e.runs, e.seed, threads, [&](long long d, long long t) { progress(d, t); });
+  ProgressBar progress("runs", false);
+  const auto res = sm::run_points(pts, e.runs, e.seed, threads, [&](long long d, long long t) { progress.update(d, t); });
   json doc = experiment_header(e);
   json p = point_json(res[0], e.config);
   for (auto it = p.begin(); it != p.end(); ++it) doc[it.key()] = it.value();
@@ -108,22 +98,10 @@ void sweep(const SweepArgs& a) {
   for (std::size_t i = 0; i < grid.size(); ++i)
     if (static_cast<int>(i % static_cast<std::size_t>(count)) == index)
       pts.push_back({i, sm::config_at_delay(e, grid[i])});
-  const Progress progress(a.json);
+  ProgressBar progress("runs", false);
   const int threads = a.threads > 0 ? a.threads : default_threads();
-  const auto res = sm::run_points(pts, e.runs, e.seed, threads, [&](long long d, long long t) { progress(d, t); });
-  json doc = experiment_header(e);
-  doc["runs"] = e.runs;
-  doc["grid"] = json{{"delays_s", grid}, {"text", a.delays}};
-  doc["shard"] = json{{"index", index}, {"count", count}};
-  json points = json::array();
-  for (std::size_t k = 0; k < res.size(); ++k) {
-    json p = point_json(res[k], pts[k].config);
-    p["index"] = pts[k].point_id;
-    // A pilot chosen by an analysis is chosen again at every delay.
-    if (e.pilot_request.kind != sm::PilotRequestKind::none) p["pilot"] = pilot_json(pts[k].config);
-    points.push_back(p);
-  }
-  doc["points"] = points;
+  const auto res = sm::run_points(pts, e.runs, e.seed, threads, [&](long long d, long long t) { progress.update(d, t); });
+  json doc = studies::sweep_json(e, grid, a.delays, index, count, pts, res);
   if (!a.plot.empty()) {
     json files = json::array();
     for (const auto& f : studies::write_sweep_plots(a.plot, doc)) files.push_back(f.string());
@@ -138,62 +116,25 @@ void sweep(const SweepArgs& a) {
   std::printf("%s: shard %d/%d, %zu of %zu points, %d runs each; task %s\n", e.name.c_str(), index, count, pts.size(),
               grid.size(), e.runs, e.config.task.label.c_str());
   std::printf("%8s %10s %10s %8s %8s %8s\n", "add_ms", "RMSTE_deg", "RMSDE_deg", "des_%", "adq_%", "PIO");
-  for (const auto& p : points)
+  for (const auto& p : doc["points"])
     std::printf("%8.1f %10.4f %10.4f %8.1f %8.1f %8d\n", p["additional_delay_ms"].get<double>(),
                 p["rmste_deg"]["mean"].get<double>(), p["rmsde_deg"]["mean"].get<double>(), p["pct_desired"].get<double>(),
                 p["pct_adequate"].get<double>(), p["pio_runs"].get<int>());
 }
 
 void merge(const std::vector<std::string>& files, bool as_json) {
-  if (files.empty()) throw InputError("FILES", "(none)", "give the shard outputs (sweep --json) to merge");
-  json out;
-  std::map<std::uint64_t, json> points;
-  std::size_t grid_size = 0;
-  for (const std::string& f : files) {
-    const json j = read_json_file("FILES", f);
-    if (!j.is_object() || !j.contains("points") || !j.contains("grid") || !j.contains("shard"))
-      throw InputError(f, "keys", "is not a `reckon sweep --json` output");
-    json head = j;
-    head.erase("points");
-    head.erase("shard");
-    try {
-      if (out.is_null()) {
-        out = head;
-        grid_size = j.at("grid").at("delays_s").size();
-      } else if (head != out) {
-        throw InputError(f, "header", "comes from a different experiment, grid, seed or run count");
-      }
-      for (const auto& p : j.at("points")) {
-        const auto idx = p.at("index").get<std::uint64_t>();
-        // The keys the text table reads, checked here so a malformed shard
-        // is named instead of failing later.
-        (void)p.at("additional_delay_ms").get<double>();
-        (void)p.at("rmste_deg").at("mean").get<double>();
-        (void)p.at("rmsde_deg").at("mean").get<double>();
-        (void)p.at("pio_runs").get<int>();
-        if (points.count(idx)) throw InputError(f, "point " + std::to_string(idx), "appears in two shards");
-        points[idx] = p;
-      }
-    } catch (const json::exception& e) {
-      throw InputError("FILES", f, "is not a `reckon sweep --json` output (" + json_error_reason(e) + ")");
-    }
-  }
-  json arr = json::array();
-  std::vector<std::uint64_t> missing;
-  for (std::uint64_t i = 0; i < grid_size; ++i) {
-    if (points.count(i)) arr.push_back(points[i]);
-    else missing.push_back(i);
-  }
-  out["points"] = arr;
-  out["merged_files"] = files;
-  out["complete"] = missing.empty();
-  out["missing_points"] = missing;
+  std::vector<json> docs;
+  for (const std::string& f : files) docs.push_back(read_json_file("FILES", f));
+  const json out = studies::merge_sweep_shards(docs, files);
+  const json& arr = out["points"];
+  const std::size_t grid_size = out["grid"]["delays_s"].size();
+  const bool complete = out["complete"].get<bool>();
   if (as_json) {
     print_json(out);
     return;
   }
   std::printf("merged %zu files: %zu of %zu points%s\n", files.size(), arr.size(), grid_size,
-              missing.empty() ? "" : " (incomplete)");
+              complete ? "" : " (incomplete)");
   for (const auto& p : arr)
     std::printf("%8.1f ms  RMSTE %.4f deg  RMSDE %.4f deg  PIO runs %d\n", p["additional_delay_ms"].get<double>(),
                 p["rmste_deg"]["mean"].get<double>(), p["rmsde_deg"]["mean"].get<double>(), p["pio_runs"].get<int>());
