@@ -124,7 +124,7 @@ endif()
 add_test(NAME slurm_array
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.py
           $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm_array PROPERTIES TIMEOUT 150 SKIP_RETURN_CODE 77)
+set_tests_properties(slurm_array PROPERTIES TIMEOUT 200 SKIP_RETURN_CODE 77)
 # reckon study (issue 17): the report and its numbers against the individual
 # commands, shards, bad input; the report in headless Chromium (skipped, 77,
 # without it).

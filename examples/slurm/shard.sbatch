@@ -4,7 +4,9 @@
 #   sbatch --array=0-$((N-1)) shard.sbatch OUT_DIR COMMAND...
 #
 # runs   COMMAND... --shard I/N > OUT_DIR/shard-I-of-N.json
-# where I counts from 0 within the array and N is the array's size, e.g.
+# where I counts from 0 within the array and N is the array's size, and
+# "{shard}" anywhere in COMMAND's words becomes "I-of-N" (so each task of a
+# study writes its own --out folder), e.g.
 #   sbatch --array=0-3 shard.sbatch /scratch/me/sweep \
 #     reckon sweep kalman-1a.toml --delays 0:0.2:0.0333 --json
 # merge.sbatch, submitted with --dependency=afterok on this array, joins the
@@ -46,6 +48,8 @@ i=$((SLURM_ARRAY_TASK_ID - min))
 dest="$out/shard-$i-of-$n.json"
 part="$dest.part.${SLURM_JOB_ID:-$$}"
 trap 'rm -f "$part"' EXIT
-echo "shard.sbatch: task $SLURM_ARRAY_TASK_ID on $(hostname -s): $* --shard $i/$n > $dest" >&2
-"$@" --shard "$i/$n" >"$part"
+cmd=()
+for word in "$@"; do cmd+=("${word//\{shard\}/$i-of-$n}"); done
+echo "shard.sbatch: task $SLURM_ARRAY_TASK_ID on $(hostname -s): ${cmd[*]} --shard $i/$n > $dest" >&2
+"${cmd[@]}" --shard "$i/$n" >"$part"
 mv -f "$part" "$dest"

@@ -42,7 +42,12 @@ EXPERIMENT = os.path.join(SOURCE, "src", "sim", "examples", "kalman-1a.toml")
 SWEEP = [RECKON, "sweep", EXPERIMENT, "--delays", "0:0.2:0.0333", "--runs", "3", "--threads", "1", "--json"]
 SHARDS = 3
 POINTS = 7  # 0, 0.0333, ..., 0.1998
-DEADLINE_S = 45  # everything after the cluster is up; CTest's TIMEOUT is larger
+# A coarse study (reckon study --shard): its Monte Carlo points split over
+# the array, each task writing its own --out through shard.sbatch's {shard}.
+STUDY = [RECKON, "study", "--delays", "0:0.1:0.05", "--runs", "2", "--compensators", "kalman", "--threads", "1",
+         "--quiet", "--json"]
+STUDY_SHARDS = 2
+DEADLINE_S = 60  # everything after the cluster is up; CTest's TIMEOUT is larger
 
 
 def skip_or_fail(why):
@@ -235,8 +240,54 @@ def submit_sweep():
     return out, array_id, merge_id
 
 
+def submit_study():
+    out = os.path.join(tmp, "out", "study")
+    p = run([os.path.join(EXAMPLES, "submit.sh"), "-n", str(STUDY_SHARDS), "-o", out, "--time=5",
+             "-m", f"{RECKON} study merge --json --out {out}/report", "--",
+             *STUDY, "--out", f"{out}/shards/{{shard}}"])
+    ids = re.findall(r"^(?:array|merge) job (\d+)", p.stdout, re.M)
+    if len(ids) != 2:
+        raise RuntimeError(f"submit.sh printed no two job ids for the study: {p.stdout!r}")
+    return out, ids[0], ids[1]
+
+
+def check_study(out, array_id, merge_id, states, full_text):
+    if any(v[:2] != ("COMPLETED", "0:0") for v in states[array_id].values()) or len(states[array_id]) != STUDY_SHARDS:
+        failures.append(f"study array {array_id}: {states[array_id]}")
+    if [v[:2] for v in states[merge_id].values()] != [("COMPLETED", "0:0")]:
+        failures.append(f"study merge job {merge_id}: {states[merge_id]}")
+    for i in range(STUDY_SHARDS):
+        folder = os.path.join(out, "shards", f"{i}-of-{STUDY_SHARDS}")
+        if not os.path.exists(os.path.join(folder, "study.json")):
+            failures.append(f"study shard {i}: {{shard}} was not replaced ({folder}/study.json missing)")
+    merged_path = os.path.join(out, "merged.json")
+    if not os.path.exists(merged_path):
+        failures.append(f"{merged_path} missing")
+        return
+    merged_text = read(merged_path)
+    full, merged = json.loads(full_text), json.loads(merged_text)
+    if merged.get("shard") != {"index": 0, "count": 1, "merged_from": STUDY_SHARDS}:
+        failures.append(f"merged study's shard {merged.get('shard')}")
+    if merged.get("complete") is not True or merged.get("missing_points") != []:
+        failures.append(f"merged study: complete {merged.get('complete')}, missing {merged.get('missing_points')}")
+    drop = ("shard", "complete", "missing_points")
+    a = {k: v for k, v in full.items() if k not in drop}
+    b = {k: v for k, v in merged.items() if k not in drop}
+    if a != b:
+        keys = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
+        failures.append(f"merged study differs from the unsharded one in {keys}")
+    # The loops (criteria and Monte Carlo points) byte for byte as printed.
+    loops = [re.search(r'\n "loops": \[.*?\n \]', t, re.S) for t in (full_text, merged_text)]
+    if not all(loops) or loops[0].group(0) != loops[1].group(0):
+        failures.append("merged study's loops are not byte for byte the unsharded study's")
+    if not os.path.exists(os.path.join(out, "report", "report.html")):
+        failures.append("the study merge job wrote no report.html")
+
+
 def main():
     full_text = subprocess.run(SWEEP, capture_output=True, text=True, check=True, timeout=60).stdout
+    study_text = subprocess.run([*STUDY, "--out", os.path.join(tmp, "study-unsharded")], capture_output=True,
+                                text=True, check=True, timeout=120).stdout
     full = json.loads(full_text)
     if [pt["index"] for pt in full["points"]] != list(range(POINTS)):
         failures.append(f"unsharded sweep points {[pt['index'] for pt in full['points']]}")
@@ -256,7 +307,8 @@ def main():
     array3 = sbatch("--array=0,2", f"--output={out3}/%A_%a.out", os.path.join(EXAMPLES, "shard.sbatch"), out3, *SWEEP)
     merge3 = sbatch(f"--dependency=afterok:{array3}", "--kill-on-invalid-dep=yes", f"--output={out3}/merge.out",
                     os.path.join(EXAMPLES, "merge.sbatch"), out3, "2", RECKON, "sweep", "merge", "--json")
-    states = wait_jobs([array_id, merge_id, array2, array3, merge3], deadline)
+    out4, study_array, study_merge = submit_study()
+    states = wait_jobs([array_id, merge_id, array2, array3, merge3, study_array, study_merge], deadline)
     print(f"{NAME}: all jobs done {time.monotonic() - t0:.1f} s after the start")
 
     # 1. submit.sh: the array, the merge after it, the merged sweep.
@@ -315,6 +367,10 @@ def main():
         failures.append(f"array 0,2 left shard files {left}")
     if [v[:2] for v in states[merge3].values()] != [("CANCELLED", "0:0")]:
         failures.append(f"the merge after the refused array ({merge3}): {states[merge3]}, expected CANCELLED")
+
+    # 4. A study through submit.sh: shards in their own folders, merged by
+    #    `study merge` into the unsharded study.
+    check_study(out4, study_array, study_merge, states, study_text)
 
 
 def dump_logs():
