@@ -1,7 +1,6 @@
 // reckon stats describe|ttest|chi2|rsm: the Appendix F analysis on any rating
 // table (CSV, or a table of an SQLite file), or on the passes of a station
 // session database (--db: its pass_summary, studies/session_table.h).
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include "stats/descriptive.h"
 #include "stats/groups.h"
 #include "stats/rsm.h"
+#include "stats/selection.h"
 #include "stats/table.h"
 #include "stats/welch.h"
 #include "studies/session_table.h"
@@ -25,7 +25,6 @@ using nlohmann::json;
 namespace st = reckon::stats;
 using studies::fit_json;
 using studies::key_json;
-using studies::key_value;
 
 namespace {
 
@@ -71,23 +70,8 @@ st::Table load(const Input& in, const std::string& path) {
   } else {
     t = st::read_table(path, in.table);
   }
-  if (!in.exclude.empty()) {
-    const auto eq = in.exclude.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("exclude", "'" + in.exclude + "'", "expected COLUMN=VALUE[,VALUE...]");
-    const std::size_t c = t.column(in.exclude.substr(0, eq));
-    const auto values = st::split_list(in.exclude.substr(eq + 1));
-    std::vector<std::vector<std::string>> kept;
-    for (auto& r : t.rows)
-      if (std::find(values.begin(), values.end(), r[c]) == values.end()) kept.push_back(std::move(r));
-    t.rows = std::move(kept);
-  }
-  if (!in.fill.empty()) {
-    const double v = parse_number("fill", in.fill);
-    const std::size_t c = t.column(in.value);
-    for (auto& r : t.rows)
-      if (r[c].find_first_not_of(" \t") == std::string::npos) r[c] = format_number(v);
-  }
+  if (!in.exclude.empty()) t = st::without_rows(std::move(t), in.exclude);
+  if (!in.fill.empty()) st::fill_empty_cells(t, in.value, parse_number("fill", in.fill));
   return t;
 }
 
@@ -189,61 +173,14 @@ void add_compare(CLI::App* c, CompareArgs& a, bool by_required) {
   c->add_option("--alpha", a.alpha, "two-sided significance level (thesis: 0.10, 90 % confidence)")->capture_default_str();
 }
 
-struct Pair {
-  st::Sample a, b;
-};
-struct Comparison {
-  std::string label_a, label_b;
-  std::vector<Pair> levels;
-};
-
-// Keeps the rows of `t` where `col` equals `value`.
-st::Table filter(const st::Table& t, const std::string& col, const std::string& value) {
-  st::Table out = t;
-  out.rows.clear();
-  const std::size_t c = t.column(col);
-  for (const auto& r : t.rows)
-    if (r[c] == value) out.rows.push_back(r);
-  return out;
-}
-
-Comparison select_samples(const CompareArgs& a) {
+st::Comparison select_samples(const CompareArgs& a) {
   const st::Table t = load(a.in, source(a.in));
   const auto by = st::split_list(a.by);
-  std::vector<st::Sample> sa, sb;
-  Comparison c;
-  if (!a.data2.empty()) {
-    if (!a.compare.empty()) throw InputError("compare", a.compare, "use either --data2 or --compare, not both");
-    const st::Table t2 = load(a.in, a.data2);
-    sa = st::split_samples(t, a.in.value, by, st::Grouping::none);
-    sb = st::split_samples(t2, a.in.value, by, st::Grouping::none);
-    c.label_a = source(a.in), c.label_b = a.data2;
-  } else if (a.compare == "rp") {
-    for (const auto& s : st::split_samples(t, a.in.value, by, st::Grouping::rp)) {
-      if (s.group == "Pilot") sa.push_back(s);
-      if (s.group == "FTE") sb.push_back(s);
-    }
-    c.label_a = "Pilot", c.label_b = "FTE";
-  } else {
-    const auto eq = a.compare.find('=');
-    const auto values = eq == std::string::npos ? std::vector<std::string>{} : st::split_list(a.compare.substr(eq + 1));
-    if (values.size() != 2)
-      throw InputError("compare", "'" + a.compare + "'", "expected 'rp' or COLUMN=A,B (or give --data2)");
-    const std::string col = a.compare.substr(0, eq);
-    sa = st::split_samples(filter(t, col, values[0]), a.in.value, by, st::Grouping::none);
-    sb = st::split_samples(filter(t, col, values[1]), a.in.value, by, st::Grouping::none);
-    c.label_a = col + "=" + values[0], c.label_b = col + "=" + values[1];
-  }
-  // Levels present on both sides, in A's order (numeric where numbers).
-  for (const auto& x : sa)
-    for (const auto& y : sb) {
-      bool same = true;
-      for (const auto& col : by) same = same && key_value(x.key.at(col)) == key_value(y.key.at(col));
-      if (same) c.levels.push_back({x, y});
-    }
-  if (c.levels.empty())
-    throw InputError("by", "'" + a.by + "'", "no level has values in both " + c.label_a + " and " + c.label_b);
-  return c;
+  if (a.data2.empty()) return st::compare_within(t, a.in.value, by, a.compare, a.by);
+  if (!a.compare.empty()) throw InputError("compare", a.compare, "use either --data2 or --compare, not both");
+  const st::Table t2 = load(a.in, a.data2);
+  return st::pair_levels(st::split_samples(t, a.in.value, by, st::Grouping::none),
+                         st::split_samples(t2, a.in.value, by, st::Grouping::none), by, source(a.in), a.data2, a.by);
 }
 
 json summary_json(const st::SampleSummary& s, std::size_t missing) {
@@ -251,7 +188,7 @@ json summary_json(const st::SampleSummary& s, std::size_t missing) {
 }
 
 void run_ttest(const CompareArgs& a) {
-  const Comparison c = select_samples(a);
+  const st::Comparison c = select_samples(a);
   json rows = json::array();
   std::vector<st::WelchResult> results;
   for (const auto& p : c.levels) {
@@ -285,7 +222,7 @@ void run_ttest(const CompareArgs& a) {
 }
 
 void run_chi2(const CompareArgs& a) {
-  const Comparison c = select_samples(a);
+  const st::Comparison c = select_samples(a);
   std::vector<st::ChiSquareLevel> levels;
   for (const auto& p : c.levels) levels.push_back({key_text(p.a), p.a.values, p.b.values});
   const st::ChiSquareMethod method = st::parse_chi_square_method(a.method);
