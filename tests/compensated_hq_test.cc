@@ -245,3 +245,29 @@ TEST(CompensatedHq, NealSmithNeedsThePilotRollOff) {
   EXPECT_NEAR(*c.resonance_db, *f.resonance_db, 0.3);
   EXPECT_GT(std::abs(*u.resonance_db - *f.resonance_db), 1.0);
 }
+
+TEST(CompensatedHq, KalmanViewsGradeAsTheStatePredictorWithNealSmith) {
+  // The Section 5.5 Kalman predictor's view is the state predictor's
+  // transfer function (the filter is transparent without noise,
+  // docs/hq.md) assembled from three paths, the plant's integrator not in
+  // the first. Neal-Smith counts the free integrators of the whole view for
+  // its Nyquist check; counted on the first path (0) every pilot looked
+  // unstable and the Kalman loop had no Neal-Smith result at any delay.
+  int graded = 0;
+  for (const Named& m : all_models()) {
+    const lti::StateSpace plant = m.aircraft.pilot_model();
+    const rc::SpecContext ctx{plant, m.aircraft, {}};
+    const lti::DelayedSystem p = rc::parse_compensator_spec("predictor:delay=0.1", ctx)->pilot_view(plant, 0.1);
+    const lti::DelayedSystem k = rc::parse_compensator_spec("kalman:delay=0.1", ctx)->pilot_view(plant, 0.1);
+    EXPECT_EQ(k.integrators(), p.integrators()) << m.name;
+    EXPECT_EQ(k.integrators(), 1) << m.name;
+    const auto np = hq::neal_smith(p), nk = hq::neal_smith(k);
+    ASSERT_EQ(np.resonance_db.has_value(), nk.resonance_db.has_value()) << m.name;
+    if (!np.resonance_db) continue;
+    ++graded;
+    EXPECT_NEAR(*nk.resonance_db, *np.resonance_db, 1e-6) << m.name;
+    EXPECT_NEAR(*nk.compensation_deg, *np.compensation_deg, 1e-6) << m.name;
+    EXPECT_EQ(nk.level, np.level) << m.name;
+  }
+  EXPECT_GE(graded, 15);
+}

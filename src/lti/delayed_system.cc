@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "lti/analysis.h"
 #include "lti/connect.h"
+#include "lti/minimal_realisation.h"
 #include "lti/pade.h"
 #include "lti/transfer_function.h"
 
@@ -126,8 +127,16 @@ bool DelayedSystem::is_stable(bool allow_integrator) const {
 }
 
 int DelayedSystem::integrators() const {
-  const Eigen::VectorXcd p = poles(terms_.front().sys);
-  const double scale = std::max(1.0, terms_.front().sys.A().cwiseAbs().maxCoeff());
+  // Of the whole sum, not of one path: paths that share poles (a Kalman
+  // predictor's filter modes beside the plant) may each hold integrators
+  // the sum does not have, or the first path none of the sum's. A delay
+  // does not change the order of the pole at the origin (e^{-tau s} -> 1),
+  // and an order-2 Pade approximant matches e^{-tau s} to s^4, so the
+  // minimal realisation of the Pade sum (the OCM's tolerance, hq/ocm.cc)
+  // holds the sum's free integrators and no hidden ones.
+  const StateSpace sys = terms_.size() == 1 ? terms_.front().sys : minimal_realisation(pade_state_space(2), 1e-8);
+  const Eigen::VectorXcd p = poles(sys);
+  const double scale = std::max(1.0, sys.A().cwiseAbs().maxCoeff());
   int n = 0;
   for (Eigen::Index i = 0; i < p.size(); ++i)
     if (std::abs(p(i)) < 1e-9 * scale) ++n;

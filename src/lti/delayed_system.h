@@ -40,7 +40,8 @@ class DelayedSystem {
   // True when every term's rational part is stable (all poles Re < 0),
   // poles at the origin allowed when allow_integrator.
   bool is_stable(bool allow_integrator = true) const;
-  // Number of free integrators (poles at the origin) of the first term.
+  // Number of free integrators of the sum G(s): the order of its pole at the
+  // origin, with modes that cancel between paths removed.
   int integrators() const;
 
   // A delay-free state-space approximation with every delay replaced by an

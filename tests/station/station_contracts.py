@@ -73,8 +73,11 @@ CASES = [
     # pilot, task, delay, compensator, passes, sigma_w
     ("crossover", "1A", 0.1, None, 2, 0),
     ("crossover", "2B", 0.3, "kalman", 1, 1.0),
-    # (hq's Neal-Smith analysis finds no pilot for the Kalman loop: known, see issue 13's note)
     ("neal-smith", "1B", 0.2, None, 1, 1.0),
+    # The Kalman loop's Neal-Smith pilot (none was found before the view's
+    # integrator was counted on the whole sum; beyond about 0.1 s hq finds
+    # no stable pilot for the UAV's compensated loops, predictor or Kalman).
+    ("neal-smith", "1A", 0.1, "kalman", 1, 0),
     ("ocm", "2A", 0.1333, "predictor:washout=2", 1, 0),
 ]
 for case, (pilot, task, delay, comp, passes, sigma) in enumerate(CASES):

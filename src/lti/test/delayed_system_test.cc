@@ -59,5 +59,24 @@ TEST(DelayedSystem, PadeStateSpaceMatchesAtLowFrequencyAndStepInTime) {
   EXPECT_THROW(d.with_extra_delay(-1.0), InputError);
 }
 
+// The free integrators of the sum, whichever path holds them: a Kalman
+// predictor's view has its plant integrator in a later path, paths can
+// duplicate one, and equal integrators behind different delays cancel.
+TEST(DelayedSystem, IntegratorsAreTheSumsNotTheFirstPaths) {
+  const StateSpace s1 = test::integrator();
+  const StateSpace minus_s1(M({{0}}), M({{1}}), M({{-1}}), M({{0}}));
+  const StateSpace dbl(M({{0, 1}, {0, 0}}), M({{0}, {1}}), M({{1, 0}}), M({{0}}));  // 1/s^2
+  const StateSpace minus_dbl(M({{0, 1}, {0, 0}}), M({{0}, {1}}), M({{-1, 0}}), M({{0}}));
+  EXPECT_EQ(DelayedSystem({{test::lag(1.0), 0.0}, {s1, 0.1}}).integrators(), 1);  // in the second path
+  EXPECT_EQ(DelayedSystem({{s1, 0.1}, {test::lag(2.0), 0.0}}).integrators(), 1);
+  EXPECT_EQ(DelayedSystem({{s1, 0.0}, {s1, 0.2}}).integrators(), 1);              // 2/s at low frequency
+  EXPECT_EQ(DelayedSystem({{s1, 0.1}, {minus_s1, 0.3}}).integrators(), 0);         // (e^-0.1s - e^-0.3s)/s -> 0.2
+  EXPECT_EQ(DelayedSystem({{test::lag(3.0), 0.0}, {dbl, 0.05}}).integrators(), 2);
+  EXPECT_EQ(DelayedSystem({{dbl, 0.0}, {minus_dbl, 0.0}, {s1, 0.1}}).integrators(), 1);
+  // The count is the order of the low-frequency asymptote |G| ~ c / w^k.
+  const DelayedSystem cancel({{s1, 0.1}, {minus_s1, 0.3}});
+  EXPECT_NEAR(std::abs(cancel.response(1e-4)), 0.2, 1e-6);
+}
+
 }  // namespace
 }  // namespace reckon::lti
