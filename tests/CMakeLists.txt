@@ -137,3 +137,13 @@ set_tests_properties(study_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME plot_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/plot_contracts.py
          $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/plot_work ${CMAKE_SOURCE_DIR}/src/sim/examples)
 set_tests_properties(plot_contracts PROPERTIES TIMEOUT 300)
+# reckon reproduce all (issue 17 item 4): both files, the HTML self-contained,
+# every row's numbers equal to reproduce hq|sim|stats --json, verdicts by the
+# rule, the summary counts, bad --out; and the report in headless Chromium
+# (the study browser harness: skipped, 77, without chromium).
+add_test(NAME reproduce_all_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/reproduce_contracts.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_all_work)
+set_tests_properties(reproduce_all_contracts PROPERTIES TIMEOUT 300)
+add_test(NAME reproduce_all_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/reproduce_browser.py
+         $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_browser_work)
+set_tests_properties(reproduce_all_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -17,8 +17,6 @@ namespace reckon::cli {
 
 using nlohmann::json;
 namespace st = reckon::stats;
-using studies::fit_json;
-using studies::key_value;
 
 namespace {
 
@@ -26,19 +24,6 @@ struct Args {
   std::string data_dir, figures;
   bool json = false, all = false;
 };
-
-json value_json(const st::ValueComparison& v) {
-  json j{{"group", v.group},
-         {"key", v.key.empty() ? json(nullptr) : key_value(v.key)},
-         {"statistic", v.statistic},
-         {"published", v.published},
-         {"published_text", v.published_text},
-         {"ours", opt(v.ours)},
-         {"difference", opt(v.difference)},
-         {"agreement", st::to_string(v.agreement)}};
-  if (!v.reason.empty()) j["reason"] = v.reason;
-  return j;
-}
 
 void run(const Args& a) {
   const std::filesystem::path dir = a.data_dir.empty() ? reckon::data_dir() / "thesis" : std::filesystem::path(a.data_dir);
@@ -50,49 +35,7 @@ void run(const Args& a) {
   for (const auto& t : r.tables) values += t.values.size();
   std::size_t n_terms = 0, same_terms = 0;
   for (const auto& m : r.models) n_terms += m.terms.size(), same_terms += m.same_terms;
-  json summary{{"descriptive_values", values},
-               {"exact", r.count_values(st::Agreement::exact)},
-               {"within_rounding", r.count_values(st::Agreement::within_rounding)},
-               {"not_reproducible", r.count_values(st::Agreement::not_reproducible)},
-               {"differs", r.count_values(st::Agreement::differs)},
-               {"model_coefficients", n_terms},
-               {"model_coefficients_exact", r.count_terms(st::Agreement::exact)},
-               {"model_coefficients_differ", r.count_terms(st::Agreement::differs)},
-               {"models", r.models.size()},
-               {"models_with_same_terms", same_terms}};
-  if (a.json) {
-    json tables = json::array();
-    for (const auto& t : r.tables) {
-      json vals = json::array();
-      for (const auto& v : t.values) vals.push_back(value_json(v));
-      tables.push_back({{"table", t.spec.id}, {"title", t.spec.title}, {"raw", t.spec.raw_file},
-                        {"published_file", t.spec.published_file}, {"values", vals}});
-    }
-    json models = json::array();
-    for (const auto& m : r.models) {
-      json terms = json::array();
-      for (const auto& t : m.terms) {
-        json j{{"term", t.name}, {"published", t.published}, {"ours", t.ours}, {"difference", t.difference},
-               {"agreement", st::to_string(t.agreement)}};
-        if (!t.reason.empty()) j["reason"] = t.reason;
-        terms.push_back(j);
-      }
-      models.push_back({{"equation", m.spec.id}, {"raw", m.spec.raw_file}, {"response", m.spec.response},
-                        {"published_model", m.spec.printed}, {"ours", m.ours_printed},
-                        {"published_terms", m.published_terms}, {"selected_terms", m.selected_terms},
-                        {"blocks", m.selection.blocks}, {"same_terms", m.same_terms}, {"terms", terms},
-                        {"best", fit_json(m.selection.best, 0.10)}});
-    }
-    json figs = json::array();
-    for (const auto& f : figures) {
-      json files = json::array();
-      for (const auto& p : f.files) files.push_back(p.string());
-      figs.push_back({{"figure", f.figure}, {"title", f.title}, {"files", files}});
-    }
-    print_json({{"data_dir", dir.string()}, {"descriptive", tables}, {"models", models}, {"figures", figs},
-                {"summary", summary}});
-    return;
-  }
+  if (a.json) return print_json(studies::stats_reproduction_json(r, dir, figures));
   for (const auto& t : r.tables) {
     std::size_t counts[4] = {0, 0, 0, 0};
     for (const auto& v : t.values) ++counts[static_cast<int>(v.agreement)];

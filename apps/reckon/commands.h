@@ -14,4 +14,5 @@ void register_link_study_commands(CLI::App& app);  // reproduce link
 void register_record_commands(CLI::App& app);      // record list|export|check
 void register_identify_commands(CLI::App& app);    // identify loes|derivatives
 void register_study_commands(CLI::App& app);       // study [merge]
+void register_reproduce_all_command(CLI::App& app);  // reproduce all
 }  // namespace reckon::cli

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   reckon::cli::register_record_commands(app);
   reckon::cli::register_identify_commands(app);
   reckon::cli::register_study_commands(app);
+  reckon::cli::register_reproduce_all_command(app);
   reckon::check_every_option(app, reckon::cli::option_ranges());
   // A closed pipe on stdout is a write error reported on the error line
   // (finish_standard_output), not a silent death by SIGPIPE.

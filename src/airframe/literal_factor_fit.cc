@@ -47,6 +47,12 @@ double objective(const std::vector<double>& x, std::vector<double>& /*grad*/, vo
 
 }  // namespace
 
+double navion_true_airspeed_m_s(double kias, double tas_factor) {
+  if (!(kias > 0) || !(tas_factor > 0) || !std::isfinite(kias) || !std::isfinite(tas_factor))
+    throw InputError("airspeed_kias", format_number(kias), "must be a positive airspeed with a positive TAS factor");
+  return kias * units::ft_per_nmi_thesis / 3600.0 / std::sqrt(tas_factor) * units::m_per_ft;
+}
+
 double T_theta2_from_nz_alpha(double u0_m_s, double nz_alpha_g_per_rad) {
   require_positive(u0_m_s, "airspeed");
   require_positive(nz_alpha_g_per_rad, "nz_alpha");

@@ -29,6 +29,11 @@ struct PublishedShortPeriod {
 // Eq. A.12 with the thesis's g = 32.2 ft/s^2.
 double T_theta2_from_nz_alpha(double u0_m_s, double nz_alpha_g_per_rad);
 
+// navion.m's true airspeed from the indicated one: U = KIAS x 6080/3600 ft/s
+// at sea level, U / sqrt(tas_factor) above it (the listing's 0.63 at 15000 ft);
+// tas_factor = 1 at sea level.
+double navion_true_airspeed_m_s(double kias, double tas_factor = 1.0);
+
 // Navion (Nelson) derivatives of navion.m at true airspeed u0 and density rho:
 // S = 184 ft^2, cbar = 5.7 ft, W = 2750 lb, Iy = 3000 slug ft^2, Cm_q = -9.96,
 // Cm_alpha_dot = -4.36, Cm_alpha = -0.683, Cz_delta_e = -0.355,

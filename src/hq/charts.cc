@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/output_file.h"
 #include "hq/bandwidth_levels.h"
+#include "plot/chart.h"
 #include "plot/gnuplot.h"
 
 namespace reckon::hq {
@@ -51,8 +52,9 @@ std::vector<fs::path> render(const fs::path& dir, const std::string& stem, const
 std::string trace_plots(const fs::path& data, const std::vector<ChartTrace>& traces) {
   std::ostringstream s;
   for (std::size_t i = 0; i < traces.size(); ++i) {
-    s << ", " << quoted(data.string()) << " index " << i << " using 1:2 with linespoints lw 2 pt 7 title "
-      << quoted(traces[i].label);
+    // Each trace its own marker shape, so that coincident points stay visible.
+    s << ", " << quoted(data.string()) << " index " << i << " using 1:2 with linespoints lw 2" << plot::marker_options(i)
+      << " title " << quoted(traces[i].label);
   }
   return s.str();
 }

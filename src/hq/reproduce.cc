@@ -58,6 +58,7 @@ struct Flown {
   ReproductionConfig config;
   double delay_s;
   double chr;
+  std::string chr_text;  // as printed, for its precision
 };
 
 }  // namespace
@@ -74,7 +75,7 @@ HqReproduction reproduce_hq(const std::filesystem::path& dir) {
     std::string id = "f8-landing-" + std::string(task.find("Offset") != std::string::npos ? "offset-spot"
                                                  : task.find("Spot") != std::string::npos   ? "spot"
                                                                                             : "normal");
-    flown.push_back({{id, "3.1", "f8-dfbw-landing:sas", task, Category::C}, *number(r, "tau_d_ms") / 1000, *chr});
+    flown.push_back({{id, "3.1", "f8-dfbw-landing:sas", task, Category::C}, *number(r, "tau_d_ms") / 1000, *chr, r.at("hqr_avg")});
   }
   // Table 3.2: F-8 DFBW formation (tracking), Category A, by mode.
   for (const Row& r : read_csv(dir / "t3_2_f8_tracking_hqr.csv")) {
@@ -83,13 +84,13 @@ HqReproduction reproduce_hq(const std::filesystem::path& dir) {
     const std::string mode = r.at("mode");
     const std::string m = mode == "Pitch SAS" ? "sas" : mode == "Pitch ISAS" ? "isas" : "direct";
     flown.push_back({{"f8-formation-" + m, "3.2", "f8-dfbw-formation:" + m, "formation, " + mode, Category::A},
-                     *number(r, "tau_d_ms") / 1000, *chr});
+                     *number(r, "tau_d_ms") / 1000, *chr, r.at("hqr_avg")});
   }
   // Table 3.3: Princeton VRA tracking at 105 KIAS, Category A (as the thesis ran it).
   for (const Row& r : read_csv(dir / "t3_3_vra_tracking_hqr.csv")) {
     const auto chr = number(r, "hqr_avg");
     if (!chr) continue;
-    flown.push_back({{"vra-105-tracking", "3.3", "vra-105", "tracking", Category::A}, *number(r, "tau_d_ms") / 1000, *chr});
+    flown.push_back({{"vra-105-tracking", "3.3", "vra-105", "tracking", Category::A}, *number(r, "tau_d_ms") / 1000, *chr, r.at("hqr_avg")});
   }
   // Table 3.4: VRA landing, Category C.
   for (const Row& r : read_csv(dir / "t3_4_vra_landing_hqr.csv")) {
@@ -98,7 +99,7 @@ HqReproduction reproduce_hq(const std::filesystem::path& dir) {
     const int kias = static_cast<int>(*number(r, "airspeed_kias"));
     const std::string name = "vra-" + std::to_string(kias);
     flown.push_back({{name + "-landing", "3.4", name, r.at("landing") + " landing", Category::C},
-                     *number(r, "tau_d_ms") / 1000, *chr});
+                     *number(r, "tau_d_ms") / 1000, *chr, r.at("hqr_avg")});
   }
   // Utility UAV baseline flights: the RP mean CHR of Table F.5 at each planned
   // delay, flown at the mean true additional delay of Table F.3.
@@ -116,7 +117,7 @@ HqReproduction reproduce_hq(const std::filesystem::path& dir) {
       auto it = true_delay.find(planned);
       const double d_ms = it != true_delay.end() ? it->second.first / it->second.second : planned;
       flown.push_back({{"utility-uav", "F.5", "utility-uav", "MIL-STD-1797A discrete pitch tracking", Category::A},
-                       d_ms / 1000, *number(r, "mean")});
+                       d_ms / 1000, *number(r, "mean"), r.at("mean")});
     }
   }
 
@@ -134,6 +135,7 @@ HqReproduction reproduce_hq(const std::filesystem::path& dir) {
     p.delay_s = f.delay_s;
     p.total_delay_s = plant.delay_s() + f.delay_s;
     p.flown_chr = f.chr;
+    p.flown_chr_text = f.chr_text;
     // One Bandwidth sweep per aircraft and category serves all its delays.
     const std::string key = f.config.aircraft + "/" + to_string(f.config.category);
     auto sw = sweeps.find(key);

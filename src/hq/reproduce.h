@@ -28,6 +28,7 @@ struct ReproductionPoint {
   double delay_s = 0.0;        // additional delay flown
   double total_delay_s = 0.0;  // with the aircraft's baseline delay
   double flown_chr = 0.0;      // average flight-test rating
+  std::string flown_chr_text;  // as the table prints it (its precision)
   BandwidthResult bandwidth;
   NealSmithResult neal_smith;
   OcmResult ocm;

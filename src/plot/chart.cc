@@ -35,6 +35,16 @@ std::string range(const std::optional<double>& lo, const std::optional<double>& 
 
 }  // namespace
 
+Marker series_marker(std::size_t index) {
+  static const Marker cycle[] = {{7, 0.9}, {4, 1.4}, {8, 1.8}, {12, 2.2}, {6, 2.6}, {10, 2.0}};
+  return cycle[index % (sizeof cycle / sizeof cycle[0])];
+}
+
+std::string marker_options(std::size_t index) {
+  const Marker m = series_marker(index);
+  return " pt " + std::to_string(m.point_type) + " ps " + number(m.size);
+}
+
 std::string figure_script(const Figure& fig, const std::string& terminal, const fs::path& output) {
   std::ostringstream gp;
   // Series data first, as named data blocks ($d_P_S), one per series.
@@ -84,7 +94,7 @@ std::string figure_script(const Figure& fig, const std::string& terminal, const 
       it << " lw " << number(se.width);
       if (!se.dash.empty()) it << " dt " << se.dash;
       if (!se.color.empty()) it << " lc rgb " << quoted(se.color);
-      if (se.style.find("points") != std::string::npos) it << " pt 7";
+      if (se.style.find("points") != std::string::npos) it << marker_options(s);
       it << " title " << quoted(se.label);
       items.push_back(it.str());
     }

@@ -23,6 +23,7 @@ const double kDelaysMs[] = {33, 66, 100, 133, 166, 200};
 
 struct Published {
   std::map<std::pair<std::string, int>, std::pair<double, double>> rows;  // (table, ms) -> (uncomp, comp)
+  std::map<std::pair<std::string, int>, std::pair<std::string, std::string>> text;  // the same as printed
 };
 
 Published read_published(const std::filesystem::path& dir) {
@@ -47,6 +48,7 @@ Published read_published(const std::filesystem::path& dir) {
     cols.push_back(cur);
     if (cols.size() < 5) continue;
     p.rows[{cols[0], std::stoi(cols[2])}] = {std::stod(cols[3]), std::stod(cols[4])};
+    p.text[{cols[0], std::stoi(cols[2])}] = {cols[3], cols[4]};
   }
   return p;
 }
@@ -224,6 +226,9 @@ Reproduction reproduce_section55(const ReproduceOptions& o, const std::filesyste
       if (it != pub.rows.end()) {
         pt.published_uncompensated = it->second.first;
         pt.published_compensated = it->second.second;
+        const auto& text = pub.text.at(it->first);
+        pt.published_uncompensated_text = text.first;
+        pt.published_compensated_text = text.second;
       }
       p.v.points.push_back(pt);
     }

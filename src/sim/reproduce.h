@@ -42,6 +42,7 @@ struct ReproPoint {
   Summary rmsde_compensated;
   int pio_uncompensated = 0, pio_compensated = 0;
   double published_uncompensated = NAN, published_compensated = NAN;
+  std::string published_uncompensated_text, published_compensated_text;  // as printed (their precision)
 };
 
 struct ReproVariant {

@@ -6,7 +6,8 @@
 reckon_module(studies
   SOURCES model_source.cc hq_loop.cc sim_pilots.cc sensitivity.cc hq_json.cc stats_json.cc sim_json.cc
           time_histories.cc reproduce_hq.cc reproduce_sim.cc reproduce_link.cc session_table.cc session_json.cc
-          sensitivity_json.cc link_json.cc study.cc study_json.cc study_report.cc figures.cc
+          sensitivity_json.cc link_json.cc study.cc study_json.cc study_report.cc figures.cc html_page.cc verdict.cc
+          reproduce_all.cc reproduce_report.cc
   DEPS reckon_hq reckon_compensate reckon_sim reckon_link reckon_stats reckon_record reckon_airframe reckon_lti reckon_plot
        reckon_common nlohmann_json::nlohmann_json)
 add_subdirectory(test)

@@ -3,8 +3,11 @@
 #include <cmath>
 
 #include "common/number.h"
+#include "studies/json.h"
 
 namespace reckon::studies {
+
+using nlohmann::json;
 
 nlohmann::json key_value(const std::string& text) {
   if (const std::optional<double> v = to_finite_number(text)) {
@@ -32,6 +35,72 @@ nlohmann::json fit_json(const stats::LinearFit& f, double alpha) {
   return {{"terms", terms},        {"n", f.n},           {"residual_df", f.residual_df},
           {"sse", f.sse},          {"sigma", opt(f.sigma)}, {"r_squared", opt(f.r_squared)},
           {"adj_r_squared", opt(f.adj_r_squared)}};
+}
+
+
+namespace {
+
+json value_json(const stats::ValueComparison& v) {
+  json j{{"group", v.group},
+         {"key", v.key.empty() ? json(nullptr) : key_value(v.key)},
+         {"statistic", v.statistic},
+         {"published", v.published},
+         {"published_text", v.published_text},
+         {"ours", opt(v.ours)},
+         {"difference", opt(v.difference)},
+         {"agreement", stats::to_string(v.agreement)}};
+  if (!v.reason.empty()) j["reason"] = v.reason;
+  return j;
+}
+
+}  // namespace
+
+json stats_reproduction_json(const stats::StatsReproduction& r, const std::filesystem::path& dir,
+                             const std::vector<stats::FigureFile>& figures) {
+  std::size_t values = 0;
+  for (const auto& t : r.tables) values += t.values.size();
+  std::size_t n_terms = 0, same_terms = 0;
+  for (const auto& m : r.models) n_terms += m.terms.size(), same_terms += m.same_terms;
+  json summary{{"descriptive_values", values},
+               {"exact", r.count_values(stats::Agreement::exact)},
+               {"within_rounding", r.count_values(stats::Agreement::within_rounding)},
+               {"not_reproducible", r.count_values(stats::Agreement::not_reproducible)},
+               {"differs", r.count_values(stats::Agreement::differs)},
+               {"model_coefficients", n_terms},
+               {"model_coefficients_exact", r.count_terms(stats::Agreement::exact)},
+               {"model_coefficients_differ", r.count_terms(stats::Agreement::differs)},
+               {"models", r.models.size()},
+               {"models_with_same_terms", same_terms}};
+  json tables = json::array();
+  for (const auto& t : r.tables) {
+    json vals = json::array();
+    for (const auto& v : t.values) vals.push_back(value_json(v));
+    tables.push_back({{"table", t.spec.id}, {"title", t.spec.title}, {"raw", t.spec.raw_file},
+                      {"published_file", t.spec.published_file}, {"values", vals}});
+  }
+  json models = json::array();
+  for (const auto& m : r.models) {
+    json terms = json::array();
+    for (const auto& t : m.terms) {
+      json j{{"term", t.name}, {"published", t.published}, {"ours", t.ours}, {"difference", t.difference},
+             {"agreement", stats::to_string(t.agreement)}};
+      if (!t.reason.empty()) j["reason"] = t.reason;
+      terms.push_back(j);
+    }
+    models.push_back({{"equation", m.spec.id}, {"raw", m.spec.raw_file}, {"response", m.spec.response},
+                      {"published_model", m.spec.printed}, {"ours", m.ours_printed},
+                      {"published_terms", m.published_terms}, {"selected_terms", m.selected_terms},
+                      {"blocks", m.selection.blocks}, {"same_terms", m.same_terms}, {"terms", terms},
+                      {"best", fit_json(m.selection.best, 0.10)}});
+  }
+  json figs = json::array();
+  for (const auto& f : figures) {
+    json files = json::array();
+    for (const auto& p : f.files) files.push_back(p.string());
+    figs.push_back({{"figure", f.figure}, {"title", f.title}, {"files", files}});
+  }
+  return {{"data_dir", dir.string()}, {"descriptive", tables}, {"models", models}, {"figures", figs},
+          {"summary", summary}};
 }
 
 }  // namespace reckon::studies

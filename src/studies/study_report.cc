@@ -13,6 +13,7 @@
 #include "hq/neal_smith_levels.h"
 #include "plot/chart.h"
 #include "studies/figures.h"
+#include "studies/html_page.h"
 
 namespace reckon::studies {
 
@@ -33,26 +34,9 @@ std::vector<double> delays_ms(const json& doc) {
   return out;
 }
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return html::escape(s); }
 
-std::string fmt(const json& v, const char* f) {
-  if (!v.is_number()) return "&ndash;";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v.get<double>());
-  return b;
-}
+std::string fmt(const json& v, const char* f) { return html::number(v, f); }
 
 std::string level_text(const json& v) { return v.is_number() ? std::to_string(v.get<int>()) : "&ndash;"; }
 
@@ -165,27 +149,12 @@ std::vector<fs::path> write_study_plots(const fs::path& dir, const json& doc) {
 }
 
 std::string study_html(const json& doc, const fs::path& plots_dir) {
-  int fig_no = 0;
-  auto figure = [&](const std::string& stem, const std::string& caption) {
-    std::ifstream in(plots_dir / (stem + ".svg"));
-    if (!in) return std::string("<p><i>(figure ") + esc(stem) + " missing)</i></p>\n";
-    std::stringstream ss;
-    ss << in.rdbuf();
-    ++fig_no;
-    return "<figure>" + plot::inline_svg(ss.str(), "f" + std::to_string(fig_no) + "_") + "<figcaption>Figure " +
-           std::to_string(fig_no) + ". " + esc(caption) + " (also plots/" + esc(stem) + ".png)</figcaption></figure>\n";
-  };
+  html::Figures figure(plots_dir);
   const json& loops = doc["loops"];
   const json& as = doc["assumptions"];
   const std::string model = doc["model"].get<std::string>();
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>reckon study: " << esc(model)
-    << "</title>\n<style>\n"
-    << "body{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}\n"
-    << "table{border-collapse:collapse;margin:0.5em 0 1em}td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}\n"
-    << "th{background:#eee}td.l,th.l{text-align:left}.summary{background:#f4f8ff;border:1px solid #9bd;padding:0.5em 1em}\n"
-    << "figure{margin:1em 0}figure svg{max-width:100%;height:auto}figcaption{font-size:90%;color:#444}\n"
-    << ".note{font-size:90%;color:#444}code{background:#f3f3f3;overflow-wrap:anywhere}\n</style>\n</head>\n<body>\n";
+  h << html::page_head("reckon study: " + model);
   char line[400];
   std::snprintf(line, sizeof line, "%s, baseline delay %.0f ms, added delays %.0f&ndash;%.0f ms (%zu points), Category %s",
                 esc(model).c_str(), doc["model_delay_s"].get<double>() * 1000, doc["delays_s"].front().get<double>() * 1000,

@@ -28,9 +28,7 @@ struct Case {
 // navion.m: U = KIAS * 6080/3600 ft/s; at 15000 ft U = U/sqrt(0.63) and
 // rho = 0.0014962 slug/ft^3, else rho = 0.0023769.
 double u0_m_s(const Case& c, const std::map<std::string, double>& navion) {
-  double u = c.kias * units::ft_per_nmi_thesis / 3600.0;
-  if (c.altitude_ft > 0) u /= std::sqrt(navion.at("tas_factor_15000ft"));
-  return u * units::m_per_ft;
+  return navion_true_airspeed_m_s(c.kias, c.altitude_ft > 0 ? navion.at("tas_factor_15000ft") : 1.0);
 }
 
 double rho_kg_m3(const Case& c, const std::map<std::string, double>& navion) {
@@ -56,6 +54,14 @@ TEST(LiteralFactorFit, CostIsEquationA15) {
   EXPECT_NEAR(fit_cost(d, target), 0.01 + 18 * 0.0049 + 36 * 0.1195 * 0.1195, 1e-12);
   EXPECT_NEAR(fit_cost(equivalent_derivatives(target.K_theta == 0 ? LiteralFactors{2.6, 0.77, 0.7805, 1.0} : target, 38.6), target),
               0.0, 1e-24);
+}
+
+TEST(LiteralFactorFit, NavionTrueAirspeedIsTheListingsConversion) {
+  // 105 KIAS at 15000 ft: 105 x 6080/3600 / sqrt(0.63) = 223.42 ft/s.
+  EXPECT_NEAR(navion_true_airspeed_m_s(105, 0.63) / units::m_per_ft, 105 * 6080.0 / 3600.0 / std::sqrt(0.63), 1e-9);
+  EXPECT_NEAR(navion_true_airspeed_m_s(75) / units::m_per_ft, 126.6667, 1e-4);
+  EXPECT_THROW(navion_true_airspeed_m_s(-1), InputError);
+  EXPECT_THROW(navion_true_airspeed_m_s(75, 0.0), InputError);
 }
 
 TEST(LiteralFactorFit, TThetaFromNzAlphaIsEquationA12) {

@@ -1,5 +1,5 @@
 reckon_test(studies_test
-  SOURCES model_source_test.cc hq_loop_test.cc input_sign_test.cc time_histories_test.cc study_test.cc
+  SOURCES model_source_test.cc hq_loop_test.cc input_sign_test.cc time_histories_test.cc study_test.cc verdict_test.cc
   DEPS reckon_studies)
 # `reckon stats ... --db` (issue 13 item 6): a session written through
 # SessionRecorder against the equivalent CSV, run through the reckon binary.
