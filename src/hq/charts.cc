@@ -1,5 +1,7 @@
 #include "hq/charts.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -52,9 +54,12 @@ std::vector<fs::path> render(const fs::path& dir, const std::string& stem, const
 std::string trace_plots(const fs::path& data, const std::vector<ChartTrace>& traces) {
   std::ostringstream s;
   for (std::size_t i = 0; i < traces.size(); ++i) {
-    // Each trace its own marker shape, so that coincident points stay visible.
-    s << ", " << quoted(data.string()) << " index " << i << " using 1:2 with linespoints lw 2" << plot::marker_options(i)
-      << " title " << quoted(traces[i].label);
+    // Each trace its own colour and marker shape, the earlier lines wider, so
+    // that coincident traces (two compensators that agree) stay visible.
+    char lw[16];
+    std::snprintf(lw, sizeof lw, "%.1f", std::max(1.0, 3.0 - 0.5 * static_cast<double>(i)));
+    s << ", " << quoted(data.string()) << " index " << i << " using 1:2 with linespoints lw " << lw << " lc rgb '"
+      << plot::series_colour(i) << "'" << plot::marker_options(i) << " title " << quoted(traces[i].label);
   }
   return s.str();
 }

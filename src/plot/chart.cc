@@ -36,8 +36,13 @@ std::string range(const std::optional<double>& lo, const std::optional<double>& 
 }  // namespace
 
 Marker series_marker(std::size_t index) {
-  static const Marker cycle[] = {{7, 0.9}, {4, 1.4}, {8, 1.8}, {12, 2.2}, {6, 2.6}, {10, 2.0}};
+  static const Marker cycle[] = {{7, 0.8}, {4, 1.5}, {8, 2.6}, {12, 1.5}, {6, 2.2}, {10, 1.9}};
   return cycle[index % (sizeof cycle / sizeof cycle[0])];
+}
+
+std::string series_colour(std::size_t index) {
+  static const char* palette[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  return palette[index % (sizeof palette / sizeof palette[0])];
 }
 
 std::string marker_options(std::size_t index) {

@@ -21,15 +21,18 @@ struct Series {
   double width = 2.0;
 };
 
-// The marker of the i-th series of a chart (cycling): a filled dot first,
-// then open shapes, each larger than the one before, so that series whose
-// points coincide (a compensator that changes nothing at a delay) still show
-// every colour - the later, larger open shape rings the earlier one.
+// How the i-th series of a chart is told apart (cycling), so that series
+// whose points coincide (two compensators that agree at a delay) still show:
+// its own marker shape and size - a small filled dot first, then open shapes
+// whose sizes differ enough that one rings or crosses the other - and its
+// own colour from a palette of dark, distinct hues (black, red, blue,
+// green, purple, orange, brown).
 struct Marker {
   int point_type = 7;  // gnuplot pt: 7 dot, 4 square, 8 triangle, 12 diamond, 6 circle, 10 inverted triangle
   double size = 1.0;   // gnuplot ps
 };
 Marker series_marker(std::size_t index);
+std::string series_colour(std::size_t index);  // "#rrggbb"
 // " pt N ps S" for a gnuplot plot item.
 std::string marker_options(std::size_t index);
 

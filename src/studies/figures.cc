@@ -30,10 +30,7 @@ std::vector<double> column(const json& points, const std::string& key) {
   return out;
 }
 
-std::string colour(std::size_t i) {
-  static const char* kColours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-  return kColours[i % (sizeof kColours / sizeof kColours[0])];
-}
+std::string colour(std::size_t i) { return plot::series_colour(i); }
 
 plot::Panel panel(const std::string& xlabel, const std::string& ylabel, bool log_x) {
   plot::Panel p;

@@ -313,6 +313,12 @@ ReproduceAll reproduce_all(const ReproduceAllOptions& o) {
   chapter3_rows(doc, out.hq_result, out.rows);
   chapter5_rows(doc, sim_result, out.rows);
   appendix_f_rows(doc, stats_result, out.rows);
+  // A tie the thesis rounded the other way: say so rather than guess a cause.
+  for (auto& row : out.rows)
+    if (row.verdict == Verdict::within_rounding && row.ours && printed_tie(*row.ours, row.published_text))
+      set_reason(row, "a tie: ours lies exactly half a unit of the last printed digit from the printed value; the rule "
+                      "rounds it away from zero, the thesis rounded it the other way",
+                 "the verdict rule, studies/verdict.h");
   out.summary = count(out.rows);
   return out;
 }

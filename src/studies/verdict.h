@@ -8,7 +8,8 @@
 //                   a documented OCR/rounding issue of the thesis data covers it
 //   not reproduced  anything else, and a number we could not compute
 //
-// Rounding is half away from zero on ours scaled by 10^decimals (0.235 -> 0.24).
+// Rounding is half away from zero on ours scaled by 10^decimals (0.235 -> 0.24);
+// a tie within 1e-9 of a unit is a tie (2.12605, 2.1260499999999998 in binary, -> 2.1261).
 #include <optional>
 #include <string>
 
@@ -25,5 +26,10 @@ const char* verdict_rule_text();
 // InputError "published" when the printed text is not a finite number.
 Verdict printed_verdict(const std::optional<double>& ours, const std::string& published_text,
                         bool documented_rounding_issue = false);
+
+// True when ours lies half a unit of the last printed digit from the printed
+// value (within 1e-9 of a unit): a tie, which the rule rounds away from zero
+// and the thesis may have rounded the other way.
+bool printed_tie(double ours, const std::string& published_text);
 
 }  // namespace reckon::studies

@@ -104,13 +104,15 @@ def at(pointer):
 
 
 def verdict(ours, text):
-    """The rule, independently: ours rounded half-up (decimal) to the printed decimals."""
+    """The rule, independently: ours rounded half away from zero (decimal) to the printed decimals."""
     if ours is None or not math.isfinite(ours):
         return "not_reproduced"
     decimals = len(text.split(".")[1]) if "." in text else 0
     q = Decimal(1).scaleb(-decimals)
     # ours as the shortest decimal that round-trips, as the C++ scaling sees 0.235 (not 0.2349999...).
-    r = Decimal(repr(ours)).copy_abs().quantize(q, rounding=ROUND_HALF_UP).copy_sign(Decimal(repr(ours)))
+    # A tie within 1e-9 of a unit is a tie (2.12605 is 2.1260499999999998 in binary).
+    a = Decimal(repr(ours))
+    r = (a.copy_abs() + Decimal("1e-9") * q).quantize(q, rounding=ROUND_HALF_UP).copy_sign(a)
     units = abs((r - Decimal(text)) / q)
     return "reproduced" if units == 0 else "within_rounding" if units == 1 else "not_reproduced"
 

@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <regex>
+#include <set>
 #include <sstream>
 
 #include "common/error.h"
@@ -66,6 +69,45 @@ TEST(Chart, WritesSvgAndPngAndInlinesWithUniqueIds) {
   EXPECT_EQ(in.find("<?xml"), std::string::npos);
   EXPECT_EQ(in.find("id='gp"), std::string::npos);  // every gnuplot id prefixed
   EXPECT_NE(in.find("id='f7_"), std::string::npos);
+}
+
+// Two series with the same points (a compensator that changes nothing): each
+// keeps its own marker shape and colour, so at every point gnuplot's SVG
+// draws two different glyphs, and the key shows both markers.
+TEST(Chart, CoincidentSeriesKeepDistinctMarkers) {
+  EXPECT_NE(series_marker(2).point_type, series_marker(3).point_type);
+  EXPECT_NE(series_marker(2).size, series_marker(3).size);
+  EXPECT_NE(series_colour(2), series_colour(3));
+  Figure f;
+  Panel p;
+  for (int k = 0; k < 2; ++k) {
+    Series s;
+    s.label = k ? "kalman" : "predictor";
+    s.x = {1, 2, 3, 4, 5};
+    s.y = {0.1, 0.2, 0.15, 0.3, 0.25};
+    s.style = "linespoints";
+    s.color = series_colour(static_cast<std::size_t>(k));
+    p.series.push_back(s);
+  }
+  f.panels = {p};
+  const std::string gp = figure_script(f, "svg", "x.svg");
+  EXPECT_NE(gp.find(marker_options(0) + " title \"predictor\""), std::string::npos) << gp;
+  EXPECT_NE(gp.find(marker_options(1) + " title \"kalman\""), std::string::npos) << gp;
+  const fs::path dir = fs::temp_directory_path() / "reckon_chart_markers";
+  fs::remove_all(dir);
+  const FigureFiles files = write_figure(dir, "coincident", f);
+  std::stringstream ss;
+  ss << std::ifstream(files.svg).rdbuf();
+  const std::string svg = ss.str();
+  // <use xlink:href='#gpPtN' transform='translate(X,Y) scale(S)' color='...'/>, one per drawn point.
+  const std::regex use("<use xlink:href='#gpPt([0-9]+)' transform='translate\\(([0-9.]+),([0-9.]+)\\) scale\\(([0-9.]+)\\)'");
+  std::map<std::string, std::set<std::string>> glyphs_at;  // position -> glyph id and scale
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), use); it != std::sregex_iterator(); ++it)
+    glyphs_at[(*it)[2].str() + "," + (*it)[3].str()].insert((*it)[1].str() + "@" + (*it)[4].str());
+  int doubled = 0, single = 0;
+  for (const auto& [where, glyphs] : glyphs_at) (glyphs.size() == 2 ? doubled : single) += 1;
+  EXPECT_EQ(doubled, 5) << "every data point should carry both markers";
+  EXPECT_EQ(single, 2) << "the key should show each series' marker once";
 }
 
 TEST(Chart, EmptyPanelIsDrawnNotRefused) {

@@ -20,6 +20,10 @@ TEST(Verdict, RoundsOursToThePrintedDecimals) {
   EXPECT_EQ(printed_verdict(-0.235, "-0.24"), Verdict::reproduced);      // half away from zero
   EXPECT_EQ(printed_verdict(1.27627, "1.276"), Verdict::reproduced);     // Table A.1 T_theta2
   EXPECT_EQ(printed_verdict(2499.999999999999, "2500.0"), Verdict::reproduced);
+  // A decimal tie that binary stores just below it (Table F.6, RP 133 ms mean) rounds up as printed.
+  EXPECT_EQ(printed_verdict(2.1260499999999998, "2.1261"), Verdict::reproduced);
+  EXPECT_EQ(printed_verdict(2.1260499999999998, "2.1260"), Verdict::within_rounding);
+  EXPECT_EQ(printed_verdict(2.12604, "2.1260"), Verdict::reproduced);  // not a tie
 }
 
 TEST(Verdict, ThePrecisionIsTheTextsNotTheValues) {
@@ -30,6 +34,14 @@ TEST(Verdict, ThePrecisionIsTheTextsNotTheValues) {
   EXPECT_EQ(printed_verdict(6.6, "5"), Verdict::not_reproduced);     // 7 vs 5
   EXPECT_EQ(printed_verdict(0.61038, "0.6103"), Verdict::within_rounding);  // 0.6104 vs 0.6103 (Table A.2, 86 KIAS)
   EXPECT_EQ(printed_verdict(0.61038, "0.610"), Verdict::reproduced);
+}
+
+TEST(Verdict, TiesAreRecognised) {
+  EXPECT_TRUE(printed_tie(0.235, "0.23"));
+  EXPECT_TRUE(printed_tie(0.235, "0.24"));
+  EXPECT_TRUE(printed_tie(2.24375, "2.2437"));  // Table F.13 RP 100 ms: printed rounded down
+  EXPECT_FALSE(printed_tie(0.2351, "0.23"));
+  EXPECT_FALSE(printed_tie(0.235, "0.22"));  // one and a half units
 }
 
 TEST(Verdict, ADocumentedRoundingIssueIsWithinRounding) {
