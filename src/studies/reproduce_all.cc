@@ -1,6 +1,9 @@
 #include "studies/reproduce_all.h"
 
+#include <atomic>
 #include <chrono>
+#include <future>
+#include <mutex>
 #include <cmath>
 #include <map>
 
@@ -280,33 +283,56 @@ ReproduceAll reproduce_all(const ReproduceAllOptions& o) {
   ReproduceAll out;
   out.data_dir = o.data_dir.empty() ? reckon::data_dir() / "thesis" : o.data_dir;
   const fs::path& dir = out.data_dir;
+  const auto start = std::chrono::steady_clock::now();
   ProgressBar bar("parts", o.quiet);
   constexpr int parts = 4;
-  int done = 0;
-  auto clock = std::chrono::steady_clock::now();
-  auto lap = [&](const char* what) {
-    const auto now = std::chrono::steady_clock::now();
-    out.timing_s.emplace_back(what, std::chrono::duration<double>(now - clock).count());
-    clock = now;
+  std::atomic<int> done{0};
+  std::mutex timing_mutex;
+  // Each part's own wall time; the bar counts the parts finished.
+  auto timed = [&](const char* what, auto&& work) {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    {
+      std::lock_guard<std::mutex> lock(timing_mutex);
+      out.timing_s.emplace_back(what, s);
+    }
     bar.update(++done, parts);
   };
   bar.update(0, parts);
-  const stats::Table a1 = stats::read_csv((dir / "a1_f8_short_period.csv").string());
-  const stats::Table a2 = stats::read_csv((dir / "a2_vra_loes.csv").string());
-  out.tables_a = tables_a_json(dir, a1, a2);
-  lap("tables_a");
-  out.hq_result = hq::reproduce_hq(dir);
-  out.hq = hq_reproduction_json(out.hq_result);
-  lap("chapter_3");
-  sim::ReproduceOptions so;  // reproduce sim's defaults: 20 runs, seed 1, the extra rows
-  so.threads = std::max(1, o.threads);
-  const sim::Reproduction sim_result = reproduce_sim(so, "crossover", dir);
-  out.sim = reproduction_json(sim_result, "", {});
-  out.sim_runs = sim_result.runs;
-  lap("chapter_5");
-  const stats::StatsReproduction stats_result = stats::reproduce_stats(dir);
-  out.stats = stats_reproduction_json(stats_result, dir, {});
-  lap("appendix_f");
+  // Chapter 3 (one thread) beside the rest; the results do not depend on it.
+  auto chapter3 = std::async(std::launch::async, [&] {
+    timed("chapter_3", [&] {
+      out.hq_result = hq::reproduce_hq(dir);
+      out.hq = hq_reproduction_json(out.hq_result);
+    });
+  });
+  stats::Table a1, a2;
+  stats::StatsReproduction stats_result;
+  sim::Reproduction sim_result;
+  try {
+    timed("tables_a", [&] {
+      a1 = stats::read_csv((dir / "a1_f8_short_period.csv").string());
+      a2 = stats::read_csv((dir / "a2_vra_loes.csv").string());
+      out.tables_a = tables_a_json(dir, a1, a2);
+    });
+    timed("appendix_f", [&] {
+      stats_result = stats::reproduce_stats(dir);
+      out.stats = stats_reproduction_json(stats_result, dir, {});
+    });
+    timed("chapter_5", [&] {
+      sim::ReproduceOptions so;  // reproduce sim's defaults: 20 runs, seed 1, the extra rows
+      so.threads = std::max(1, o.threads);
+      sim_result = reproduce_sim(so, "crossover", dir);
+      out.sim = reproduction_json(sim_result, "", {});
+      out.sim_runs = sim_result.runs;
+    });
+  } catch (...) {
+    chapter3.wait();  // never leave the task running on destroyed state
+    throw;
+  }
+  chapter3.get();
+  out.timing_s.emplace_back("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 
   const json doc{{"tables_a", out.tables_a}, {"hq", out.hq}, {"sim", out.sim}, {"stats", out.stats}};
   tables_a_rows(doc, a1, a2, out.rows);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <map>
 #include <sstream>
 
@@ -80,6 +81,19 @@ std::string counts_text(const json& rows) {
   return b;
 }
 
+// "Bandwidth 31 % of 51 points, Neal-Smith ..., OCM ..." from reproduce hq's summary.
+std::string level_agreement(const json& summary) {
+  std::string out;
+  static const char* const methods[][2] = {{"bandwidth", "Bandwidth"}, {"neal_smith", "Neal-Smith"}, {"ocm", "OCM"}};
+  for (const auto& [key, name] : methods) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%s%s %.0f %% of %d points", out.empty() ? "" : ", ", name,
+                  100 * summary[key]["level_agreement"].get<double>(), summary[key]["points"].get<int>());
+    out += b;
+  }
+  return out;
+}
+
 std::string level_text(const json& v) { return v.is_number() ? std::to_string(v.get<int>()) : "&ndash;"; }
 
 }  // namespace
@@ -116,14 +130,16 @@ std::string reproduction_html(const json& doc, const fs::path& plots_dir) {
     if (ch == "3")
       h << "<b>Mostly not reproduced, and not expected to be:</b> these rows set a criterion's predicted rating "
            "against the rating pilots gave in flight (the thesis publishes its own predictions only as figures). The "
-           "thesis itself found the criteria pessimistic and imprecise; the Level agreement below is the fairer "
-           "measure.";
+           "thesis itself found the criteria pessimistic and imprecise; the Level agreement is the fairer measure: "
+           "the flown rating lies in the predicted Level for "
+        << level_agreement(doc["hq"]["summary"]) << ".";
     if (ch == "5")
       h << "<b>Not reproduced:</b> the thesis does not give the Section 5.5 pilot, task sequence, turbulence intensity "
            "or noise levels, so the absolute RMS errors differ; the pattern with delay is reproduced (docs/sim.md).";
     if (ch == "F")
-      h << "The statistics regenerate from the printed raw data; the rest are known misprints of the thesis "
-           "(asymmetric confidence intervals) and model intercepts whose reason is not known.";
+      h << "The statistics regenerate from the printed raw data. Those not reproduced are lower confidence bounds "
+           "the thesis computed with the wrong t value (data/thesis/README.md) and model intercepts whose reason is "
+           "not known (docs/stats.md).";
     h << "</li>\n";
   }
   h << "</ul>\n<p class=\"note\"><b>Verdict rule</b> (one rule for every row, <code>studies/verdict.h</code>): "
@@ -242,8 +258,17 @@ ReproductionFiles write_reproduction(const fs::path& dir, const ReproduceAll& r)
   ReproductionFiles files;
   files.json = dir / "reproduce.json";
   write_output_file("--out", files.json.string(), doc.dump(1, ' ', false, json::error_handler_t::replace) + "\n");
-  for (const auto& f : write_hq_reproduction_charts(r.hq_result, plots.string())) files.plots.emplace_back(f);
-  for (const auto& f : stats::write_thesis_figures(r.data_dir, plots))
+  // The two sets of figures (different files) drawn side by side.
+  auto chapter3 = std::async(std::launch::async, [&] { return write_hq_reproduction_charts(r.hq_result, plots.string()); });
+  std::vector<stats::FigureFile> figures;
+  try {
+    figures = stats::write_thesis_figures(r.data_dir, plots);
+  } catch (...) {
+    chapter3.wait();
+    throw;
+  }
+  for (const auto& f : chapter3.get()) files.plots.emplace_back(f);
+  for (const auto& f : figures)
     for (const auto& p : f.files)
       if (p.extension() == ".svg" || p.extension() == ".png") files.plots.push_back(p);
   files.report = dir / "report.html";
