@@ -48,6 +48,10 @@ BASE_ARGS = {
     "link listen": ["--port", "0", "--timeout", "0.5"],
     "link relay": ["--listen", "0", "--forward", "127.0.0.1:9", "--duration", "0.5"],
     "link send": ["--to", "127.0.0.1:9", "--message", "HEARTBEAT"],
+    # A whole study runs for tens of seconds by design; one delay point and one
+    # compensator (about 3 s) keep a valid run within TIME_LIMIT_S, so a bad
+    # value of every other option is what the run tests.
+    "study": ["--delays", "0:0:1", "--runs", "2", "--compensators", "leadlag"],
 }
 # A real port number picks a real port; --count of `link send` is how long it
 # runs by design (a million messages at 10 Hz is a day), like --duration.
