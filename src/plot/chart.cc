@@ -35,6 +35,21 @@ std::string range(const std::optional<double>& lo, const std::optional<double>& 
 
 }  // namespace
 
+Marker series_marker(std::size_t index) {
+  static const Marker cycle[] = {{7, 0.8}, {4, 1.5}, {8, 2.6}, {12, 1.5}, {6, 2.2}, {10, 1.9}};
+  return cycle[index % (sizeof cycle / sizeof cycle[0])];
+}
+
+std::string series_colour(std::size_t index) {
+  static const char* palette[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  return palette[index % (sizeof palette / sizeof palette[0])];
+}
+
+std::string marker_options(std::size_t index) {
+  const Marker m = series_marker(index);
+  return " pt " + std::to_string(m.point_type) + " ps " + number(m.size);
+}
+
 std::string figure_script(const Figure& fig, const std::string& terminal, const fs::path& output) {
   std::ostringstream gp;
   // Series data first, as named data blocks ($d_P_S), one per series.
@@ -84,7 +99,7 @@ std::string figure_script(const Figure& fig, const std::string& terminal, const 
       it << " lw " << number(se.width);
       if (!se.dash.empty()) it << " dt " << se.dash;
       if (!se.color.empty()) it << " lc rgb " << quoted(se.color);
-      if (se.style.find("points") != std::string::npos) it << " pt 7";
+      if (se.style.find("points") != std::string::npos) it << marker_options(s);
       it << " title " << quoted(se.label);
       items.push_back(it.str());
     }
