@@ -108,6 +108,11 @@ if(TARGET reckon-station)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/session_contracts.py
             $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}/examples/sessions)
   set_tests_properties(session_contracts PROPERTIES TIMEOUT 900 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+  # Issue 18 item 1: identify derivatives --db on a pass a headless station wrote.
+  add_test(NAME identify_from_session
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/identify_from_session.py
+            $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
+  set_tests_properties(identify_from_session PROPERTIES TIMEOUT 300 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
   # The rating dialog (issue 14 item 3) in real windows, answered with real
   # X key events (xdotool); skipped (77) without a display or xdotool.
   add_test(NAME station_rating_contracts

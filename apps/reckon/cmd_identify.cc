@@ -8,11 +8,13 @@
 #include "commands.h"
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "identify/fit_figures.h"
 #include "identify/flight_test.h"
 #include "identify/identified_aircraft.h"
 #include "identify/loes.h"
 #include "identify/loes_levels.h"
 #include "identify/output_error.h"
+#include "identify/session_flight_data.h"
 #include "model_input.h"
 
 namespace reckon::cli {
@@ -20,6 +22,16 @@ namespace reckon::cli {
 using nlohmann::json;
 
 namespace {
+
+// An infinite bound or undefined correlation (a singular information
+// matrix: some combination of parameters does not move the outputs) is null.
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json plot_names(const std::vector<std::filesystem::path>& files) {
+  json a = json::array();
+  for (const auto& f : files) a.push_back(f.string());
+  return a;
+}
 
 json frequency_points(const std::vector<identify::FrequencyPoint>& v) {
   json a = json::array();
@@ -32,6 +44,7 @@ void register_loes(CLI::App* identify) {
     ModelOptions model;
     std::string form = "theta";
     identify::LoesOptions fit;
+    std::string plot_dir;
     bool json_out = false;
   };
   auto o = std::make_shared<Options>();
@@ -42,6 +55,7 @@ void register_loes(CLI::App* identify) {
   cmd->add_option("--w-min", o->fit.w_min_rad_s, "lowest fit frequency, rad/s (0.1)");
   cmd->add_option("--w-max", o->fit.w_max_rad_s, "highest fit frequency, rad/s (10)");
   cmd->add_option("--points", o->fit.points, "log-spaced fit frequencies (20)");
+  cmd->add_option("--plot", o->plot_dir, "write loes.svg and loes.png (higher-order vs LOES gain and phase) here");
   cmd->add_flag("--json", o->json_out, "print one JSON document");
   cmd->callback([o] {
     const LoadedModel m = load_model(o->model);
@@ -49,6 +63,13 @@ void register_loes(CLI::App* identify) {
     const identify::LoesFit fit = identify::fit_loes(m.sys, form, o->fit);
     const identify::Loes& l = fit.loes;
     const bool flagged = identify::mismatch_exceeds_limit(fit);
+    std::vector<std::filesystem::path> plots;
+    if (!o->plot_dir.empty()) {
+      char title[160];
+      std::snprintf(title, sizeof title, "%s: LOES (%s form), tau_e = %.3f s, M = %.2f", m.name.c_str(),
+                    identify::to_string(form).c_str(), l.tau_e_s, fit.mismatch);
+      plots = identify::write_loes_figure(o->plot_dir, title, fit);
+    }
     if (o->json_out) {
       json doc{{"model", m.name},
                {"form", identify::to_string(form)},
@@ -66,6 +87,7 @@ void register_loes(CLI::App* identify) {
                {"converged", fit.converged},
                {"higher_order", frequency_points(fit.higher_order)},
                {"lower_order", frequency_points(fit.lower_order)}};
+      if (!plots.empty()) doc["plots"] = plot_names(plots);
       studies::add_sign_keys(doc, m.input_sign);
       print_json(doc);
       return;
@@ -78,6 +100,7 @@ void register_loes(CLI::App* identify) {
                 identify::equivalent_delay_level(l.tau_e_s), m.sys.delay_s());
     std::printf("  mismatch = %.3f%s\n", fit.mismatch,
                 flagged ? "  ABOVE the limit of 10: the LOES does not describe this system" : "");
+    for (const auto& f : plots) std::printf("  wrote %s\n", f.string().c_str());
   });
 }
 
@@ -93,34 +116,65 @@ airframe::Aircraft starting_aircraft(const LoadedModel& m) {
 void register_derivatives(CLI::App* identify) {
   struct Options {
     ModelOptions model;
-    std::string data, estimate, write_aircraft;
+    std::string data, db, pass, estimate, write_aircraft, plot_dir;
     bool json_out = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = identify->add_subcommand(
       "derivatives", "estimate the short-period stability derivatives from flight data (output error)");
-  cmd->add_option("--data", o->data, "CSV: t_s, elevator_deg, alpha_deg, q_deg_s[, theta_deg]")->required();
+  cmd->add_option("--data", o->data, "CSV: t_s, elevator_deg, alpha_deg, q_deg_s[, theta_deg][, nz_g]");
+  cmd->add_option("--db", o->db, "the station's session database (with --pass), instead of --data");
+  cmd->add_option("--pass", o->pass, "the pass of --db to identify from (its id, as `record list` shows)");
   o->model.add_to(cmd);
   cmd->add_option("--estimate", o->estimate,
                   "comma list (default: CL_alpha,CL_delta_e,Cm_alpha,Cm_q,Cm_delta_e and the biases; e.g. default,input_delay)");
   cmd->add_option("--write-aircraft", o->write_aircraft, "write the identified aircraft TOML here");
+  cmd->add_option("--plot", o->plot_dir, "write identification.svg and .png (measured vs identified model) here");
   cmd->add_flag("--json", o->json_out, "print one JSON document");
   cmd->callback([o] {
     const LoadedModel m = load_model(o->model);
     const airframe::Aircraft start = starting_aircraft(m);
-    const identify::FlightData data = identify::load_flight_data_csv(o->data);
+    // Every argument is checked before anything is read or written.
+    if (o->data.empty() == o->db.empty())
+      throw InputError(o->data.empty() ? "data" : "db", o->data.empty() ? "''" : "'" + o->db + "'",
+                       o->data.empty() ? "give --data FILE.csv, or --db SESSION --pass N"
+                                       : "give --data or --db, not both");
+    if (o->db.empty() != o->pass.empty())
+      throw InputError(o->db.empty() ? "pass" : "db", o->db.empty() ? "'" + o->pass + "'" : "'" + o->db + "'",
+                       o->db.empty() ? "--pass belongs with --db" : "--db needs --pass N (record list shows the ids)");
+    record::PassId pass = 0;
+    if (!o->pass.empty()) {
+      const double id = parse_number("pass", o->pass);
+      if (id < 1 || id != std::floor(id) || id > 9e15)
+        throw InputError("pass", "'" + o->pass + "'", "a pass id is a whole number >= 1 (record list shows them)");
+      pass = static_cast<record::PassId>(id);
+    }
+    const identify::FlightData data = o->db.empty() ? identify::load_flight_data_csv(o->data)
+                                                    : identify::load_flight_data_from_session(o->db, pass);
+    const std::string source = o->db.empty() ? o->data : o->db + " pass " + std::to_string(pass);
     identify::OutputErrorOptions opts;
-    opts.estimate = identify::parse_parameter_list(o->estimate, "--estimate", data.has_theta());
+    // A station pass's responses are the downlink delay older than its
+    // elevator (session_flight_data.h): the delay is estimated by default.
+    const std::string estimate = o->estimate.empty() && !o->db.empty() ? "default,input_delay" : o->estimate;
+    opts.estimate = identify::parse_parameter_list(estimate, "--estimate", data.has_theta(), data.has_nz());
+    if (!o->db.empty())
+      for (auto p : opts.estimate)
+        if (p == identify::Parameter::nz_bias)
+          throw InputError("nz_g", "not recorded", "the session database holds no normal acceleration (docs/identify.md)");
     const identify::OutputErrorResult r = identify::estimate_output_error(start, data, opts);
+    std::vector<std::filesystem::path> plots;
+    if (!o->plot_dir.empty())
+      plots = identify::write_identification_figure(o->plot_dir, start.name + ": identified from " + source, data,
+                                                    identify::fitted_response(start, data, r));
 
     if (!o->write_aircraft.empty()) {
-      const std::filesystem::path source =
+      const std::filesystem::path toml =
           o->model.model_file.empty()
               ? airframe::catalogue_dir() / (o->model.aircraft.substr(0, o->model.aircraft.find(':')) + ".toml")
               : std::filesystem::path(o->model.model_file);
       std::ofstream out(o->write_aircraft);
       if (!out) throw InputError("--write-aircraft", o->write_aircraft, "cannot be written");
-      out << identify::identified_aircraft_toml(source, r, start.name + "-identified", o->data);
+      out << identify::identified_aircraft_toml(toml, r, start.name + "-identified", source);
     }
     if (o->json_out) {
       json params = json::array(), names = json::array();
@@ -128,19 +182,20 @@ void register_derivatives(CLI::App* identify) {
         params.push_back({{"name", identify::parameter_name(p.parameter)},
                           {"unit", identify::parameter_unit(p.parameter)},
                           {"value", p.value},
-                          {"cramer_rao_sd", p.estimated ? json(p.cramer_rao_sd) : json(nullptr)},
+                          {"cramer_rao_sd", p.estimated ? finite_or_null(p.cramer_rao_sd) : json(nullptr)},
                           {"start", p.start},
                           {"estimated", p.estimated}});
       for (auto p : r.estimated) names.push_back(identify::parameter_name(p));
       json corr = json::array();
       for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) {
         json row = json::array();
-        for (Eigen::Index j = 0; j < r.correlation.cols(); ++j) row.push_back(r.correlation(i, j));
+        for (Eigen::Index j = 0; j < r.correlation.cols(); ++j) row.push_back(finite_or_null(r.correlation(i, j)));
         corr.push_back(row);
       }
       json rms{{"alpha_deg", r.residual_rms_alpha_rad * kDeg}, {"q_deg_s", r.residual_rms_q_rad_s * kDeg}};
       if (data.has_theta()) rms["theta_deg"] = r.residual_rms_theta_rad * kDeg;
-      print_json({{"aircraft", start.name},
+      if (data.has_nz()) rms["nz_g"] = r.residual_rms_nz_g;
+      json doc{{"aircraft", start.name},
                   {"samples", data.t_s.size()},
                   {"dt_s", data.dt_s()},
                   {"parameters", params},
@@ -149,11 +204,14 @@ void register_derivatives(CLI::App* identify) {
                   {"residual_rms", rms},
                   {"iterations", r.iterations},
                   {"noise_updates", r.noise_updates},
-                  {"converged", r.converged}});
+                  {"converged", r.converged}};
+      if (!o->db.empty()) doc["source"] = {{"db", o->db}, {"pass", pass}};
+      if (!plots.empty()) doc["plots"] = plot_names(plots);
+      print_json(doc);
       return;
     }
     std::printf("%s from %s: %zu samples at %.4g s, %d iterations, %d noise updates\n", start.name.c_str(),
-                o->data.c_str(), data.t_s.size(), data.dt_s(), r.iterations, r.noise_updates);
+                source.c_str(), data.t_s.size(), data.dt_s(), r.iterations, r.noise_updates);
     std::printf("  %-14s %14s %14s %14s\n", "parameter", "value", "cramer_rao_sd", "start");
     for (const auto& p : r.parameters) {
       char sd[32] = "(held)";
@@ -163,6 +221,8 @@ void register_derivatives(CLI::App* identify) {
     }
     std::printf("  residual rms: alpha %.4g deg, q %.4g deg/s\n", r.residual_rms_alpha_rad * kDeg,
                 r.residual_rms_q_rad_s * kDeg);
+    if (data.has_nz()) std::printf("  residual rms: n_z %.4g g\n", r.residual_rms_nz_g);
+    for (const auto& f : plots) std::printf("  wrote %s\n", f.string().c_str());
   });
 }
 

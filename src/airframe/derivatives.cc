@@ -1,5 +1,6 @@
 #include "airframe/derivatives.h"
 
+#include "airframe/short_period_terms.h"
 #include "airframe/validate.h"
 
 namespace reckon::airframe {
@@ -28,14 +29,16 @@ DimensionalDerivatives dimensional_derivatives(const NondimensionalDerivatives& 
   const double m = mass.mass_kg;
   const double Iy = mass.Iyy_kg_m2;
 
+  const DimensionalTerms<double> t = dimensional_terms<double>(
+      {c.CL_alpha, c.CD0, c.CL_delta_e, c.Cm_alpha, c.Cm_alpha_dot, c.Cm_q, c.Cm_delta_e}, Q, S, cbar, u0, m, Iy);
   DimensionalDerivatives d;
   d.u0_m_s = u0;
-  d.M_q_per_s = c.Cm_q * cbar / (2.0 * u0) * (Q * S * cbar) / Iy;              // A.4
-  d.M_alpha_dot_per_s = c.Cm_alpha_dot * Q * S * cbar * cbar / (2.0 * u0 * Iy);  // A.5
-  d.Z_alpha_m_s2 = -(c.CL_alpha + c.CD0) * Q * S / m;                           // A.6
-  d.M_alpha_per_s2 = c.Cm_alpha * (Q * S * cbar) / Iy;                          // A.7
-  d.M_delta_e_per_s2 = c.Cm_delta_e * (Q * S * cbar) / Iy;                      // A.8
-  d.Z_delta_e_m_s2 = -c.CL_delta_e * Q * S / m;                                 // A.9
+  d.M_q_per_s = t.M_q;                  // A.4
+  d.M_alpha_dot_per_s = t.M_alpha_dot;  // A.5
+  d.Z_alpha_m_s2 = t.Z_alpha;           // A.6
+  d.M_alpha_per_s2 = t.M_alpha;         // A.7
+  d.M_delta_e_per_s2 = t.M_delta_e;     // A.8
+  d.Z_delta_e_m_s2 = t.Z_delta_e;       // A.9
   return d;
 }
 

@@ -1,6 +1,7 @@
 #include "airframe/short_period.h"
 
 #include "airframe/literal_factors.h"
+#include "airframe/short_period_terms.h"
 
 namespace reckon::airframe {
 
@@ -13,13 +14,14 @@ const lti::Signal kElevator{"delta_e", "rad"};
 
 lti::StateSpace short_period_model(const DimensionalDerivatives& d) {
   validate(d);
-  const double Za_u0 = d.Z_alpha_m_s2 / d.u0_m_s;
-  const double Zde_u0 = d.Z_delta_e_m_s2 / d.u0_m_s;
+  const DimensionalTerms<double> t{d.M_q_per_s, d.M_alpha_dot_per_s, d.Z_alpha_m_s2,
+                                    d.M_alpha_per_s2, d.M_delta_e_per_s2, d.Z_delta_e_m_s2};
+  double a[4], b[2];
+  short_period_matrices(t, d.u0_m_s, a, b);
   lti::Matrix A(2, 2), B(2, 1), C(1, 2), D = lti::Matrix::Zero(1, 1);
-  A << Za_u0, 1.0,                                                     // eq. 4.6
-      d.M_alpha_per_s2 + d.M_alpha_dot_per_s * Za_u0, d.M_q_per_s + d.M_alpha_dot_per_s;
-  B << Zde_u0, d.M_delta_e_per_s2 + d.M_alpha_dot_per_s * Zde_u0;     // eq. 4.7
-  C << 0.0, 1.0;                                                       // eq. 4.8
+  A << a[0], a[1], a[2], a[3];  // eq. 4.6
+  B << b[0], b[1];              // eq. 4.7
+  C << 0.0, 1.0;                // eq. 4.8
   lti::StateSpace sys(A, B, C, D);
   sys.name = "short period (alpha, q)";
   sys.states = {kAlpha, kQ};

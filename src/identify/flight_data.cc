@@ -50,6 +50,7 @@ FlightData read_flight_data_csv(std::istream& in, const std::string& source) {
   for (const char* need : {"t_s", "elevator_deg", "alpha_deg", "q_deg_s"})
     if (!col.count(need)) throw InputError(need, source, "column missing from the header");
   const bool theta = col.count("theta_deg") > 0;
+  const bool nz = col.count("nz_g") > 0;
 
   FlightData d;
   int row = 1;
@@ -69,6 +70,7 @@ FlightData read_flight_data_csv(std::istream& in, const std::string& source) {
     d.alpha_rad.push_back(cell("alpha_deg") * kRadPerDeg);
     d.q_rad_s.push_back(cell("q_deg_s") * kRadPerDeg);
     if (theta) d.theta_rad.push_back(cell("theta_deg") * kRadPerDeg);
+    if (nz) d.nz_g.push_back(cell("nz_g"));
   }
   validate(d, source);
   return d;
@@ -82,11 +84,13 @@ FlightData load_flight_data_csv(const std::string& path) {
 void write_flight_data_csv(const std::string& path, const FlightData& d) {
   std::ofstream out = open_output_file("flight_data.csv", path);
   out.precision(10);
-  out << "t_s,elevator_deg,alpha_deg,q_deg_s" << (d.has_theta() ? ",theta_deg" : "") << "\n";
+  out << "t_s,elevator_deg,alpha_deg,q_deg_s" << (d.has_theta() ? ",theta_deg" : "") << (d.has_nz() ? ",nz_g" : "")
+      << "\n";
   for (std::size_t k = 0; k < d.t_s.size(); ++k) {
     out << d.t_s[k] << "," << d.elevator_rad[k] / kRadPerDeg << "," << d.alpha_rad[k] / kRadPerDeg << ","
         << d.q_rad_s[k] / kRadPerDeg;
     if (d.has_theta()) out << "," << d.theta_rad[k] / kRadPerDeg;
+    if (d.has_nz()) out << "," << d.nz_g[k];
     out << "\n";
   }
   close_output_file(out, "flight_data.csv", path);
@@ -98,7 +102,7 @@ void validate(const FlightData& d, const std::string& source) {
     throw InputError("t_s", std::to_string(n) + " samples (" + source + ")",
                      "too short: at least " + std::to_string(kMinSamples) + " samples are needed");
   RECKON_DEMAND(d.elevator_rad.size() == n && d.alpha_rad.size() == n && d.q_rad_s.size() == n &&
-                    (d.theta_rad.empty() || d.theta_rad.size() == n),
+                    (d.theta_rad.empty() || d.theta_rad.size() == n) && (d.nz_g.empty() || d.nz_g.size() == n),
                 "flight data columns of differing lengths");
   auto finite = [&](const std::vector<double>& v, const char* name) {
     for (std::size_t k = 0; k < v.size(); ++k)
@@ -110,6 +114,7 @@ void validate(const FlightData& d, const std::string& source) {
   finite(d.alpha_rad, "alpha_deg");
   finite(d.q_rad_s, "q_deg_s");
   finite(d.theta_rad, "theta_deg");
+  finite(d.nz_g, "nz_g");
   const double duration = d.t_s.back() - d.t_s.front();
   if (!(duration >= kMinDuration_s))
     throw InputError("t_s", format_number(duration) + " s (" + source + ")",

@@ -11,15 +11,20 @@
 #include "airframe/derivatives.h"
 #include "common/error.h"
 #include "identify/model_response.h"
+#include "identify/output_error_residual.h"
 
 namespace reckon::identify {
 
 namespace {
 
-using Values = std::array<double, kParameterCount>;
+using Values = ParameterValues;
+
+// Forward-mode derivatives for up to every candidate in one pass.
+constexpr int kJetStride = kParameterCount;
 
 Values values_of(const airframe::NondimensionalDerivatives& c, const OutputBiases& b) {
-  return {c.CL_alpha, c.CL_delta_e, c.Cm_alpha, c.Cm_q, c.Cm_delta_e, c.Cm_alpha_dot, b.alpha_rad, b.q_rad_s, b.theta_rad, 0.0};
+  return {c.CL_alpha, c.CL_delta_e, c.Cm_alpha, c.Cm_q, c.Cm_delta_e, c.Cm_alpha_dot, b.alpha_rad, b.q_rad_s, b.theta_rad,
+          0.0, b.nz_g};
 }
 
 airframe::NondimensionalDerivatives derivatives_of(const Values& v, airframe::NondimensionalDerivatives c) {
@@ -32,53 +37,7 @@ airframe::NondimensionalDerivatives derivatives_of(const Values& v, airframe::No
   return c;  // CD0 stays the aircraft's
 }
 
-OutputBiases biases_of(const Values& v) { return {v[6], v[7], v[8]}; }
-
-// Everything fixed about one estimation: the aircraft's mass, geometry,
-// flight condition and the data.
-struct Experiment {
-  airframe::Aircraft aircraft;
-  const FlightData* data = nullptr;
-  int outputs = 2;  // alpha, q[, theta]
-
-  ModelResponse response(const Values& v) const {
-    const airframe::DimensionalDerivatives d =
-        airframe::dimensional_derivatives(derivatives_of(v, *aircraft.stability_derivatives), *aircraft.mass_properties,
-                                          *aircraft.geometry, aircraft.flight_condition);
-    return model_response(d, data->elevator_rad, data->dt_s(), biases_of(v), v[9]);
-  }
-  // e_k = measured - model, outputs stacked per sample.
-  Eigen::MatrixXd errors(const Values& v) const {
-    const ModelResponse y = response(v);
-    const std::size_t n = data->t_s.size();
-    Eigen::MatrixXd e(outputs, static_cast<Eigen::Index>(n));
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto c = static_cast<Eigen::Index>(k);
-      e(0, c) = data->alpha_rad[k] - y.alpha_rad[k];
-      e(1, c) = data->q_rad_s[k] - y.q_rad_s[k];
-      if (outputs == 3) e(2, c) = data->theta_rad[k] - y.theta_rad[k];
-    }
-    return e;
-  }
-};
-
-// Whitened errors W e_k with W^T W = R^{-1}: 1/2 sum r^2 = J.
-struct WeightedOutputError {
-  const Experiment* experiment;
-  Values fixed;                 // values of the parameters not estimated
-  std::vector<int> free_index;  // which entries the parameter blocks set
-  Eigen::MatrixXd W;
-
-  bool operator()(double const* const* p, double* r) const {
-    Values v = fixed;
-    for (std::size_t i = 0; i < free_index.size(); ++i) v[static_cast<std::size_t>(free_index[i])] = p[i][0];
-    const Eigen::MatrixXd e = W * experiment->errors(v);
-    Eigen::Map<Eigen::MatrixXd>(r, e.rows(), e.cols()) = e;
-    for (Eigen::Index i = 0; i < e.size(); ++i)
-      if (!std::isfinite(r[i])) return false;
-    return true;
-  }
-};
+OutputBiases biases_of(const Values& v) { return {v[6], v[7], v[8], v[10]}; }
 
 Eigen::MatrixXd noise_covariance(const Eigen::MatrixXd& e) {
   Eigen::MatrixXd R = e * e.transpose() / static_cast<double>(e.cols());
@@ -90,8 +49,9 @@ Eigen::MatrixXd noise_covariance(const Eigen::MatrixXd& e) {
 }  // namespace
 
 std::string parameter_name(Parameter p) {
-  static const char* names[kParameterCount] = {"CL_alpha", "CL_delta_e", "Cm_alpha",   "Cm_q",      "Cm_delta_e",
-                                               "Cm_alpha_dot", "alpha_bias", "q_bias", "theta_bias", "input_delay"};
+  static const char* names[kParameterCount] = {"CL_alpha",   "CL_delta_e", "Cm_alpha", "Cm_q",
+                                               "Cm_delta_e", "Cm_alpha_dot", "alpha_bias", "q_bias",
+                                               "theta_bias", "input_delay",  "nz_bias"};
   return names[static_cast<int>(p)];
 }
 
@@ -101,18 +61,21 @@ std::string parameter_unit(Parameter p) {
     case Parameter::theta_bias: return "rad";
     case Parameter::q_bias: return "rad/s";
     case Parameter::input_delay: return "s";
+    case Parameter::nz_bias: return "g";
     default: return "1/rad";
   }
 }
 
-std::vector<Parameter> default_parameters(bool theta_measured) {
+std::vector<Parameter> default_parameters(bool theta_measured, bool nz_measured) {
   std::vector<Parameter> d{Parameter::CL_alpha,   Parameter::CL_delta_e, Parameter::Cm_alpha, Parameter::Cm_q,
                            Parameter::Cm_delta_e, Parameter::alpha_bias, Parameter::q_bias};
   if (theta_measured) d.push_back(Parameter::theta_bias);
+  if (nz_measured) d.push_back(Parameter::nz_bias);
   return d;
 }
 
-std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field, bool theta_measured) {
+std::vector<Parameter> parse_parameter_list(const std::string& text, const std::string& field, bool theta_measured,
+                                            bool nz_measured) {
   std::vector<Parameter> out;
   if (text.empty()) return out;
   std::size_t pos = 0;
@@ -121,7 +84,7 @@ std::vector<Parameter> parse_parameter_list(const std::string& text, const std::
     const std::string name = text.substr(pos, comma - pos);
     bool found = false;
     if (name == "default") {
-      for (Parameter q : default_parameters(theta_measured)) out.push_back(q);
+      for (Parameter q : default_parameters(theta_measured, nz_measured)) out.push_back(q);
       found = true;
     }
     for (int i = 0; i < kParameterCount; ++i)
@@ -145,30 +108,35 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
     throw InputError("aircraft", start.name,
                      "output-error estimation needs an aircraft given by stability derivatives, mass and geometry");
   validate(data, "data");
-  Experiment ex{start, &data, data.has_theta() ? 3 : 2};
+  const OutputErrorExperiment ex{start, &data, data.has_theta(), data.has_nz()};
+  const int n_out = ex.outputs();
 
   std::vector<Parameter> estimate = options.estimate;
-  if (estimate.empty()) estimate = default_parameters(data.has_theta());
+  if (estimate.empty()) estimate = default_parameters(data.has_theta(), data.has_nz());
   for (std::size_t i = 0; i < estimate.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (estimate[i] == estimate[j]) throw InputError("output_error.estimate", parameter_name(estimate[i]), "named twice");
   if (!data.has_theta())
     for (Parameter p : estimate)
       if (p == Parameter::theta_bias) throw InputError("theta_deg", "absent", "theta_bias needs a theta_deg column");
+  if (!data.has_nz())
+    for (Parameter p : estimate)
+      if (p == Parameter::nz_bias) throw InputError("nz_g", "absent", "nz_bias needs an nz_g column (n_z measured)");
 
   // Biases start at the first sample (the trim the model starts in).
-  OutputBiases b0{data.alpha_rad.front(), data.q_rad_s.front(), data.has_theta() ? data.theta_rad.front() : 0.0};
+  OutputBiases b0{data.alpha_rad.front(), data.q_rad_s.front(), data.has_theta() ? data.theta_rad.front() : 0.0,
+                  data.has_nz() ? data.nz_g.front() : 0.0};
   const Values start_values = values_of(*start.stability_derivatives, b0);
   Values v = start_values;
   std::vector<int> free_index;
   for (Parameter p : estimate) free_index.push_back(static_cast<int>(p));
 
   // R starts as the outputs' own variances, so that each counts alike.
-  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(ex.outputs, ex.outputs);
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n_out, n_out);
   {
-    const Eigen::MatrixXd e = ex.errors(v);
+    const Eigen::MatrixXd e = ex.error_matrix(v);
     const Eigen::VectorXd mean = e.rowwise().mean();
-    for (int i = 0; i < ex.outputs; ++i) R(i, i) = (e.row(i).array() - mean(i)).square().mean() + 1e-20;
+    for (int i = 0; i < n_out; ++i) R(i, i) = (e.row(i).array() - mean(i)).square().mean() + 1e-20;
   }
 
   OutputErrorResult result;
@@ -178,11 +146,13 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
   std::unique_ptr<ceres::Problem> problem;
   for (int update = 0; update < options.max_noise_updates; ++update) {
     const Eigen::MatrixXd L = R.llt().matrixL();
-    auto* functor = new WeightedOutputError{&ex, v, free_index, L.triangularView<Eigen::Lower>().solve(
-                                                                    Eigen::MatrixXd::Identity(ex.outputs, ex.outputs))};
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<WeightedOutputError, ceres::CENTRAL>(functor);
+    auto* functor = new WeightedOutputError{
+        &ex, v, free_index, L.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(n_out, n_out))};
+    // Automatic derivatives through the exact discretisation (the input
+    // delay's too, through its fraction of a sample: model_response.h).
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<WeightedOutputError, kJetStride>(functor);
     for (std::size_t i = 0; i < p.size(); ++i) cost->AddParameterBlock(1);
-    cost->SetNumResiduals(ex.outputs * static_cast<int>(data.t_s.size()));
+    cost->SetNumResiduals(functor->residual_count());
     problem = std::make_unique<ceres::Problem>();
     std::vector<double*> blocks;
     for (double& x : p) blocks.push_back(&x);
@@ -209,7 +179,7 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
       step = std::max(step, std::abs(p[i] - vi) / std::max(std::abs(vi), 1e-3));
       vi = p[i];
     }
-    const Eigen::MatrixXd R_new = noise_covariance(ex.errors(v));
+    const Eigen::MatrixXd R_new = noise_covariance(ex.error_matrix(v));
     const double change = std::abs(R_new.determinant() - R.determinant()) / R.determinant();
     R = R_new;
     if (change < options.noise_tolerance || (update > 0 && step < 1e-9)) {
@@ -255,15 +225,27 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
         e.cramer_rao_sd = std::isfinite(cov(j, j)) ? std::sqrt(cov(j, j)) : std::numeric_limits<double>::infinity();
       }
     if (i == static_cast<int>(Parameter::theta_bias) && !data.has_theta()) continue;
+    if (i == static_cast<int>(Parameter::nz_bias) && !data.has_nz()) continue;
     result.parameters.push_back(e);
   }
-  const Eigen::MatrixXd e = ex.errors(v);
+  const Eigen::MatrixXd e = ex.error_matrix(v);
   result.noise_covariance = R;
   result.residual_rms_alpha_rad = std::sqrt(e.row(0).squaredNorm() / static_cast<double>(e.cols()));
   result.residual_rms_q_rad_s = std::sqrt(e.row(1).squaredNorm() / static_cast<double>(e.cols()));
-  if (ex.outputs == 3) result.residual_rms_theta_rad = std::sqrt(e.row(2).squaredNorm() / static_cast<double>(e.cols()));
+  const auto rms = [&](Eigen::Index row) { return std::sqrt(e.row(row).squaredNorm() / static_cast<double>(e.cols())); };
+  if (ex.theta) result.residual_rms_theta_rad = rms(2);
+  if (ex.nz) result.residual_rms_nz_g = rms(ex.theta ? 3 : 2);
   result.derivatives = derivatives_of(v, *start.stability_derivatives);
+  result.biases = biases_of(v);
+  result.input_delay_s = v[9];
   return result;
+}
+
+ModelResponse fitted_response(const airframe::Aircraft& start, const FlightData& data, const OutputErrorResult& r) {
+  RECKON_DEMAND(start.mass_properties && start.geometry, "fitted_response needs the aircraft the estimate started from");
+  const airframe::DimensionalDerivatives d =
+      airframe::dimensional_derivatives(r.derivatives, *start.mass_properties, *start.geometry, start.flight_condition);
+  return model_response(d, data.elevator_rad, data.dt_s(), r.biases, r.input_delay_s);
 }
 
 }  // namespace reckon::identify

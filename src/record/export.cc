@@ -52,16 +52,7 @@ void finish_writing(std::ofstream& out, const std::string& path) { close_output_
 namespace {
 
 void check_pass(const SessionReader& reader, const ExportOptions& options) {
-  if (!options.pass) return;
-  bool known = false;
-  std::string ids;
-  for (const auto& p : reader.passes()) {
-    known = known || p.id == *options.pass;
-    ids += (ids.empty() ? "" : ", ") + std::to_string(p.id);
-  }
-  if (!known)
-    throw InputError("pass", std::to_string(*options.pass),
-                     "no such pass in the session (its passes: " + (ids.empty() ? std::string("none") : ids) + ")");
+  if (options.pass) require_pass(reader, *options.pass);
 }
 
 }  // namespace

@@ -201,6 +201,18 @@ std::vector<PassSummary> SessionReader::pass_summary() const {
   return out;
 }
 
+void require_pass(const SessionReader& reader, PassId pass) {
+  bool known = false;
+  std::string ids;
+  for (const auto& p : reader.passes()) {
+    known = known || p.id == pass;
+    ids += (ids.empty() ? "" : ", ") + std::to_string(p.id);
+  }
+  if (!known)
+    throw InputError("pass", std::to_string(pass),
+                     "no such pass in the session (its passes: " + (ids.empty() ? std::string("none") : ids) + ")");
+}
+
 std::unique_ptr<SessionReader> open_session_reader(const std::string& db_path) {
   try {
     auto reader = std::make_unique<SessionReader>(db_path);

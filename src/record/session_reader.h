@@ -60,6 +60,10 @@ class SessionReader {
   std::unique_ptr<sql::Connection> db_;
 };
 
+// InputError("pass", id, "no such pass in the session (its passes: ...)")
+// unless the session holds that pass.
+void require_pass(const SessionReader& reader, PassId pass);
+
 // Opens db_path for reading as a session database. Every way it is not one
 // (no such file, not SQLite, another application's SQLite file, a newer
 // schema, no session in it) is InputError("db", db_path, why), so a command

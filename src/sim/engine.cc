@@ -56,7 +56,7 @@ void LoopConfig::validate() const {
 }
 
 void TimeHistory::resize(std::size_t n) {
-  for (auto* v : {&t, &theta_T, &theta_D, &theta_shown, &stick, &elevator, &gust, &theta, &alpha, &q, &horizon_s, &data_age_s, &link_lost})
+  for (auto* v : {&t, &theta_T, &theta_D, &theta_shown, &stick, &elevator, &gust, &theta, &alpha, &q, &nz, &horizon_s, &data_age_s, &link_lost})
     v->assign(n, 0.0);
 }
 
@@ -248,8 +248,19 @@ RunResult Simulation::run(std::uint64_t seed, TimeHistory* h, RunObserver* obser
     if (observer_ && !observer_->before_events(t)) break;
     if (flags & 1u) on_telemetry(s, t);
     if (flags & 2u) on_display(s, t);
-    if ((flags & 4u) && !on_stick(s, t, i++)) break;
+    if ((flags & 4u) && !on_stick(s, t, i++)) {
+      // The last sample: its n_z with the inputs this tick would have set.
+      if (s.history) {
+        const PlantInput in = (flags & 8u) ? plant_input_at(s, t) : PlantInput{0, 0};
+        s.history->nz[static_cast<std::size_t>(i - 1)] =
+            (flags & 8u) ? plant_.normal_load_factor_g(plant_.limited_elevator(in.elevator_cmd_rad),
+                                                       in.gust_m_s / plant_.airspeed_m_s())
+                         : plant_.normal_load_factor_g();
+      }
+      break;
+    }
     if (flags & 8u) on_plant_input(s, t);
+    if ((flags & 4u) && s.history) s.history->nz[static_cast<std::size_t>(i - 1)] = plant_.normal_load_factor_g();
     plant_.advance_prepared(gap_steps_[ei]);
     if (++ei == n_events) {
       ei = 0;
@@ -473,9 +484,16 @@ bool Simulation::on_stick(RunState& s, double t, int i) {
 }
 
 // Plant input (120 Hz): the elevator from the uplinked stick, the gust.
+Simulation::PlantInput Simulation::plant_input_at(const RunState& s, double t) const {
+  return {-config_.aircraft.stick_gain * uplink_.value_at(t - config_.delays.uplink_s),
+          turbulence_.output() + gust_[s.plant_events]};
+}
+
 void Simulation::on_plant_input(RunState& s, double t) {
-  plant_.set_elevator_command(-config_.aircraft.stick_gain * uplink_.value_at(t - config_.delays.uplink_s));
-  s.gust_now = turbulence_.output() + gust_[s.plant_events++];
+  const PlantInput in = plant_input_at(s, t);
+  plant_.set_elevator_command(in.elevator_cmd_rad);
+  s.gust_now = in.gust_m_s;
+  ++s.plant_events;
   turbulence_.advance(s.turb);
   plant_.set_gust(s.gust_now);
 }

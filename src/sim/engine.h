@@ -110,6 +110,10 @@ struct LoopConfig {
 struct TimeHistory {
   std::vector<double> t, theta_T, theta_D, theta_shown, stick, elevator, gust, theta;
   std::vector<double> alpha, q;  // the aircraft's, as theta (for identification from --csv)
+  // Normal load factor, g, positive up, change from trim (Plant::
+  // normal_load_factor_g) at the sample, with the elevator and gust held
+  // over the interval that starts there (the value just after an elevator step).
+  std::vector<double> nz;
   // With an active link: the predictor's horizon (0 without a compensator),
   // the age of the shown sample (display time - its time stamp) and 1 while
   // the link is lost.
@@ -220,6 +224,10 @@ class Simulation {
   void score_horizon(RunState& s, double t);
   bool on_stick(RunState& s, double t, int k);  // false after the last sample
   void on_plant_input(RunState& s, double t);
+  struct PlantInput {
+    double elevator_cmd_rad, gust_m_s;
+  };
+  PlantInput plant_input_at(const RunState& s, double t) const;  // what on_plant_input sets at t
   RunResult finish_run(RunState& s);
   // The one call of the compensator's step (its output struct is read here).
   double compensate_frame(const compensate::StationFrame& frame);

@@ -5,6 +5,7 @@
 
 #include "airframe/blocks.h"
 #include "airframe/gust.h"
+#include "airframe/short_period_terms.h"
 #include "common/error.h"
 #include "lti/connect.h"
 
@@ -81,9 +82,19 @@ void Plant::reset() {
   gust_alpha_ = 0;
 }
 
-void Plant::set_elevator_command(double u) {
+double Plant::limited_elevator(double u) const {
   if (limit_ > 0) u = std::clamp(u, -limit_, limit_);
-  elevator_ = dead_zone(u, deadband_);
+  return dead_zone(u, deadband_);
+}
+
+void Plant::set_elevator_command(double u) { elevator_ = limited_elevator(u); }
+
+double Plant::normal_load_factor_g(double elevator_rad, double gust_alpha_rad) const {
+  const lti::Matrix& A = model_.A();
+  const lti::Matrix& B = model_.B();
+  double alpha_dot = B(0, 0) * elevator_rad + B(0, 1) * gust_alpha_rad;
+  for (int j = 0; j < n_; ++j) alpha_dot += A(0, j) * x_(j);
+  return airframe::normal_load_factor_g(V_, x_(1), alpha_dot);
 }
 
 int Plant::prepared_index(int ticks) const {

@@ -63,6 +63,16 @@ class Plant {
   double q() const { return x_(1); }
   double theta() const { return x_(2); }
   double elevator_rad() const { return elevator_; }  // after limit and dead zone
+  // An elevator command through the travel limit and dead zone (what
+  // set_elevator_command holds).
+  double limited_elevator(double delta_e_cmd_rad) const;
+  // Normal load factor now, g, positive up (airframe/short_period_terms.h:
+  // (u0/g)(q - alpha_dot), alpha_dot from the plant's own model with the held
+  // elevator and gust), or with the given elevator (after limits) and gust
+  // angle of attack w_g/V held instead.
+  double normal_load_factor_g() const { return normal_load_factor_g(elevator_, gust_alpha_); }
+  double normal_load_factor_g(double elevator_rad, double gust_alpha_rad) const;
+  double airspeed_m_s() const { return V_; }
   const VecX& state() const { return x_; }
   // Measured (alpha, q, theta) with sensor noise drawn from rng.
   void measure(Rng& rng, double out[3]) const;

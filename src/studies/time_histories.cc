@@ -49,12 +49,12 @@ sm::LoopConfig vra_case(const std::string& kind, const std::string& comp, double
 void write_time_history_csv(const std::string& path, const sm::TimeHistory& h, const sm::Task& task) {
   std::ofstream out = open_output_file("time_history.path", path);
   out << "# task: " << task.label << (task.synthetic ? " (synthetic)" : "") << "\n";
-  out << "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg,alpha_deg,q_deg_s\n";
+  out << "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg,alpha_deg,q_deg_s,nz_g\n";
   out.precision(10);
   for (std::size_t k = 0; k < h.t.size(); ++k)
     out << h.t[k] << "," << h.theta_T[k] * kDeg << "," << h.theta_D[k] * kDeg << "," << h.theta_shown[k] * kDeg << ","
         << h.stick[k] << "," << h.elevator[k] * kDeg << "," << h.gust[k] / 0.3048 << "," << h.theta[k] * kDeg << ","
-        << h.alpha[k] * kDeg << "," << h.q[k] * kDeg << "\n";
+        << h.alpha[k] * kDeg << "," << h.q[k] * kDeg << "," << h.nz[k] << "\n";
   close_output_file(out, "time_history.path", path);
 }
 

@@ -140,6 +140,61 @@ if os.path.exists(sim_csv):
         for name, want in truth.items():
             check(abs(by[name]["value"] - want) <= 1e-5 * max(1, abs(want)), f"simulate csv: {name} {by[name]['value']} vs {want}")
         check(abs(by["input_delay"]["value"] + 1 / 120) < 1e-7, f"simulate csv: input_delay {by['input_delay']['value']}")
+        # nz_g is in the CSV, so it is a measured output with its bias (the change from trim: 0).
+        check("nz_g" in header and by.get("nz_bias", {}).get("estimated") is True,
+              f"simulate csv: nz_g not used ({sorted(by)})")
+        check(abs(by["nz_bias"]["value"]) < 1e-9 and d["residual_rms"].get("nz_g", 1) < 1e-7,
+              f"simulate csv: nz_bias {by['nz_bias']['value']}, rms {d['residual_rms']}")
+    # n_z = (u0/g)(q - alpha_dot) against the CSV's own alpha and q (central differences at 120 Hz)
+    # where the elevator holds still: the plant's n_z is its airframe's, sign positive up.
+    with open(sim_csv) as f:
+        rows_sim = [r for r in csv.DictReader(l for l in f if not l.startswith("#"))]
+    u0 = 0.0
+    with open(os.path.join(sys.argv[2], "aircraft", "utility-uav.toml")) as f:
+        for line in f:
+            if line.strip().startswith("airspeed_ft_s"):
+                u0 = float(line.split("=")[1].split("#")[0]) * 0.3048
+    checked = 0
+    for k in range(1, len(rows_sim) - 2):
+        e = [float(rows_sim[j]["elevator_deg"]) for j in (k - 1, k, k + 1, k + 2)]
+        if max(e) - min(e) > 1e-12:
+            continue
+        t = [float(rows_sim[j]["t_s"]) for j in (k - 1, k + 1)]
+        adot = (float(rows_sim[k + 1]["alpha_deg"]) - float(rows_sim[k - 1]["alpha_deg"])) * DEG / (t[1] - t[0])
+        want = u0 / 9.81456 * (float(rows_sim[k]["q_deg_s"]) * DEG - adot)
+        got = float(rows_sim[k]["nz_g"])
+        check(abs(got - want) < 2e-3 * max(0.05, abs(want)), f"simulate csv row {k}: nz_g {got} vs (u0/g)(q - alpha_dot) {want}")
+        checked += 1
+    check(checked > 100 and u0 > 0, f"simulate csv: only {checked} rows with a still elevator (u0 {u0})")
+    # Without the nz_g column the fit is the one it was.
+    stripped = os.path.join(tmp, "tracking-no-nz.csv")
+    with open(stripped, "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=[c for c in rows_sim[0] if c != "nz_g"], extrasaction="ignore")
+        wr.writeheader()
+        wr.writerows(rows_sim)
+    d2 = run_json("identify", "derivatives", "--data", stripped, "--model", start_file, "--estimate", "default,input_delay")
+    if d2:
+        check("nz_g" not in d2["residual_rms"] and all(p["name"] != "nz_bias" for p in d2["parameters"]),
+              "no nz_g column: nz still reported")
+
+# --- --plot: Figure G.1's overlays (identification.svg/png) and the LOES Bode (loes.svg/png).
+plot_dir = os.path.join(tmp, "plots")
+d = run_json("identify", "derivatives", "--data", data, "--aircraft", "utility-uav", "--plot", plot_dir)
+if d:
+    check(sorted(os.path.basename(f) for f in d.get("plots", [])) == ["identification.png", "identification.svg"],
+          f"derivatives --plot: {d.get('plots')}")
+    with open(os.path.join(plot_dir, "identification.svg")) as f:
+        svg = f.read()
+    for needle in ["alpha (deg)", "q (deg/s)", "theta (deg)", "elevator (deg)", "identified model", "measured"]:
+        check(needle in svg, f"identification.svg lacks {needle!r}")
+    with open(os.path.join(plot_dir, "identification.png"), "rb") as f:
+        check(f.read(8) == b"\x89PNG\r\n\x1a\n", "identification.png is not a PNG")
+d = run_json("identify", "loes", "--aircraft", "utility-uav", "--plot", plot_dir)
+if d:
+    check(sorted(os.path.basename(f) for f in d.get("plots", [])) == ["loes.png", "loes.svg"], f"loes --plot: {d.get('plots')}")
+    with open(os.path.join(plot_dir, "loes.svg")) as f:
+        svg = f.read()
+    check("gain (dB)" in svg and "phase (deg)" in svg and "LOES" in svg, "loes.svg lacks its panels")
 
 # --- bad data: one line naming the column.
 with open(data) as f:
@@ -173,6 +228,17 @@ expect_input_error(["identify", "derivatives", "--data", os.path.join(tmp, "none
                    "--data", "none.csv")
 expect_input_error(["identify", "derivatives", "--data", data, "--aircraft", "utility-uav", "--estimate", "Cm_q,Cm_q"],
                    "--estimate", "Cm_q")
+expect_input_error(["identify", "derivatives", "--aircraft", "utility-uav"], "data", "--db")
+expect_input_error(["identify", "derivatives", "--data", data, "--db", data, "--pass", "1", "--aircraft", "utility-uav"],
+                   "db", "not both")
+expect_input_error(["identify", "derivatives", "--db", os.path.join(tmp, "none.db"), "--aircraft", "utility-uav"],
+                   "db", "--pass")
+expect_input_error(["identify", "derivatives", "--db", os.path.join(tmp, "none.db"), "--pass", "two",
+                    "--aircraft", "utility-uav"], "pass", "two")
+expect_input_error(["identify", "derivatives", "--db", os.path.join(tmp, "none.db"), "--pass", "1",
+                    "--aircraft", "utility-uav"], "db", "none.db")
+expect_input_error(["identify", "derivatives", "--data", data, "--aircraft", "utility-uav", "--estimate", "nz_bias"],
+                   "nz_g", "absent")
 expect_input_error(["identify", "fly", "--aircraft", "utility-uav", "--pulse-width-s", "-1", "--csv",
                     os.path.join(tmp, "x.csv")], "--pulse-width-s", "-1")
 expect_input_error(["identify", "fly", "--aircraft", "utility-uav", "--input", "triplet", "--csv",

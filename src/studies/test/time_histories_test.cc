@@ -28,6 +28,7 @@ TEST(TimeHistoryCsv, ColumnsInDegreesAndFeetPerSecond) {
   h.theta = {0.0, 9 * r};
   h.alpha = {0.0, 1.5 * r};
   h.q = {0.0, -7 * r};
+  h.nz = {0.0, 0.8};  // g, as the history holds it
   sim::Task task;
   task.label = "unit";
   const auto path = std::filesystem::temp_directory_path() / "reckon_studies_history.csv";
@@ -39,16 +40,16 @@ TEST(TimeHistoryCsv, ColumnsInDegreesAndFeetPerSecond) {
   std::getline(in, first);
   std::getline(in, second);
   EXPECT_EQ(comment, "# task: unit");
-  EXPECT_EQ(header, "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg,alpha_deg,q_deg_s");
-  double v[10];
+  EXPECT_EQ(header, "t_s,theta_T_deg,theta_D_deg,theta_pred_deg,stick,elevator_deg,gust_ft_s,theta_deg,alpha_deg,q_deg_s,nz_g");
+  double v[11];
   char comma;
   std::istringstream row(second);
-  for (int k = 0; k < 10; ++k) {
+  for (int k = 0; k < 11; ++k) {
     row >> v[k];
-    if (k < 9) row >> comma;
+    if (k < 10) row >> comma;
   }
-  const double want[10] = {0.5, 10, 2, 3, 0.25, -4, 5, 9, 1.5, -7};
-  for (int k = 0; k < 10; ++k) EXPECT_NEAR(v[k], want[k], 1e-8) << "column " << k;
+  const double want[11] = {0.5, 10, 2, 3, 0.25, -4, 5, 9, 1.5, -7, 0.8};
+  for (int k = 0; k < 11; ++k) EXPECT_NEAR(v[k], want[k], 1e-8) << "column " << k;
   std::filesystem::remove(path);
   EXPECT_THROW(write_time_history_csv("/no/such/folder/x.csv", h, task), InputError);
 }
