@@ -40,6 +40,9 @@ set_tests_properties(link_flood PROPERTIES TIMEOUT 120)
 # simulate / sweep [merge] / reproduce sim (issue 5).
 add_test(NAME sim_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
 set_tests_properties(sim_contracts PROPERTIES TIMEOUT 300)
+# An experiment's [input] (doublet / 3-2-1-1) -> simulate --csv -> identify derivatives (issue 18 item 2).
+add_test(NAME identification_input_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/identification_input_contracts.py $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(identification_input_contracts PROPERTIES TIMEOUT 120)
 # reckon identify loes|derivatives|fly (issue 18).
 add_test(NAME identify_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/identify_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
 set_tests_properties(identify_contracts PROPERTIES TIMEOUT 300)

@@ -195,7 +195,7 @@ void register_fly(CLI::App* identify) {
   cmd->callback([o] {
     const LoadedModel m = load_model(o->model);
     identify::SimulatedFlight f = o->flight;
-    f.input = {identify::parse_input_shape(o->input, "--input"), o->amplitude_deg / kDeg, o->pulse_width_s, o->start_s};
+    f.input = {sim::parse_input_shape(o->input, "--input"), o->amplitude_deg / kDeg, o->pulse_width_s, o->start_s};
     // The noise, turbulence, duration and rate flags are range-checked where they enter (option_ranges).
     f.noise_alpha_rad = o->noise_alpha_deg / kDeg;
     f.noise_q_rad_s = o->noise_q_deg_s / kDeg;
@@ -206,7 +206,7 @@ void register_fly(CLI::App* identify) {
     }
     const identify::FlightData d = identify::fly_identification_input(starting_aircraft(m), f);
     identify::write_flight_data_csv(o->csv, d);
-    if (o->json_out) print_json({{"csv", o->csv}, {"samples", d.t_s.size()}, {"input", identify::to_string(f.input.shape)}});
+    if (o->json_out) print_json({{"csv", o->csv}, {"samples", d.t_s.size()}, {"input", sim::to_string(f.input.shape)}});
   });
   cmd->add_flag("--json", o->json_out, "print one JSON document");
 }

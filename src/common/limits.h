@@ -35,6 +35,12 @@ inline constexpr Range frequency_rad_s{1e-4, 1e4, false, "rad/s", "a frequency o
 // The same bound, 300 ft/s, in both units.
 inline constexpr Range gust_ft_s{0.0, 300.0, false, "ft/s", "a gust or turbulence velocity"};
 inline constexpr Range gust_m_s{0.0, 300.0 * 0.3048, false, "m/s", "a gust or turbulence velocity"};
+// An identification input (sim/identification_input.h): its amplitude in
+// deg of elevator, either sign (0 is refused beside it; no elevator travels
+// 30 deg), its pulse width and its start within a pass.
+inline constexpr Range input_amplitude_deg{-30.0, 30.0, false, "deg", "an elevator input's amplitude"};
+inline constexpr Range input_pulse_s{0.0, 60.0, true, "s", "an input's pulse width"};
+inline constexpr Range input_start_s{0.0, 3600.0, false, "s", "when an input starts in a pass"};
 // Points of a START:STOP:STEP grid.
 inline constexpr std::size_t grid_points = 10000;
 }  // namespace limits

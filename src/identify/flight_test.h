@@ -1,5 +1,5 @@
 #pragma once
-// A simulated identification flight: the input (input_design.h) on the
+// A simulated identification flight: the input (sim/identification_input.h) on the
 // elevator of sim's Plant (the aircraft as every simulation flies it), with
 // vertical turbulence and sensor noise, sampled at a fixed rate into
 // FlightData. What a test or a user checking an estimator before a real
@@ -9,9 +9,15 @@
 #include "airframe/aircraft.h"
 #include "airframe/turbulence.h"
 #include "identify/flight_data.h"
-#include "identify/input_design.h"
+#include "sim/identification_input.h"
 
 namespace reckon::identify {
+
+// The generators live in sim (experiments, reckon-uav and the station fly
+// them too); identify names them as before.
+using sim::InputDesign;
+using sim::InputShape;
+using sim::parse_input_shape;
 
 struct SimulatedFlight {
   InputDesign input;  // amplitude in rad of elevator, body axes

@@ -6,6 +6,7 @@
 # station runs.
 reckon_module(sim
   SOURCES random.cc delay_line.cc link_conditions.cc turbulence.cc plant.cc pilot.cc ocm_pilot.cc forcing.cc task.cc
+          identification_input.cc
           metrics.cc engine.cc monte_carlo.cc experiment.cc compensator.cc reproduce.cc link_study.cc
   DEPS reckon_lti reckon_airframe reckon_compensate reckon_link_core reckon_common Boost::headers Threads::Threads
        tomlplusplus::tomlplusplus)

@@ -42,6 +42,12 @@ void LoopConfig::validate() const {
   rates.validate();
   delays.validate();
   if (!open_loop) pilot.validate();
+  if (input) {
+    RECKON_DEMAND(open_loop, "an identification input flies open loop");
+    input->validate();
+    if (!(aircraft.stick_gain != 0.0) || !std::isfinite(aircraft.stick_gain))
+      throw InputError("input", aircraft.name, "the aircraft's stick gain is 0: no stick commands the elevator");
+  }
   task.validate();
   turbulence.validate();
   gust.validate();
@@ -428,8 +434,11 @@ void Simulation::report_frame(RunState& s, double t, double alpha, double q, boo
 bool Simulation::on_stick(RunState& s, double t, int i) {
   TimeHistory* h = s.history;
   const double thT = command_[static_cast<std::size_t>(i)] + forcing_.next(s.task);
-  const double model_stick = config_.open_loop ? config_.pilot.gain * thT : pilot_.step(thT - s.shown_hold);
-  const double stick = observer_ ? observer_->stick(t, model_stick) : model_stick;
+  const double model_stick = config_.input ? input_stick(*config_.input, config_.aircraft.stick_gain, t)
+                             : config_.open_loop ? config_.pilot.gain * thT
+                                                 : pilot_.step(thT - s.shown_hold);
+  double stick = observer_ ? observer_->stick(t, model_stick) : model_stick;
+  if (config_.input) stick = model_stick;  // the input flies open loop, whoever holds the stick
   s.stick_hold = stick;
   s.thT_hold = thT;
   s.samples_done = i + 1;

@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,7 @@
 #include "lti/delayed_system.h"
 #include "sim/delay_line.h"
 #include "sim/forcing.h"
+#include "sim/identification_input.h"
 #include "sim/link_conditions.h"
 #include "sim/metrics.h"
 #include "sim/pilot.h"
@@ -95,6 +97,10 @@ struct LoopConfig {
   Delays delays;
   PilotSpec pilot;          // resolved (crossover gain set)
   bool open_loop = false;   // stick = pilot.gain * theta_T(t) instead of a pilot
+  // An identification input (experiment [input]): flown open loop as the
+  // stick that commands its elevator (input_stick), in place of any stick
+  // (a pilot model's, the open-loop one's, a person's); sets open_loop.
+  std::optional<InputDesign> input;
   Task task;
   double duration_s = 0.0;  // 0: the task's duration
   TurbulenceSpec turbulence;

@@ -149,6 +149,21 @@ void read_pilot(const toml::table* pt, LoopConfig& c, PilotRequest& rq) {
   }
 }
 
+// [input]: an identification input flown open loop (identification_input.h),
+// the pilot out of the loop, as a flight-test engineer flies it.
+void read_input(Table t, LoopConfig& c) {
+  if (!t.raw()) return;
+  if (!t.has("kind")) throw InputError("input.kind", "(missing)", "must be doublet or 3211");
+  if (!t.has("amplitude_deg")) throw InputError("input.amplitude_deg", "(missing)", "an input needs its amplitude, deg of elevator");
+  const std::string kind = t.string("kind", "doublet");
+  const double amplitude_deg = t.number("amplitude_deg", 0.0);
+  const double pulse_s = t.number("pulse_s", 0.5);
+  const double start_s = t.number("start_s", 1.0);
+  t.reject_unknown();
+  c.input = identification_input(kind, amplitude_deg, pulse_s, start_s, "input.");
+  c.open_loop = true;
+}
+
 // [task]: a named or built-in task, or a task file.
 void read_task(Table t, const std::filesystem::path& base_dir, LoopConfig& c) {
   const std::string file = t.string("file", "");
@@ -332,7 +347,13 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
   read_aircraft(top, base_dir, ex);
   read_delays(Table(top.sub("delays"), "delays"), c);
   read_rates(Table(top.sub("rates"), "rates"), c);
-  read_pilot(top.sub("pilot"), c, ex.pilot_request);
+  read_input(Table(top.sub("input"), "input"), c);
+  if (c.input) {
+    if (top.has("pilot"))
+      throw InputError("pilot", "(given)", "an experiment with [input] flies the input open loop, the pilot out of the loop: remove [pilot]");
+  } else {
+    read_pilot(top.sub("pilot"), c, ex.pilot_request);
+  }
   read_task(Table(top.sub("task"), "task"), base_dir, c);
   read_turbulence(Table(top.sub("turbulence"), "turbulence"), c);
   read_gust(Table(top.sub("gust"), "gust"), c);

@@ -1,6 +1,6 @@
 #pragma once
 // TOML experiment files (issue 5 item 6). Every field is optional except
-// the aircraft and the pilot; unknown keys are errors naming the key (a
+// the aircraft and the pilot (or an [input] in its place); unknown keys are errors naming the key (a
 // typo must not silently change a study), except inside [meta]. Units are in
 // the key names (SI inside the library).
 //
@@ -30,6 +30,10 @@
 //                remnant (true), command_rms_deg (default: the task's RMS
 //                command; the remnant scales with it), rate_window_s (one
 //                display frame), stick_limit
+//   [input]    kind = "doublet" | "3211", amplitude_deg (of elevator, body
+//              axes, either sign), pulse_s (0.5), start_s (1): an
+//              identification input flown open loop in place of the pilot's
+//              stick for the whole run (no [pilot] then; identification_input.h)
 //   [task]     name = "mil1797a-1a" (a file in data/tasks) | "smoothed_step"
 //                (amplitude_deg 10, omega_rad_s 3.5, start_s 1, duration_s 10)
 //                | "gust_rejection" (duration_s) | "sum_of_sines" (amplitudes_deg,

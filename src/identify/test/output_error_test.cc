@@ -236,20 +236,5 @@ TEST(OutputError, NeedsStabilityDerivativesAndKnownParameterNames) {
   EXPECT_THROW(estimate_output_error(uav(), d, twice), InputError);
 }
 
-TEST(InputDesign, DoubletAnd3211Pulses) {
-  const InputDesign d{InputShape::doublet, 2.0, 0.5, 1.0};
-  EXPECT_EQ(d.value(0.99), 0.0);
-  EXPECT_EQ(d.value(1.2), 2.0);
-  EXPECT_EQ(d.value(1.7), -2.0);
-  EXPECT_EQ(d.value(2.01), 0.0);
-  EXPECT_DOUBLE_EQ(d.duration_s(), 1.0);
-  const InputDesign m{InputShape::three_two_one_one, 1.0, 0.5, 0.0};
-  const double expect[] = {1, 1, 1, -1, -1, 1, -1, 0};  // mid-pulse samples every 0.5 s
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(m.value(0.25 + 0.5 * i), expect[i]) << i;
-  EXPECT_DOUBLE_EQ(m.duration_s(), 3.5);
-  EXPECT_THROW((InputDesign{InputShape::doublet, 1.0, 0.0, 0.0}.validate()), InputError);
-  EXPECT_THROW(parse_input_shape("triplet"), InputError);
-}
-
 }  // namespace
 }  // namespace reckon::identify
