@@ -4,6 +4,10 @@
 // the pitch stick of the MANUAL_CONTROL messages it receives, and answers
 // TIMESYNC requests as they arrive (tc1 from the clock time_boot_ms comes
 // from, sent to --to like the telemetry so the round trip covers its path).
+// With --input it flies an identification input instead (sim's doublet or
+// 3-2-1-1 as the stick that commands its elevator, timed from its first
+// step), the received stick ignored: the flight-test engineer's programmed
+// test input, pilot out of the loop.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -11,6 +15,7 @@
 #include <csignal>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "airframe/catalogue.h"
@@ -25,6 +30,7 @@
 #include "link/typed_messages.h"
 #include "link/udp.h"
 #include "lti/blas_threads.h"
+#include "sim/identification_input.h"
 #include "uav_plant.h"
 
 namespace {
@@ -50,7 +56,7 @@ double non_negative(const std::string& field, const std::string& text) {
 struct Args {
   std::string aircraft = "utility-uav", port = "14560", to = "127.0.0.1:14550", seed = "1", rate = "130",
               turbulence = "none", noise_deg = "0.02", rate_noise_deg_s = "0.1", duration = "0", sysid = "1",
-              stick_timeout = "0.5";
+              stick_timeout = "0.5", input;
   bool json_out = false;
 };
 
@@ -70,6 +76,8 @@ int run(const Args& a) {
   uav::UavPlant plant(aircraft, rate, uav::turbulence_level("--turbulence", a.turbulence), noise,
                       static_cast<std::uint64_t>(seed));
   LinkMonitor<ManualControl> stick_link(stick_timeout);
+  std::optional<sim::InputDesign> input;
+  if (!a.input.empty()) input = sim::parse_identification_input(a.input, "--input");
 
   UdpSocket sock("--port", "127.0.0.1", parse_port("--port", number("--port", a.port)));
   const Endpoint gcs = parse_endpoint("--to", a.to);
@@ -139,6 +147,10 @@ int run(const Args& a) {
     double stick_aft = 0.0;
     if (state == LinkState::alive && stick_link.last_good()->x != std::numeric_limits<std::int16_t>::max())
       stick_aft = -stick_link.last_good()->x / 1000.0;
+    // The input at this step's time on the step clock (step k holds over
+    // [k dt, (k+1) dt)), not the wall clock: the flight is the same however
+    // late a step runs.
+    if (input) stick_aft = sim::input_stick(*input, aircraft.stick_gain, static_cast<double>(steps) * dt);
     plant.set_stick(stick_aft);
     plant.step();
     ++steps;
@@ -170,6 +182,7 @@ int run(const Args& a) {
                                 {"steps", steps},                 {"sent", sent},
                                 {"manual_control_received", stick_msgs}, {"link_losses", link_losses},
                                 {"timesync_answered", timesync_answered},
+                                {"input", input ? nlohmann::json(a.input) : nlohmann::json(nullptr)},
                                 {"duration_s", monotonic_s() - start},
                                 {"dropped_bad_crc", parser.dropped().bad_crc},
                                 {"dropped", {{"bad_crc", parser.dropped().bad_crc},
@@ -202,6 +215,9 @@ int main(int argc, char** argv) {
   app.add_option("--stick-timeout", a.stick_timeout, "centre the stick after S s without MANUAL_CONTROL (0.5)");
   app.add_option("--sysid", a.sysid, "MAVLink system id (default 1)");
   app.add_option("--duration", a.duration, "stop after S seconds (default 0: until interrupted)");
+  app.add_option("--input", a.input,
+                 "fly an identification input instead of the received stick: doublet|3211:amplitude_deg=A"
+                 "[,pulse_s=W (0.5)][,start_s=S (1), from the first step]; A in deg of elevator");
   app.add_flag("--json", a.json_out, "print a JSON summary at exit");
   namespace L = reckon::limits;
   check_every_option(app, {{"--rate", L::rate_hz},
