@@ -111,6 +111,11 @@ if(TARGET reckon-station)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/session_contracts.py
             $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}/examples/sessions)
   set_tests_properties(session_contracts PROPERTIES TIMEOUT 900 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+  # Issue 18 item 2: a session's identification points flown headless, against reckon simulate.
+  add_test(NAME identification_point_contracts
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/identification_point_contracts.py
+            $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(identification_point_contracts PROPERTIES TIMEOUT 300 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
   # The rating dialog (issue 14 item 3) in real windows, answered with real
   # X key events (xdotool); skipped (77) without a display or xdotool.
   add_test(NAME station_rating_contracts

@@ -145,6 +145,8 @@ int main(int argc, char** argv) {
   app.add_option("--port", a.port, "UDP port telemetry is received on with --uav (14550)");
   app.add_option("--telemetry-hz", a.telemetry_hz, "the vehicle's telemetry rate, the estimator's step (130)");
   app.add_option("--pilot", o.pilot, "a pilot model flies: neal-smith | crossover | ocm (default: a person at the stick)");
+  app.add_option("--input", o.input,
+                 "fly an identification input open loop, no pilot: doublet|3211:amplitude_deg=A[,pulse_s=W][,start_s=S]");
   app.add_option("--task", o.task, "1A | 1B | 2A | 2B: the MIL-STD-1797A discrete tracking task (1A)");
   app.add_option("--delay", a.delay, "added delay, s, as whole display frames on top of the baseline (0)");
   app.add_option("--compensator", o.compensator, "compensator spec (e.g. kalman, predictor:washout=2); default none");

@@ -12,11 +12,13 @@ struct PointCount {
   std::optional<int> last_pio;
 };
 
-PointCount count(const std::vector<RecordedPass>& passes, int pilot, const std::string& label) {
+// unrated_counts: an identification point's pass counts once complete (no
+// pilot flies it, nobody rates it).
+PointCount count(const std::vector<RecordedPass>& passes, int pilot, const std::string& label, bool unrated_counts = false) {
   PointCount c;
   for (const RecordedPass& p : passes) {
     if (p.pilot != pilot || p.point_label != label) continue;
-    if (p.status == record::PassStatus::complete && p.pio) {
+    if (p.status == record::PassStatus::complete && (p.pio || unrated_counts)) {
       ++c.done;
       c.last_pio = p.pio;
     } else {
@@ -54,7 +56,8 @@ std::optional<NextPass> next_pass(const SessionSpec& s, const PilotSchedule& sch
   for (std::size_t i = 0; i < sched.items.size(); ++i) {
     const ScheduleItem& item = sched.items[i];
     if (item.kind == ScheduleItem::Kind::point) {
-      const PointCount c = count(passes, sched.pilot, item.point.point.effective_label());
+      const PointCount c = count(passes, sched.pilot, item.point.point.effective_label(),
+                                 item.point.point.kind == record::PointKind::identification);
       if (c.done < item.point.passes)
         return NextPass{item.point, static_cast<int>(i), c.done + 1, c.failed + 1, 0};
       continue;

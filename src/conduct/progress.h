@@ -1,7 +1,7 @@
 #pragma once
 // Where a session stands (issue 14 item 4): from the passes recorded in its
 // database, which pass each pilot flies next. A point's pass counts once it
-// is complete and rated; voided and incomplete passes are flown again with
+// is complete and rated (an identification point's once complete); voided and incomplete passes are flown again with
 // the same run seed, so an interrupted session ends with the numbers an
 // uninterrupted one gives. The build-up's next step follows from the PIO
 // ratings of its steps so far.

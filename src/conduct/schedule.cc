@@ -101,6 +101,18 @@ std::vector<PilotSchedule> plan_session(const SessionSpec& s) {
                                extra_label(o.number, rp, "reset" + std::to_string(++reset_count)),
                                pick_task(o.task, tasks)));
       };
+      // Identification inputs: no draw from the streams (a session without
+      // them plans as before); the objective's task only sets the bars shown.
+      int id_count = 0;
+      for (const IdentificationSpec& is : o.identification) {
+        if (!is.pilots.empty() && std::find(is.pilots.begin(), is.pilots.end(), rp) == is.pilots.end()) continue;
+        PlannedPoint p = extra_point(o, rp, record::PointKind::identification, is.added_delay_ms,
+                                     extra_label(o.number, rp, "id" + std::to_string(++id_count)),
+                                     o.task.random ? record::Task::t1A : o.task.task);
+        p.point.compensation = "none";
+        p.input = is.input;
+        push_point(std::move(p));
+      }
       double previous_ms = -1;  // the delay the pilot last adapted to (resets aside); < 0: unknown
       if (o.warmup_ms) {
         push_point(extra_point(o, rp, record::PointKind::warmup, *o.warmup_ms, extra_label(o.number, rp, "warmup"),

@@ -3,6 +3,8 @@
 // test ordered them (Section 4.5.2.3, Tables D.2-D.5): per objective, the
 // best-case warm-up, then the worst case, then the delay build-up (its
 // steps depend on the ratings, so it is one item expanded as it is flown),
+// (an objective's identification points come first, before the warm-up: a
+// flight-test engineer's inputs, no pilot in the loop, never rated),
 // then each matrix's points in an order drawn at random per pilot from the
 // session's seed, with a best-case "reset" point injected before a point
 // whose delay differs from the previous point's by more than reset_step_ms,
@@ -20,6 +22,7 @@
 // standard libraries).
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,7 @@ struct PlannedPoint {
   int objective = 1;
   int passes = 1;
   std::map<std::string, double> perturbation;   // derivative -> fraction (also in point.perturbation_json)
+  std::optional<sim::InputDesign> input;        // kind identification: the input flown open loop
 };
 
 struct ScheduleItem {

@@ -114,6 +114,30 @@ MatrixPointSpec read_point(const toml::table* t, const std::string& prefix) {
   return s;
 }
 
+std::vector<int> read_pilot_list(TomlTable& p) {
+  std::vector<int> out;
+  for (double v : p.numbers("pilots")) {
+    if (v != std::floor(v) || v < 1 || v > 9) throw InputError(p.field("pilots"), format_number(v), "must list pilot numbers 1-9");
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+// [[objective.identification]]: the input's keys as an experiment's [input].
+IdentificationSpec read_identification(const toml::table* t, const std::string& prefix) {
+  TomlTable p(t, prefix);
+  IdentificationSpec s;
+  if (!p.has("kind")) throw InputError(p.field("kind"), "(missing)", "must be doublet or 3211");
+  if (!p.has("amplitude_deg")) throw InputError(p.field("amplitude_deg"), "(missing)", "an input needs its amplitude, deg of elevator");
+  const std::string kind = p.string("kind", "doublet");
+  const double amplitude_deg = p.number("amplitude_deg", 0), pulse_s = p.number("pulse_s", 0.5), start_s = p.number("start_s", 1.0);
+  s.input = sim::identification_input(kind, amplitude_deg, pulse_s, start_s, prefix + ".");
+  s.added_delay_ms = delay_ms(p, "delay_ms", 0);
+  s.pilots = read_pilot_list(p);
+  p.reject_unknown();
+  return s;
+}
+
 MatrixSpec read_matrix(const toml::table* t, const std::string& prefix) {
   TomlTable m(t, prefix);
   MatrixSpec s;
@@ -181,8 +205,11 @@ ObjectiveSpec read_objective(const toml::table* t, const std::string& prefix) {
   if (const toml::table* b = o.sub("buildup")) s.buildup = read_buildup(b, o.field("buildup"));
   const auto ms = o.tables("matrix");
   for (std::size_t i = 0; i < ms.size(); ++i) s.matrices.push_back(read_matrix(ms[i], indexed(o.field("matrix"), i)));
-  if (!s.buildup && s.matrices.empty() && !s.warmup_ms && !s.worst_case_ms)
-    throw InputError(o.field("matrix"), "(none)", "an objective needs a [buildup] or a [[matrix]]");
+  const auto ids = o.tables("identification");
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    s.identification.push_back(read_identification(ids[i], indexed(o.field("identification"), i)));
+  if (!s.buildup && s.matrices.empty() && !s.warmup_ms && !s.worst_case_ms && s.identification.empty())
+    throw InputError(o.field("matrix"), "(none)", "an objective needs a [buildup], a [[matrix]] or an [[identification]]");
   o.reject_unknown();
   return s;
 }
@@ -197,6 +224,10 @@ void check_points(const SessionSpec& s) {
     const std::string of = indexed("objective", oi);
     if (!objectives.insert(o.number).second)
       throw InputError(of + ".number", std::to_string(o.number), "is already an objective of this session");
+    for (std::size_t ii = 0; ii < o.identification.size(); ++ii)
+      for (int q : o.identification[ii].pilots)
+        if (!pilots.count(q))
+          throw InputError(indexed(of + ".identification", ii) + ".pilots", std::to_string(q), "is not a [[pilot]] of this session");
     std::set<int> mops;
     if (o.buildup) mops.insert(o.buildup->mop);
     for (std::size_t mi = 0; mi < o.matrices.size(); ++mi) {

@@ -18,6 +18,12 @@
 //               random_reset_probability (0)
 //     [objective.buildup]  mop (X), start_ms, step_ms (33.33), max_ms,
 //               pior_limit (5), pilots_needed (3)
+//     [[objective.identification]] kind ("doublet" | "3211"),
+//               amplitude_deg (of elevator), pulse_s (0.5), start_s (1),
+//               delay_ms (0), pilots = [1] (default: every pilot): an
+//               identification input flown open loop, no pilot in the loop
+//               (sim/identification_input.h), first in the objective,
+//               labelled "W1-RP1-id1", recorded, never rated
 //     [[objective.matrix]] mop (X), delays_ms = [...] (one point per delay
 //               for each pilot), or [[objective.matrix.point]]: delay_ms,
 //               compensator, task, compensated_delay_ms (Table D.5's
@@ -30,6 +36,7 @@
 #include <vector>
 
 #include "record/rows.h"
+#include "sim/identification_input.h"
 
 namespace reckon::conduct {
 
@@ -61,6 +68,14 @@ struct MatrixSpec {
   std::vector<MatrixPointSpec> points;
 };
 
+// An identification point (issue 18 item 2): the input, flown by every
+// listed pilot's schedule (empty: every pilot) at an added delay.
+struct IdentificationSpec {
+  sim::InputDesign input;  // amplitude in rad of elevator
+  double added_delay_ms = 0;
+  std::vector<int> pilots;
+};
+
 struct BuildUpSpec {
   int mop = 1;
   double start_ms = 33.33, step_ms = 33.33, max_ms = 400;
@@ -78,6 +93,7 @@ struct ObjectiveSpec {
   double random_reset_probability = 0;
   std::optional<BuildUpSpec> buildup;
   std::vector<MatrixSpec> matrices;
+  std::vector<IdentificationSpec> identification;
 };
 
 struct SessionSpec {

@@ -25,7 +25,7 @@ constexpr std::array kRoles{PilotRole::pilot, PilotRole::flight_test_engineer};
 constexpr std::array kTasks{Task::t1A, Task::t1B, Task::t2A, Task::t2B};
 constexpr std::array kStatuses{PassStatus::open, PassStatus::complete, PassStatus::incomplete, PassStatus::voided};
 constexpr std::array kKinds{PointKind::matrix, PointKind::warmup, PointKind::worst_case, PointKind::reset,
-                            PointKind::buildup};
+                            PointKind::buildup, PointKind::identification};
 
 void finite(const char* field, double v) {
   if (!std::isfinite(v)) throw InputError(field, format_number(v), "must be finite");
@@ -75,6 +75,7 @@ std::string_view to_string(PointKind k) {
     case PointKind::worst_case: return "worst_case";
     case PointKind::reset: return "reset";
     case PointKind::buildup: return "buildup";
+    case PointKind::identification: return "identification";
   }
   return "?";
 }

@@ -25,8 +25,10 @@ enum class Task { t1A, t1B, t2A, t2B };
 enum class PassStatus { open, complete, incomplete, voided };
 // Where a point sits in the conduct (Section 4.5.2.3): a point of the
 // randomised matrix, the best-case warm-up, the worst-case look, a reset
-// point injected by the conductor, a step of the delay build-up.
-enum class PointKind { matrix, warmup, worst_case, reset, buildup };
+// point injected by the conductor, a step of the delay build-up, or an
+// identification input flown open loop with no pilot in the loop (issue 18
+// item 2; thesis Appendix G.1), recorded but never rated.
+enum class PointKind { matrix, warmup, worst_case, reset, buildup, identification };
 
 // Wall-clock now, in seconds since 1970-01-01 UTC (what a time of 0 stamps).
 double now_unix_s();
@@ -34,7 +36,7 @@ double now_unix_s();
 std::string_view to_string(PilotRole r);   // "pilot", "flight_test_engineer"
 std::string_view to_string(Task t);        // "1A", "1B", "2A", "2B"
 std::string_view to_string(PassStatus s);  // "open", "complete", "incomplete", "voided"
-std::string_view to_string(PointKind k);   // "matrix", "warmup", "worst_case", "reset", "buildup"
+std::string_view to_string(PointKind k);   // "matrix", "warmup", "worst_case", "reset", "buildup", "identification"
 // The inverses; throw InputError(field, 'text', ...) listing the accepted words.
 PilotRole parse_pilot_role(const std::string& field, const std::string& text);
 Task parse_task(const std::string& field, const std::string& text);

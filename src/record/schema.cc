@@ -42,7 +42,7 @@ CREATE TABLE test_point (
   compensated_delay_s REAL CHECK (compensated_delay_s >= 0),
   task TEXT NOT NULL CHECK (task IN ('1A', '1B', '2A', '2B')),
   planned_order INTEGER NOT NULL CHECK (planned_order >= 1),
-  kind TEXT NOT NULL CHECK (kind IN ('matrix', 'warmup', 'worst_case', 'reset', 'buildup')),
+  kind TEXT NOT NULL CHECK (kind IN ('matrix', 'warmup', 'worst_case', 'reset', 'buildup', 'identification')),
   perturbation_json TEXT NOT NULL CHECK (json_valid(perturbation_json)),
   CHECK (number IS NOT NULL OR kind <> 'matrix'),
   UNIQUE (session_id, number),

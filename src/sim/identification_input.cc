@@ -1,10 +1,12 @@
 #include "sim/identification_input.h"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <span>
 #include <sstream>
+#include <string>
 
 #include "common/error.h"
 #include "common/limits.h"
@@ -17,6 +19,13 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::array<int, 2> kDoublet{1, 1};
 constexpr std::array<int, 4> k3211{3, 2, 1, 1};
+
+// The shortest text that reads back as the same double.
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 std::span<const int> widths(InputShape s) {
   if (s == InputShape::doublet) return kDoublet;
@@ -98,19 +107,15 @@ InputDesign parse_identification_input(const std::string& text, const std::strin
 double input_stick(const InputDesign& d, double stick_gain, double t_s) { return -d.value(t_s) / stick_gain; }
 
 std::string input_spec(const InputDesign& d) {
-  std::ostringstream s;
-  s.precision(17);
-  s << to_string(d.shape) << ":amplitude_deg=" << d.amplitude / kDeg << ",pulse_s=" << d.pulse_width_s
-    << ",start_s=" << d.start_s;
-  return s.str();
+  return to_string(d.shape) + ":amplitude_deg=" + shortest(d.amplitude / kDeg) + ",pulse_s=" + shortest(d.pulse_width_s) +
+         ",start_s=" + shortest(d.start_s);
 }
 
 std::string input_toml(const InputDesign& d) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "[input]\nkind = \"" << to_string(d.shape) << "\"\namplitude_deg = " << d.amplitude / kDeg
-    << "\npulse_s = " << d.pulse_width_s << "\nstart_s = " << d.start_s << "\n";
-  return s.str();
+  std::string amplitude = shortest(d.amplitude / kDeg), pulse = shortest(d.pulse_width_s), start = shortest(d.start_s);
+  // TomlTable::number reads "2" (a TOML integer) as well as "0.3" or "1e-05".
+  return "[input]\nkind = \"" + to_string(d.shape) + "\"\namplitude_deg = " + amplitude + "\npulse_s = " + pulse +
+         "\nstart_s = " + start + "\n";
 }
 
 }  // namespace reckon::sim

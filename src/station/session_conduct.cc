@@ -22,6 +22,7 @@
 #include "station/pilot_display.h"
 #include "station/rating_handover.h"
 #include "station/station_experiment.h"
+#include "sim/identification_input.h"
 #include "station/station_recording.h"
 #include "studies/model_source.h"
 
@@ -40,6 +41,7 @@ void refuse_point_flags(const StationOptions& o) {
   refuse(o.delay_s != 0, "--delay");
   refuse(o.test_point != 0, "--test-point");
   refuse(o.passes != 1, "--passes");
+  refuse(!o.input.empty(), "--input");
   if (o.db.empty()) throw InputError("--db", "(none)", "--session records into a session database: give --db FILE");
 }
 
@@ -90,8 +92,11 @@ std::unique_ptr<record::SessionRecorder> open_session(const StationOptions& o, c
         rec->add_test_point(item.point.point);
   std::map<record::PassId, bool> rated;
   for (const auto& r : reader.ratings()) rated[r.pass] = true;
+  std::map<std::string, bool> unrated_point;  // identification points are never rated
+  for (const auto& tp : reader.test_points())
+    if (tp.kind == record::PointKind::identification) unrated_point[tp.effective_label()] = true;
   for (const auto& p : reader.passes())
-    if (p.status == record::PassStatus::complete && !rated.count(p.id)) {
+    if (p.status == record::PassStatus::complete && !rated.count(p.id) && !unrated_point.count(p.test_point_label)) {
       rec->void_pass(p.id, "not rated: the station stopped before the rating was given");
       warnings.push_back("resumed: pass " + std::to_string(p.id) + " of point " + p.test_point_label +
                          " had no rating and is flown again");
@@ -135,7 +140,10 @@ StationExperiment pass_experiment(const StationOptions& o, const conduct::Sessio
   po.delay_s = tp.added_delay_s;
   po.compensator = tp.compensation == "none" ? "" : tp.compensation;
   po.task = std::string(record::to_string(tp.task));
-  if (o.headless) {
+  if (next.point.input) {
+    po.input = sim::input_spec(*next.point.input);  // no pilot in the loop
+    po.pilot.clear();
+  } else if (o.headless) {
     po.pilot = o.pilot.empty() ? pilot.model : o.pilot;
     po.crossover_rad_s = pilot.crossover_rad_s;
   }
@@ -305,7 +313,13 @@ StationSummary run_session(const StationOptions& o) {
           continue;
         }
         const record::PassId id = rec.pass();
+        if (next->point.input) rec.note("identification_input", sim::input_spec(*next->point.input));
         rec.end_pass({ps.achieved_delay_s, ps.rmste_deg, ps.rmsde_deg, ps.percent_desired, ps.percent_adequate});
+        if (next->point.input) {  // flown open loop: nobody to rate it; it counts once complete
+          std::cerr << "RP" << sched.pilot << " " << label << " (identification, " << sim::input_spec(*next->point.input)
+                    << "): recorded\n";
+          continue;
+        }
         conduct::FlownPass fp;
         fp.point_label = label;
         fp.kind = tp.kind;

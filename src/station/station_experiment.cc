@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/input_file.h"
+#include "sim/identification_input.h"
 #include "studies/sim_pilots.h"
 
 namespace reckon::station {
@@ -38,10 +39,11 @@ std::string experiment_toml(const StationOptions& o) {
   if (o.duration_s > 0) s << "duration_s = " << o.duration_s << "\n";
   s << "\n[delays]\nadditional_s = " << o.delay_s << "\nmode = \"frames\"\n";
   s << "\n[rates]\nstick_hz = " << o.stick_hz << "\ndisplay_hz = " << o.display_hz << "\n";
-  s << "\n[pilot]\n";
-  if (o.pilot == "neal-smith") s << "model = \"neal_smith\"\nfrom = \"analysis\"\n";
-  else if (o.pilot == "ocm") s << "model = \"ocm\"\n";
-  else s << "model = \"crossover\"\nomega_c_rad_s = " << o.crossover_rad_s << "\ndelay_s = 0.25\nneuromuscular_s = 0.1\n";
+  // An identification input flies open loop in place of the pilot (no [pilot]).
+  if (!o.input.empty()) s << "\n" << sim::input_toml(sim::parse_identification_input(o.input, "--input"));
+  else if (o.pilot == "neal-smith") s << "\n[pilot]\nmodel = \"neal_smith\"\nfrom = \"analysis\"\n";
+  else if (o.pilot == "ocm") s << "\n[pilot]\nmodel = \"ocm\"\n";
+  else s << "\n[pilot]\nmodel = \"crossover\"\nomega_c_rad_s = " << o.crossover_rad_s << "\ndelay_s = 0.25\nneuromuscular_s = 0.1\n";
   s << "\n[task]\nname = " << quoted(task_file_name(o.task)) << "\n";
   if (o.sigma_w_ft_s > 0) s << "\n[turbulence]\nmodel = \"von_karman_5_1\"\nsigma_w_ft_s = " << o.sigma_w_ft_s << "\n";
   if (!o.compensator.empty() && o.compensator != "none") s << "\n[compensator]\nspec = " << quoted(o.compensator) << "\n";

@@ -24,7 +24,12 @@ void StationOptions::validate() const {
   if (stick_hz < 10 || stick_hz > 1000) throw InputError("--stick-hz", std::to_string(stick_hz), "must be in 10..1000 Hz");
   if (session_pilot < 0 || session_pilot > 9) throw InputError("--rp", std::to_string(session_pilot), "must be a pilot number 1..9");
   if (session_pilot != 0 && session.empty()) throw InputError("--rp", std::to_string(session_pilot), "picks a pilot of a --session");
-  if (headless && pilot.empty() && session.empty()) throw InputError("--pilot", "(none)", "--headless needs a pilot model: neal-smith, crossover or ocm");
+  if (!input.empty()) {
+    if (!pilot.empty()) throw InputError("--input", input, "flies the input with no pilot in the loop: drop --pilot");
+    if (!uav.empty()) throw InputError("--input", input, "is flown by the vehicle itself with --uav: give reckon-uav --input");
+    if (!experiment_file.empty()) throw InputError("--input", input, "an --experiment gives its own [input]");
+  }
+  if (headless && pilot.empty() && session.empty() && input.empty()) throw InputError("--pilot", "(none)", "--headless needs a pilot model: neal-smith, crossover or ocm");
   if (pilot_number < 1 || pilot_number > 9) throw InputError("--pilot-number", std::to_string(pilot_number), "must be 1..9");
   if (!(pilot_experience_hours >= 0 && pilot_experience_hours < 1e5))
     throw InputError("--pilot-hours", format_number(pilot_experience_hours), "must be >= 0");

@@ -20,6 +20,10 @@ struct StationOptions {
   double telemetry_hz = 130;    // the vehicle's nominal telemetry rate (--uav): the estimator's step
   // The experiment.
   std::string pilot;            // empty: a person flies the stick; neal-smith | crossover | ocm
+  // An identification input (sim/identification_input.h spec,
+  // "doublet:amplitude_deg=2,pulse_s=0.5,start_s=1"): flown open loop in
+  // place of any stick, no pilot in the loop; empty: none.
+  std::string input;
   double crossover_rad_s = 1.5;  // the crossover pilot's omega_c (a session pilot's "gain")
   std::string task = "1A";      // 1A | 1B | 2A | 2B (data/tasks/mil1797a-*.csv)
   double delay_s = 0.0;         // added delay, on top of the baseline (N whole frames)

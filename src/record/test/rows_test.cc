@@ -113,7 +113,8 @@ TEST(Rows, WordsRoundTrip) {
   for (PassStatus s : {PassStatus::open, PassStatus::complete, PassStatus::incomplete, PassStatus::voided})
     EXPECT_EQ(parse_pass_status("status", std::string(to_string(s))), s);
   for (PointKind k :
-       {PointKind::matrix, PointKind::warmup, PointKind::worst_case, PointKind::reset, PointKind::buildup})
+       {PointKind::matrix, PointKind::warmup, PointKind::worst_case, PointKind::reset, PointKind::buildup,
+        PointKind::identification})
     EXPECT_EQ(parse_point_kind("kind", std::string(to_string(k))), k);
   EXPECT_EQ(parse_pilot_role("role", "flight_test_engineer"), PilotRole::flight_test_engineer);
   expect_input_error([] { parse_task("test_point.task", "3A"); }, "test_point.task", "'3A'");
