@@ -40,6 +40,9 @@ set_tests_properties(link_flood PROPERTIES TIMEOUT 120)
 # simulate / sweep [merge] / reproduce sim (issue 5).
 add_test(NAME sim_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
 set_tests_properties(sim_contracts PROPERTIES TIMEOUT 300)
+# An experiment's [input] (doublet / 3-2-1-1) -> simulate --csv -> identify derivatives (issue 18 item 2).
+add_test(NAME identification_input_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/identification_input_contracts.py $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(identification_input_contracts PROPERTIES TIMEOUT 120)
 # reckon identify loes|derivatives|fly (issue 18).
 add_test(NAME identify_contracts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/identify_contracts.py $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
 set_tests_properties(identify_contracts PROPERTIES TIMEOUT 300)
@@ -113,6 +116,11 @@ if(TARGET reckon-station)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/identify_from_session.py
             $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> ${RECKON_DATA_DIR})
   set_tests_properties(identify_from_session PROPERTIES TIMEOUT 300 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
+  # Issue 18 item 2: a session's identification points flown headless, against reckon simulate.
+  add_test(NAME identification_point_contracts
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/station/identification_point_contracts.py
+            $<TARGET_FILE:reckon-station> $<TARGET_FILE:reckon> ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(identification_point_contracts PROPERTIES TIMEOUT 300 ENVIRONMENT "RECKON_DATA_DIR=${RECKON_DATA_DIR}")
   # The rating dialog (issue 14 item 3) in real windows, answered with real
   # X key events (xdotool); skipped (77) without a display or xdotool.
   add_test(NAME station_rating_contracts
