@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include "common/error.h"
 #include "hq/factored_response.h"
@@ -89,6 +90,80 @@ struct Solution {
   int iterations = 0;
 };
 
+// The control-rate weight g whose LQ gain on u is L_u = target (the
+// neuromuscular lag), as Brent's method on ln(L_u(10^lg) / target) over
+// lg in [-14, 8] with SB02OD's solution at every point: the bracket's
+// lower end is raised a decade at a time while SB02OD fails there (near-
+// cheap control on a compensated loop's larger internal model).
+std::pair<double, Matrix> control_rate_weight_brent(const Model& m, const Matrix& Q, double target_lu) {
+  // Memoised: the bracket's lower end and Brent's answer are asked for again.
+  std::map<double, Matrix> gains;
+  auto gain_for = [&](double log10_g) -> Matrix {
+    auto it = gains.find(log10_g);
+    if (it == gains.end())
+      it = gains.emplace(log10_g, lti::lqr(m.A0, m.B0, Q, Matrix::Constant(1, 1, std::pow(10.0, log10_g))).K).first;
+    return it->second;
+  };
+  double lo = -14.0;
+  const double hi = 8.0;
+  for (;; lo += 1.0) {
+    try {
+      gain_for(lo);
+      break;
+    } catch (const NumericalError&) {
+      if (lo + 1.0 >= -2.0) throw;
+    }
+  }
+  const double log_g = brent_root([&](double lg) { return std::log(gain_for(lg)(0, m.iu) / target_lu); }, lo, hi, 1e-10);
+  return {std::pow(10.0, log_g), gain_for(log_g)};
+}
+
+// The same root by Newton's method. The LQ loop's return difference obeys
+// |1 + K (jwI - A0)^{-1} B0|^2 = 1 + |G_e(jw)|^2 / g (G_e: udot to e), and by
+// Bode's integral (relative degree 1, no open-loop pole in the right half
+// plane) L_u = K B0 = (1/pi) int_0^inf ln(1 + |G_e(jw)|^2 / g) dw: strictly
+// decreasing in g, so the root is unique and Newton's and Brent's agree to
+// their tolerances. f(lg) = ln(L_u / target) has the exact derivative
+// f' = ln 10 (S'_uu - L_u) / L_u, where S' = dS/dg solves
+// A_cl' S' + S' A_cl + K' K = 0 (the Riccati equation differentiated in g).
+// Each step's Riccati solution is the previous step's refined by
+// Newton-Kleinman (lti::lqr_newton; SB02OD where that does not converge), so
+// a step costs a few Lyapunov solutions instead of a generalised Schur
+// decomposition. nullopt where anything fails: then Brent's search decides.
+std::optional<std::pair<double, Matrix>> control_rate_weight_newton(const Model& m, const Matrix& Q, double target_lu) {
+  constexpr double kStart = -4.0;  // near the catalogue's roots (-3.6); sets the step count, not the root
+  double a = -14.0, b = 8.0;       // Brent's bracket: the root is in it or Brent finds none
+  double x = kStart;
+  try {
+    lti::LqrResult lq = lti::lqr(m.A0, m.B0, Q, Matrix::Constant(1, 1, std::pow(10.0, x)));
+    for (int it = 0; it < 60; ++it) {
+      const double lu = lq.K(0, m.iu);
+      if (!(lu > 0) || !std::isfinite(lu)) return std::nullopt;
+      const double f = std::log(lu / target_lu);
+      if (f == 0) return std::pair<double, Matrix>{std::pow(10.0, x), lq.K};
+      (f > 0 ? a : b) = x;
+      const Matrix closed = m.A0 - m.B0 * lq.K;
+      const Matrix dS = lti::lyapunov_continuous(closed.transpose(), lq.K.transpose() * lq.K);
+      const double df = std::log(10.0) * (dS(m.iu, m.iu) - lu) / lu;
+      double next = df < 0 ? x - f / df : 0.5 * (a + b);
+      if (!(next > a && next < b)) next = 0.5 * (a + b);
+      if (std::abs(next - x) <= 1e-12) return std::pair<double, Matrix>{std::pow(10.0, x), lq.K};
+      if (b - a <= 1e-12) return std::nullopt;
+      const Matrix R = Matrix::Constant(1, 1, std::pow(10.0, next));
+      std::optional<lti::LqrResult> refined = lti::lqr_newton(m.A0, m.B0, Q, R, lq);
+      lq = refined ? std::move(*refined) : lti::lqr(m.A0, m.B0, Q, R);
+      x = next;
+    }
+  } catch (const NumericalError&) {
+  }
+  return std::nullopt;
+}
+
+std::pair<double, Matrix> control_rate_weight(const Model& m, const Matrix& Q, double target_lu) {
+  if (auto newton = control_rate_weight_newton(m, Q, target_lu)) return *newton;
+  return control_rate_weight_brent(m, Q, target_lu);
+}
+
 Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
   require_nonzero_response(sys);
   if (!sys.is_stable(true))
@@ -143,33 +218,8 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
 
   // Control-rate weight g: the LQ gain on u gives the neuromuscular lag 1/L_u.
   const Matrix Q = m.Ce.transpose() * m.Ce;
-  // Memoised: the bracket's lower end and Brent's answer are asked for again.
-  std::map<double, Matrix> gains;
-  auto gain_for = [&](double log10_g) -> Matrix {
-    auto it = gains.find(log10_g);
-    if (it == gains.end())
-      it = gains.emplace(log10_g, lti::lqr(m.A0, m.B0, Q, Matrix::Constant(1, 1, std::pow(10.0, log10_g))).K).first;
-    return it->second;
-  };
   const double target_lu = 1.0 / o.neuromuscular_lag_s;
-  // Bracket g in [1e-14, 1e8]. Near-cheap control on a larger internal model
-  // (a compensated loop's) can defeat SB02OD's conditioning at 1e-14: raise
-  // the lower end a decade at a time until the LQ problem solves there (a
-  // strictly proper catalogue plant solves at 1e-14, so its bracket and
-  // result are unchanged).
-  double lo = -14.0;
-  const double hi = 8.0;
-  for (;; lo += 1.0) {
-    try {
-      gain_for(lo);
-      break;
-    } catch (const NumericalError&) {
-      if (lo + 1.0 >= -2.0) throw;
-    }
-  }
-  const double log_g = brent_root([&](double lg) { return std::log(gain_for(lg)(0, m.iu) / target_lu); }, lo, hi, 1e-10);
-  const double g = std::pow(10.0, log_g);
-  const Matrix K = gain_for(log_g);
+  const auto [g, K] = control_rate_weight(m, Q, target_lu);
   const double Lu = K(0, m.iu);
   const double achieved_lag_s = 1.0 / Lu;
   // The neuromuscular lag acts on the true u: tau_N udot + u = u_c + v_m,
@@ -192,14 +242,29 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
   double Vu = kPi * o.motor_noise_ratio * 0.01;
   Matrix X, Xhat, Lk, Etau_last;
   const Matrix reg = 1e-12 * Matrix::Identity(n, n);
+  // W = W_c + L_u^2 V_u W_u is linear in the motor noise, and so is the
+  // prediction-error integral: two Van Loan integrals serve every iteration.
+  const Matrix W_c = m.E * m.E.transpose() + reg, W_u = m.B0 * m.B0.transpose();
+  const Matrix Q_c = covariance_integral(Ae, W_c, tau), Q_u = covariance_integral(Ae, W_u, tau);
+  // The estimate's covariance equation has the same A_cl every iteration.
+  const lti::ContinuousLyapunov estimate_lyapunov(Acl);
+  const Matrix I_n = Matrix::Identity(n, n);
+  std::optional<lti::KalmanResult> kf;
+  double last_change = std::numeric_limits<double>::infinity();
   bool converged = false;
   int iterations = 0;
   for (int it = 1; it <= o.max_iterations; ++it) {
-    const Matrix W = m.E * m.E.transpose() + m.B0 * m.B0.transpose() * (Lu * Lu * Vu) + reg;
-    const lti::KalmanResult kf = lti::kalman_continuous(Ae, Matrix::Identity(n, n), m.Cy, W, Matrix(Vy.asDiagonal()));
-    Lk = kf.L;
-    const Matrix Etau = Phi * kf.P * Phi.transpose() + covariance_integral(Ae, W, tau);
-    Xhat = lti::lyapunov_continuous(Acl, Phi * Lk * Matrix(Vy.asDiagonal()) * Lk.transpose() * Phi.transpose());
+    const Matrix W = W_c + W_u * (Lu * Lu * Vu);
+    const Matrix V = Vy.asDiagonal();
+    // The filter from the previous iteration's by Newton-Kleinman once the
+    // intensities move by less than their size (after the first iteration's
+    // jump: a few per cent and less), SB02OD otherwise.
+    std::optional<lti::KalmanResult> refined;
+    if (kf && last_change < 1.0) refined = lti::kalman_continuous_newton(Ae, I_n, m.Cy, W, V, *kf);
+    kf = refined ? std::move(refined) : lti::kalman_continuous(Ae, I_n, m.Cy, W, V);
+    Lk = kf->L;
+    const Matrix Etau = Phi * kf->P * Phi.transpose() + (Q_c + Q_u * (Lu * Lu * Vu));
+    Xhat = estimate_lyapunov.solve(Phi * Lk * V * Lk.transpose() * Phi.transpose());
     X = Xhat + Etau;
     Etau_last = Etau;
     const Matrix Ey = m.Cy * X * m.Cy.transpose();
@@ -209,6 +274,7 @@ Solution solve(const lti::DelayedSystem& sys, const OcmOptions& o) {
     const double change = std::max({std::abs(Vy_new(0) / Vy(0) - 1), std::abs(Vy_new(1) / Vy(1) - 1), std::abs(Vu_new / Vu - 1)});
     Vy = Vy_new;
     Vu = Vu_new;
+    last_change = change;
     iterations = it;
     if (change < o.tolerance) {
       converged = true;

@@ -14,4 +14,28 @@ namespace reckon::lti {
 Matrix lyapunov_continuous(const Matrix& A, const Matrix& Q);
 Matrix lyapunov_discrete(const Matrix& A, const Matrix& Q);
 
+// A X + X A' + Q = 0 for one A and several Q: A's real Schur form (the
+// DGEES call inside SB03MD) is computed once and SB03MD is called with
+// FACT = 'F', so each solve is the transformation and the triangular solve
+// only. X is lyapunov_continuous(A, Q) to the bit. The Schur form also gives
+// A's spectral abscissa (the largest real part of its eigenvalues), which the
+// Newton-Kleinman iteration checks (riccati.h).
+class ContinuousLyapunov {
+ public:
+  explicit ContinuousLyapunov(const Matrix& A);
+  // The same from Eigen's real Schur form (Eigen::RealSchur, whose 2 x 2
+  // blocks are not standardised; SB03MY does not need them to be): X equal
+  // to lyapunov_continuous's to round-off, not to the bit, at about half the
+  // cost for the small matrices here (no LAPACK DNRM2 per reflector). For
+  // iterations whose answer does not rest on one solve (Newton-Kleinman).
+  static ContinuousLyapunov from_eigen_schur(const Matrix& A);
+  Matrix solve(const Matrix& Q) const;
+  double spectral_abscissa() const { return abscissa_; }
+
+ private:
+  ContinuousLyapunov() = default;
+  Matrix schur_, u_;  // A = U S U'
+  double abscissa_ = 0.0;
+};
+
 }  // namespace reckon::lti

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/error.h"
+#include "lti/lyapunov.h"
 #include "lti/slicot.h"
 
 namespace reckon::lti {
@@ -70,6 +72,44 @@ Matrix sb02od(char dico, const Matrix& A, const Matrix& B, const Matrix& Q, cons
   return 0.5 * (X + X.transpose());
 }
 
+// Kleinman's iteration for A'X + XA - XBR^{-1}B'X + Q = 0 from the gain K and
+// the previous solution X_prev; {X, K} at convergence.
+std::optional<std::pair<Matrix, Matrix>> newton_kleinman(const Matrix& A, const Matrix& B, const Matrix& Q,
+                                                         const Matrix& R, Matrix K, Matrix X_prev, int max_steps) {
+  check_riccati_inputs(A, B, Q, R);
+  if (K.rows() != B.cols() || K.cols() != A.rows()) throw InputError("K", shape(K), "must be " + shape(B.transpose()));
+  if (X_prev.rows() != A.rows() || X_prev.cols() != A.rows()) throw InputError("X", shape(X_prev), "must be " + shape(A));
+  const Eigen::LLT<Matrix> r(R);
+  const Matrix Bt = B.transpose();
+  double last_moved = -1.0;
+  for (int step = 0; step < max_steps; ++step) {
+    const Matrix closed = A - B * K;
+    Matrix rhs = Q + K.transpose() * R * K;
+    rhs = 0.5 * (rhs + rhs.transpose());
+    Matrix X;
+    try {
+      const ContinuousLyapunov lyap = ContinuousLyapunov::from_eigen_schur(closed.transpose());
+      if (!(lyap.spectral_abscissa() < 0)) return std::nullopt;
+      X = lyap.solve(rhs);
+    } catch (const NumericalError&) {
+      return std::nullopt;
+    }
+    if (!X.allFinite()) return std::nullopt;
+    K = r.solve(Bt * X);
+    const double x_norm = X.norm();
+    const double moved = x_norm > 0 ? (X - X_prev).norm() / x_norm : (X - X_prev).norm();
+    X_prev = std::move(X);
+    // The step moved X by about the previous iterate's error e_k, and the
+    // new error is e_{k+1} ~ c e_k^2, c estimated from the last two steps
+    // (too large, never too small, while convergence is not yet quadratic).
+    const bool settled = moved <= 1e-10 || (last_moved > 0 && moved <= 1e-6 &&
+                                            (moved / (last_moved * last_moved)) * moved * moved <= 1e-16);
+    if (settled) return std::pair<Matrix, Matrix>{std::move(X_prev), std::move(K)};
+    last_moved = moved;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Matrix care(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R) { return sb02od('C', A, B, Q, R); }
@@ -93,6 +133,29 @@ KalmanResult kalman_continuous(const Matrix& A, const Matrix& G, const Matrix& C
   const Matrix P = care(A.transpose(), C.transpose(), G * Qn * G.transpose(), Rn);
   const Matrix L = Rn.llt().solve(C * P).transpose();
   return {L, P};
+}
+
+}  // namespace reckon::lti
+
+namespace reckon::lti {
+
+std::optional<LqrResult> lqr_newton(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R,
+                                    const LqrResult& start, int max_steps) {
+  auto x = newton_kleinman(A, B, Q, R, start.K, start.S, max_steps);
+  if (!x) return std::nullopt;
+  // The gain as lqr() forms it from its solution.
+  return LqrResult{R.llt().solve(B.transpose() * x->first), x->first};
+}
+
+std::optional<KalmanResult> kalman_continuous_newton(const Matrix& A, const Matrix& G, const Matrix& C, const Matrix& Qn,
+                                                     const Matrix& Rn, const KalmanResult& start, int max_steps) {
+  if (G.rows() != A.rows()) throw InputError("G", shape(G), "must have as many rows as A");
+  if (C.cols() != A.rows()) throw InputError("C", shape(C), "must have as many columns as A");
+  const Matrix GQG = G * Qn * G.transpose();
+  auto x = newton_kleinman(A.transpose(), C.transpose(), 0.5 * (GQG + GQG.transpose()), Rn, start.L.transpose(), start.P,
+                           max_steps);
+  if (!x) return std::nullopt;
+  return KalmanResult{Rn.llt().solve(C * x->first).transpose(), x->first};
 }
 
 }  // namespace reckon::lti

@@ -31,3 +31,11 @@ void tb01pd_(const char* job, const char* equil, const int* n, const int* m, con
              double* b, const int* ldb, double* c, const int* ldc, int* nr, const double* tol, int* iwork,
              double* dwork, const int* ldwork, int* info, std::size_t, std::size_t);
 }
+
+extern "C" {
+// LAPACK's real Schur factorisation (JOBVS = 'V': with the Schur vectors;
+// SORT = 'N': SELECT and BWORK are not referenced), as SB03MD calls it.
+void dgees_(const char* jobvs, const char* sort, int (*select)(const double*, const double*), const int* n, double* a,
+            const int* lda, int* sdim, double* wr, double* wi, double* vs, const int* ldvs, double* work,
+            const int* lwork, int* bwork, int* info, std::size_t, std::size_t);
+}
