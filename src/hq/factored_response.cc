@@ -139,40 +139,52 @@ FactoredColumns::FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, con
   }
 }
 
+// c (jw I - H)^{-1} b_i as a row solve: the elimination E M = U (adjacent-
+// row pivoting, as rational()) is recorded, z' = c' U^{-1} by forward
+// substitution, y' = z' E by replaying the eliminations backwards; then each
+// column costs one dot product y' b_i instead of its own back substitution.
 void FactoredColumns::operator()(double w, cd* out) const {
   const int n = n_, k = k_;
   for (int j = 0; j < k; ++j) out[j] = 0.0;
   if (n == 0) return;
   thread_local std::vector<cd> scratch;
-  const auto need = static_cast<std::size_t>(n * n + n * k);
+  thread_local std::vector<char> swapped;
+  const auto need = static_cast<std::size_t>(n * n + 2 * n);
   if (scratch.size() < need) scratch.resize(need);
+  if (swapped.size() < static_cast<std::size_t>(n)) swapped.resize(static_cast<std::size_t>(n));
   cd* m = scratch.data();
-  cd* x = m + n * n;  // n x k, row-major
+  cd* z = m + n * n;
+  cd* f = z + n;
   for (int i = 0; i < n; ++i) {
     const int j0 = i > 0 ? i - 1 : 0;
     for (int j = j0; j < n; ++j) m[i * n + j] = -H_[static_cast<std::size_t>(i * n + j)];
     m[i * n + i] += cd(0.0, w);
-    for (int j = 0; j < k; ++j) x[i * k + j] = B_[static_cast<std::size_t>(i * k + j)];
   }
   for (int r = 0; r + 1 < n; ++r) {
     cd* r0 = m + r * n;
     cd* r1 = m + (r + 1) * n;
+    swapped[static_cast<std::size_t>(r)] = 0;
+    f[r] = 0.0;
     if (r1[r] == 0.0) continue;
     if (norm2(r1[r]) > norm2(r0[r])) {
       for (int j = r; j < n; ++j) std::swap(r0[j], r1[j]);
-      for (int j = 0; j < k; ++j) std::swap(x[r * k + j], x[(r + 1) * k + j]);
+      swapped[static_cast<std::size_t>(r)] = 1;
     }
-    const cd f = divide(r1[r], r0[r]);
-    for (int j = r + 1; j < n; ++j) r1[j] -= f * r0[j];
-    for (int j = 0; j < k; ++j) x[(r + 1) * k + j] -= f * x[r * k + j];
+    f[r] = divide(r1[r], r0[r]);
+    for (int j = r + 1; j < n; ++j) r1[j] -= f[r] * r0[j];
   }
-  for (int i = n - 1; i >= 0; --i) {
-    for (int j = 0; j < k; ++j) {
-      cd sum = x[i * k + j];
-      for (int q = i + 1; q < n; ++q) sum -= m[i * n + q] * x[q * k + j];
-      x[i * k + j] = divide(sum, m[i * n + i]);
-      out[j] += c_[static_cast<std::size_t>(i)] * x[i * k + j];
-    }
+  for (int j = 0; j < n; ++j) {
+    cd sum = c_[static_cast<std::size_t>(j)];
+    for (int i = 0; i < j; ++i) sum -= z[i] * m[i * n + j];
+    z[j] = divide(sum, m[j * n + j]);
+  }
+  for (int r = n - 2; r >= 0; --r) {
+    z[r] -= f[r] * z[r + 1];
+    if (swapped[static_cast<std::size_t>(r)]) std::swap(z[r], z[r + 1]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double* b = &B_[static_cast<std::size_t>(i * k)];
+    for (int j = 0; j < k; ++j) out[j] += z[i] * b[j];
   }
 }
 

@@ -143,14 +143,23 @@ std::optional<std::pair<double, Matrix>> control_rate_weight_newton(const Model&
       if (f == 0) return std::pair<double, Matrix>{std::pow(10.0, x), lq.K};
       (f > 0 ? a : b) = x;
       const Matrix closed = m.A0 - m.B0 * lq.K;
-      const Matrix dS = lti::lyapunov_continuous(closed.transpose(), lq.K.transpose() * lq.K);
+      const lti::ContinuousLyapunov lyap = lti::ContinuousLyapunov::from_eigen_schur(closed.transpose());
+      const Matrix KK = lq.K.transpose() * lq.K;
+      const Matrix dS = lyap.solve(0.5 * (KK + KK.transpose()));
       const double df = std::log(10.0) * (dS(m.iu, m.iu) - lu) / lu;
       double next = df < 0 ? x - f / df : 0.5 * (a + b);
       if (!(next > a && next < b)) next = 0.5 * (a + b);
       if (std::abs(next - x) <= 1e-12) return std::pair<double, Matrix>{std::pow(10.0, x), lq.K};
       if (b - a <= 1e-12) return std::nullopt;
-      const Matrix R = Matrix::Constant(1, 1, std::pow(10.0, next));
-      std::optional<lti::LqrResult> refined = lti::lqr_newton(m.A0, m.B0, Q, R, lq);
+      const double g_now = std::pow(10.0, x), g_next = std::pow(10.0, next);
+      const Matrix R = Matrix::Constant(1, 1, g_next);
+      // Newton-Kleinman from the first-order prediction of the solution at
+      // g_next (dS/dg above; dK/dg = (B0' dS/dg - K) / g), or from the
+      // current one if the prediction's gain does not stabilise.
+      const double dg = g_next - g_now;
+      const lti::LqrResult predicted{lq.K + (dS.row(m.iu) - lq.K) * (dg / g_now), lq.S + dS * dg};
+      std::optional<lti::LqrResult> refined = lti::lqr_newton(m.A0, m.B0, Q, R, predicted);
+      if (!refined) refined = lti::lqr_newton(m.A0, m.B0, Q, R, lq);
       lq = refined ? std::move(*refined) : lti::lqr(m.A0, m.B0, Q, R);
       x = next;
     }
