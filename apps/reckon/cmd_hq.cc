@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "cli_common.h"
 #include "commands.h"
@@ -77,19 +78,19 @@ void run_bandwidth(const HqInput& in, const studies::ModelSource& src, json* col
     json p = bandwidth_json(sweep ? sweep->at(d) : hq::bandwidth(loop.at(d), opts));
     p["delay_s"] = d;
     p["total_delay_s"] = loop.model_delay_s + d;
-    points.push_back(p);
+    points.push_back(std::move(p));
   }
   json doc = header(loop);
   doc["criterion"] = "bandwidth";
   doc["category"] = hq::to_string(opts.category);
-  doc["points"] = points;
+  doc["points"] = std::move(points);
   plot_if_asked(in, loop, doc, collect != nullptr || in.model_files.size() > 1);
-  if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
+  if (in.json) return collect ? collect->push_back(std::move(doc)) : print_json(doc);
   std::printf("%s, Bandwidth criterion, Category %s\n", loop.name.c_str(), category_text.c_str());
   print_sign_note(loop);
   std::printf("%9s %9s %10s %10s %10s %10s %7s %8s %5s %6s %6s\n", "delay_s", "total_s", "w180", "wbw_phase",
               "wbw_gain", "wbw", "limit", "tau_p_s", "level", "chr_fb", "chr_if");
-  for (const auto& p : points) {
+  for (const auto& p : doc["points"]) {
     std::printf("%9.4f %9.4f %10s %10s %10s %10s %7s %8s %5s %6s %6s\n", p["delay_s"].get<double>(),
                 p["total_delay_s"].get<double>(), cell(p["omega_180_rad_s"], "%.4f").c_str(),
                 cell(p["omega_bw_phase_rad_s"], "%.4f").c_str(), cell(p["omega_bw_gain_rad_s"], "%.4f").c_str(),
@@ -98,7 +99,7 @@ void run_bandwidth(const HqInput& in, const studies::ModelSource& src, json* col
                 cell(p["tau_p_s"], "%.4f").c_str(), level_cell(p).c_str(),
                 cell(p["chr_fixed_base"], "%.2f").c_str(), cell(p["chr_inflight"], "%.2f").c_str());
   }
-  for (const auto& p : points)
+  for (const auto& p : doc["points"])
     if (!p["level_at_zero_tau_p"].is_null()) {
       std::printf("* Level at tau_p = 0 for the measured omega_BW: the phase never reaches -180 deg, so tau_p is undefined\n");
       break;
@@ -119,20 +120,20 @@ void run_neal_smith(const HqInput& in, const studies::ModelSource& src, json* co
     json p = neal_smith_json(hq::neal_smith(loop.at(d), opts));
     p["delay_s"] = d;
     p["total_delay_s"] = loop.model_delay_s + d;
-    points.push_back(p);
+    points.push_back(std::move(p));
   }
   json doc = header(loop);
   doc["criterion"] = "neal-smith";
   doc["variant"] = hq::to_string(opts.variant);
   doc["relax_2db"] = opts.relax_2db;
-  doc["points"] = points;
+  doc["points"] = std::move(points);
   plot_if_asked(in, loop, doc, collect != nullptr || in.model_files.size() > 1);
-  if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
+  if (in.json) return collect ? collect->push_back(std::move(doc)) : print_json(doc);
   std::printf("%s, Neal-Smith (%s)\n", loop.name.c_str(), variant.c_str());
   print_sign_note(loop);
   std::printf("%9s %7s %9s %8s %8s %9s %9s %8s %8s %6s %5s\n", "delay_s", "wbw", "Kp", "lead_s", "lag_s", "comp_deg",
               "res_db", "droop_db", "pm_deg", "zeta", "level");
-  for (const auto& p : points)
+  for (const auto& p : doc["points"])
     std::printf("%9.4f %7.3f %9s %8s %8s %9s %9s %8s %8s %6s %5s\n", p["delay_s"].get<double>(),
                 p["bandwidth_rad_s"].get<double>(), cell(p["pilot_gain"], "%.4g").c_str(), cell(p["lead_s"], "%.4f").c_str(),
                 cell(p["lag_s"], "%.4f").c_str(), cell(p["compensation_deg"], "%.2f").c_str(),
@@ -149,7 +150,7 @@ void run_ocm(const HqInput& in, const studies::ModelSource& src, json* collect) 
     json p = ocm_json(hq::ocm(loop.at(d), opts));
     p["delay_s"] = d;
     p["total_delay_s"] = loop.model_delay_s + d;
-    points.push_back(p);
+    points.push_back(std::move(p));
   }
   json doc = header(loop);
   doc["criterion"] = "ocm";
@@ -159,14 +160,14 @@ void run_ocm(const HqInput& in, const studies::ModelSource& src, json* collect) 
                        {"neuromuscular_lag_s", opts.neuromuscular_lag_s},
                        {"forcing_bandwidth_rad_s", opts.forcing_bandwidth_rad_s},
                        {"pade_order", opts.pade_order}};
-  doc["points"] = points;
+  doc["points"] = std::move(points);
   plot_if_asked(in, loop, doc, collect != nullptr || in.model_files.size() > 1);
-  if (in.json) return collect ? collect->push_back(doc) : print_json(doc);
+  if (in.json) return collect ? collect->push_back(std::move(doc)) : print_json(doc);
   std::printf("%s, Optimal Control Model pilot\n", loop.name.c_str());
   print_sign_note(loop);
   std::printf("%9s %9s %9s %9s %10s %8s %6s %8s %8s %5s\n", "delay_s", "cost_J", "rms_err", "rms_u", "wc_rad_s",
               "pm_deg", "hqr", "bs_res", "bs_comp", "bs_lv");
-  for (const auto& p : points)
+  for (const auto& p : doc["points"])
     std::printf("%9.4f %9.4f %9.4f %9.4f %10s %8s %6.2f %8s %8s %5s\n", p["delay_s"].get<double>(),
                 p["cost_J"].get<double>(), p["rms_error"].get<double>(), p["rms_control"].get<double>(),
                 cell(p["crossover_rad_s"], "%.4f").c_str(), cell(p["phase_margin_deg"], "%.1f").c_str(),
@@ -184,7 +185,10 @@ void for_each_model(const HqInput& in, Run run) {
   if (sources.size() == 1) return run(sources.front(), nullptr);
   json docs = json::array();
   for (const auto& src : sources) run(src, in.json ? &docs : nullptr);
-  if (in.json) print_json(json{{"models", docs}});
+  if (!in.json) return;
+  json out = json::object();
+  out["models"] = std::move(docs);  // not json{{...}}: an initializer list copies every model's document
+  print_json(out);
 }
 
 }  // namespace
