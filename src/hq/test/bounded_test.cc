@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <complex>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "airframe/catalogue.h"
 #include "common/error.h"
 #include "hq/bandwidth.h"
+#include "hq/factored_response.h"
 #include "hq/neal_smith.h"
 #include "hq/ocm.h"
 #include "hq/response_walk.h"
@@ -164,6 +166,23 @@ TEST(BandwidthSweep, CrossingsAgreeWithBodeAtEveryDelay) {
       const double tau_p = -(b2.phase_deg[0] + 180.0) / (180.0 / std::numbers::pi * 2 * w180);
       EXPECT_NEAR(*r.tau_p_s, tau_p, 1e-12) << name << " " << d;
     }
+  }
+}
+
+// FactoredColumns' row solve against a dense complex solve of
+// c (jw I - A)^{-1} b_i for a dense 5 x 5 A, from 1e-3 to 1e4 rad/s.
+TEST(FactoredColumns, AgreeWithADenseSolve) {
+  Matrix A(5, 5), B(5, 3), c(1, 5);
+  A << -1, 4, 0.5, 0, 2, -3, -0.2, 1, 0.3, 0, 0.7, -5, -2, 1, 0.1, 0, 0.4, -1, -0.5, 3, 1, 0, 0.2, -4, -1;
+  B << 1, 0, 0.5, 0, 2, -1, 0.3, 0, 0, -1, 1, 2, 0.5, 0.5, 0;
+  c << 0.2, -1, 0, 3, 0.7;
+  const FactoredColumns f(A, B, c);
+  for (double w : {1e-3, 0.3, 1.0, 2.7, 40.0, 1e4}) {
+    std::complex<double> out[3];
+    f(w, out);
+    const Eigen::MatrixXcd M = std::complex<double>(0, w) * Eigen::MatrixXcd::Identity(5, 5) - A.cast<std::complex<double>>();
+    const Eigen::MatrixXcd dense = c.cast<std::complex<double>>() * M.partialPivLu().solve(B.cast<std::complex<double>>());
+    for (int j = 0; j < 3; ++j) EXPECT_LT(std::abs(out[j] - dense(0, j)), 1e-13 * std::abs(dense(0, j))) << w << " " << j;
   }
 }
 

@@ -125,5 +125,23 @@ TEST(Ocm, BadInput) {
   EXPECT_THROW(ocm(test::delayed({1}, {1, 0}), o), InputError);
 }
 
+// The plant's delay enters the internal model as a Pade all-pass, so
+// |G_e(jw)| and with it L_u = (1/pi) int ln(1 + |G_e|^2 / g) dw (Bode's
+// integral of the LQ loop) do not depend on it: g is the same at every delay.
+// The F-8's near-cheap-control LQ problem is the sensitive one (g ~ 1e-7):
+// Brent's search on SB02OD's gains scattered g by 1e-8 across delays; the
+// Newton search on Newton-Kleinman-refined solutions holds it to 1e-10.
+TEST(Ocm, ControlRateWeightDoesNotDependOnThePlantDelay) {
+  for (const char* name : {"f8-dfbw-landing", "vra-105", "utility-uav"}) {
+    const lti::StateSpace plant = airframe::load_catalogue_aircraft(name).pilot_model();
+    const double g0 = ocm(lti::DelayedSystem(plant, 0.0)).control_rate_weight;
+    for (double d : {0.1, 0.25, 0.4}) {
+      const OcmResult r = ocm(lti::DelayedSystem(plant, d));
+      EXPECT_NEAR(r.control_rate_weight, g0, 1e-10 * g0) << name << " " << d;
+      EXPECT_NEAR(r.neuromuscular_lag_s, 0.1, 1e-12) << name << " " << d;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace reckon::hq
