@@ -356,7 +356,7 @@ OcmResult analyse(const lti::DelayedSystem& sys, const OcmOptions& o, const Solu
     const cd d = std::polar(1.0, -w * tau);
     const cd den = 1.0 + a[0] * d + f[0] - d * f[1];
     const cd num = -(a[1] + a[2] * s) * d;  // per [e, e_dot]
-    return num / den / (s + Lu);
+    return num / (den * (s + Lu));
   };
   const FactoredResponse plant(sys);
   auto loop = [&](double w) { return pilot(w) * plant(w); };
@@ -390,7 +390,7 @@ OcmResult analyse(const lti::DelayedSystem& sys, const OcmOptions& o, const Solu
   for (double w = 1e-2 * wc; w <= 30 * wc; w *= 1.002) grid.push_back(w);
   auto closed_db = [&](std::size_t i) {
     const cd l = loop(grid[i]);
-    return 20 * std::log10(std::abs(l / (1.0 + l)));
+    return 10 * std::log10(std::norm(l) / std::norm(1.0 + l));  // |l / (1 + l)|^2 without a complex division
   };
   const double peak = grid.empty() ? -std::numeric_limits<double>::infinity() : grid_maximum(0, grid.size() - 1, 8, closed_db).second;
   r.bacon_schmidt_resonance_db = peak;
