@@ -14,6 +14,12 @@ if(OCTAVE_EXECUTABLE)
     COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/hq_oracle.m
             $<TARGET_FILE:reckon> ${CMAKE_CURRENT_BINARY_DIR}/hq_octave_work)
   set_tests_properties(hq_octave_oracle PROPERTIES TIMEOUT 900)
+  # Neal-Smith's closed-loop damping against the exact closed-loop pole
+  # found in Octave (Pade-14 roots refined by Newton on 1 + L(s)).
+  add_test(NAME neal_smith_damping_oracle
+    COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/neal_smith_damping_oracle.m
+            $<TARGET_FILE:reckon>)
+  set_tests_properties(neal_smith_damping_oracle PROPERTIES TIMEOUT 300)
   # reckon identify loes against fminsearch on Octave's own frequency response.
   add_test(NAME loes_octave_oracle
     COMMAND ${OCTAVE_EXECUTABLE} --no-gui -q ${CMAKE_CURRENT_SOURCE_DIR}/octave/loes_oracle.m $<TARGET_FILE:reckon>)

@@ -268,6 +268,11 @@ TEST(CompensatedHq, KalmanViewsGradeAsTheStatePredictorWithNealSmith) {
     EXPECT_NEAR(*nk.resonance_db, *np.resonance_db, 1e-6) << m.name;
     EXPECT_NEAR(*nk.compensation_deg, *np.compensation_deg, 1e-6) << m.name;
     EXPECT_EQ(nk.level, np.level) << m.name;
+    // The closed-loop damping of the same transfer function, from either view.
+    ASSERT_EQ(nk.closed_loop_damping.has_value(), np.closed_loop_damping.has_value()) << m.name;
+    if (np.closed_loop_damping) {
+      EXPECT_NEAR(*nk.closed_loop_damping, *np.closed_loop_damping, 1e-9) << m.name;
+    }
   }
   EXPECT_GE(graded, 15);
 }

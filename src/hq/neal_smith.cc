@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <tuple>
+#include <vector>
 
 #include "common/error.h"
 #include "hq/factored_response.h"
@@ -368,30 +369,72 @@ std::optional<double> phase_margin(const lti::DelayedSystem& sys, const Loop& lo
   return std::nullopt;
 }
 
-// Closed-loop damping from a Pade model: 1 + L = 0 with every delay replaced
-// by an order-6 approximant; the oscillatory pole nearest j w_res.
-std::optional<double> closed_loop_damping(const lti::DelayedSystem& sys, const Loop& loop, double w_res) {
-  const lti::TransferFunction p = lti::to_transfer_function(sys.pade_state_space(6));
-  const lti::TransferFunction d = lti::pade(loop.pilot_delay_s, 6);
-  Eigen::VectorXd num = loop.gain * lti::poly_multiply(lti::poly_multiply(p.num, d.num), Eigen::Vector2d(loop.tau1, 1.0));
-  Eigen::VectorXd den = lti::poly_multiply(lti::poly_multiply(p.den, d.den), Eigen::Vector2d(loop.tau2, 1.0));
-  if (loop.integrator) {
-    num = lti::poly_multiply(num, Eigen::Vector2d(5.0, 1.0));
-    den = lti::poly_multiply(den, Eigen::Vector2d(1.0, 0.0));
-  }
-  const Eigen::VectorXcd roots = lti::poly_roots(lti::poly_add(den, num));
+// Closed-loop damping of the pilot's resonant mode: the root of the exact
+// characteristic function 1 + L(s) (every delay exact) nearest j w_res.
+// Seeds: the oscillatory roots of the loop with every delay replaced by an
+// order-6 Pade approximant, and the mode the resonance implies (zeta about
+// 1 / (2 M) at the peak |T| = M); each is refined by Newton's method on the
+// exact function. The Pade roots alone depended on how a view was assembled:
+// a Kalman predictor's three paths get a Pade block each, the state
+// predictor's two paths of the same transfer function fewer, and near the
+// resonance (w tau up to ~10) the approximants differ, so one transfer
+// function had one damping as one compensator's view and another (or none)
+// as the other's.
+std::optional<double> closed_loop_damping(const lti::DelayedSystem& sys, const Loop& loop, double w_res,
+                                          double resonance_db) {
   const cd target(0, w_res);
-  double best_dist = std::numeric_limits<double>::infinity();
-  std::optional<double> zeta;
-  for (Eigen::Index i = 0; i < roots.size(); ++i) {
-    if (roots(i).imag() <= 1e-9) continue;
-    const double dist = std::abs(roots(i) - target);
-    if (dist < best_dist) {
-      best_dist = dist;
-      zeta = -roots(i).real() / std::abs(roots(i));
+  std::vector<cd> seeds;
+  {
+    const lti::TransferFunction p = lti::to_transfer_function(sys.pade_state_space(6));
+    const lti::TransferFunction d = lti::pade(loop.pilot_delay_s, 6);
+    Eigen::VectorXd num = loop.gain * lti::poly_multiply(lti::poly_multiply(p.num, d.num), Eigen::Vector2d(loop.tau1, 1.0));
+    Eigen::VectorXd den = lti::poly_multiply(lti::poly_multiply(p.den, d.den), Eigen::Vector2d(loop.tau2, 1.0));
+    if (loop.integrator) {
+      num = lti::poly_multiply(num, Eigen::Vector2d(5.0, 1.0));
+      den = lti::poly_multiply(den, Eigen::Vector2d(1.0, 0.0));
     }
+    const Eigen::VectorXcd roots = lti::poly_roots(lti::poly_add(den, num));
+    for (Eigen::Index i = 0; i < roots.size(); ++i)
+      if (roots(i).imag() > 1e-9 && std::isfinite(roots(i).real())) seeds.push_back(roots(i));
   }
-  return zeta;
+  const double m = std::pow(10.0, resonance_db / 20.0);
+  const double zeta0 = m > 1 ? std::min(0.7, 0.5 / m) : 0.7;
+  seeds.push_back(w_res * cd(-zeta0, std::sqrt(1 - zeta0 * zeta0)));
+
+  // 1 + L(s) at any complex s: the paths' C (sI - A)^-1 B + D with their
+  // delays, times the pilot without its stability roll-off (as the Pade
+  // model above).
+  auto f = [&](cd s) {
+    cd plant = 0;
+    for (const auto& t : sys.terms()) {
+      const auto& a = t.sys.A();
+      const Eigen::MatrixXcd ms = s * Eigen::MatrixXcd::Identity(a.rows(), a.cols()) - a.cast<cd>();
+      const Eigen::VectorXcd x = ms.partialPivLu().solve(t.sys.B().col(0).cast<cd>());
+      plant += ((t.sys.C().row(0).cast<cd>() * x)(0) + t.sys.D()(0, 0)) * std::exp(-s * (t.delay_s + t.sys.delay_s()));
+    }
+    cd pilot = loop.gain * (loop.tau1 * s + 1.0) / (loop.tau2 * s + 1.0) * std::exp(-s * loop.pilot_delay_s);
+    if (loop.integrator) pilot *= (5.0 * s + 1.0) / s;
+    return 1.0 + pilot * plant;
+  };
+  std::optional<cd> best;
+  for (cd s : seeds) {
+    bool converged = false;
+    for (int it = 0; it < 60 && std::isfinite(s.real()) && std::isfinite(s.imag()); ++it) {
+      const double h = 1e-7 * std::max(1.0, std::abs(s));
+      const cd fs = f(s), df = (f(s + h) - f(s - h)) / (2.0 * h);
+      if (df == 0.0) break;
+      const cd step = fs / df;
+      s -= step;
+      if (std::abs(step) <= 1e-12 * std::abs(s)) {
+        converged = true;
+        break;
+      }
+    }
+    if (!converged || !(s.imag() > 1e-9)) continue;
+    if (!best || std::abs(s - target) < std::abs(*best - target)) best = s;
+  }
+  if (!best) return std::nullopt;
+  return -best->real() / std::abs(*best);
 }
 
 }  // namespace
@@ -462,7 +505,7 @@ NealSmithResult neal_smith(const lti::DelayedSystem& sys, const NealSmithOptions
   // A Pade loop that cannot be formed (a singular realisation) is a reason,
   // not a failure of the criterion; anything else is a bug and propagates.
   try {
-    r.closed_loop_damping = closed_loop_damping(sys, loop, best.w_res);
+    r.closed_loop_damping = closed_loop_damping(sys, loop, best.w_res, best.resonance);
     if (!r.closed_loop_damping) why("closed_loop_damping", "no oscillatory closed-loop pole");
   } catch (const NumericalError& e) {
     why("closed_loop_damping", std::string("Pade closed loop failed: ") + e.what());
