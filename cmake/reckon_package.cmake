@@ -24,10 +24,9 @@ set(_reckon_find_SDL2 "find_dependency(SDL2)")
 set(_reckon_find_OpenGL "find_dependency(OpenGL)")
 set(_reckon_find_CLI11 "find_dependency(CLI11)")
 set(_reckon_find_Ceres "find_dependency(Ceres)")
-# pkg-config imported targets (record's matio, the station's SDL2/ImGui/stb
+# pkg-config imported targets (the station's SDL2/ImGui/stb
 # and GStreamer): the consumer recreates them under the same names.
 set(_reckon_find_PkgConfig "find_dependency(PkgConfig)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(RECKON_STATION_UI REQUIRED IMPORTED_TARGET imgui sdl2 stb)
 pkg_check_modules(RECKON_STATION_VIDEO REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0 gstreamer-video-1.0)")
 
