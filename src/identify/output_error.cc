@@ -188,8 +188,13 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
     }
   }
   if (!result.converged)
+    // Seen when the residuals are a systematic misfit rather than noise: the
+    // weights chase it and the parameters wander (simulate's CSV without
+    // input_delay, whose elevator of row k acts from t_k+1, docs/sim.md).
     throw NumericalError("output-error estimation: the noise covariance did not settle in " +
-                         std::to_string(options.max_noise_updates) + " updates");
+                         std::to_string(options.max_noise_updates) +
+                         " updates (the residuals look systematic, not noise: if the response lags or leads the "
+                         "elevator, estimate input_delay too)");
 
   // Cramer-Rao bounds from the last solve, whose weights are the settled R.
   const auto n_free = static_cast<Eigen::Index>(p.size());
