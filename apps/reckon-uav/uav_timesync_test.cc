@@ -22,50 +22,16 @@
 #include "link/frame.h"
 #include "link/typed_messages.h"
 #include "link/udp.h"
-
-extern char** environ;
+#include "uav_test_process.h"
 
 using namespace reckon::link;
 
 namespace {
 
-// A port nobody holds right now (bound and released).
-std::uint16_t free_port() {
-  UdpSocket s("port", "127.0.0.1", 0);
-  return s.local_port();
-}
-
-struct Child {
-  pid_t pid = -1;
-  int out_fd = -1;
-};
-
-Child spawn(const std::vector<std::string>& args) {
-  int fds[2];
-  if (pipe(fds) != 0) return {};
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&fa, fds[0]);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  Child c;
-  if (posix_spawn(&c.pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) c.pid = -1;
-  posix_spawn_file_actions_destroy(&fa);
-  close(fds[1]);
-  c.out_fd = fds[0];
-  return c;
-}
-
-std::string read_all(int fd) {
-  std::string out;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(fd, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  close(fd);
-  return out;
-}
+using reckon::uav_test::Child;
+using reckon::uav_test::free_port;
+using reckon::uav_test::read_all;
+using reckon::uav_test::spawn;
 
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
