@@ -1,20 +1,20 @@
 // reckon identify loes|derivatives (src/identify, docs/identify.md).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "airframe/catalogue.h"
 #include "common/error.h"
+#include "common/output_file.h"
 #include "identify/fit_figures.h"
 #include "identify/flight_test.h"
 #include "identify/identified_aircraft.h"
 #include "identify/loes.h"
 #include "identify/loes_levels.h"
 #include "identify/output_error.h"
-#include "identify/session_flight_data.h"
+#include "identify/flight_data_source.h"
 #include "model_input.h"
 
 namespace reckon::cli {
@@ -135,32 +135,12 @@ void register_derivatives(CLI::App* identify) {
     const LoadedModel m = load_model(o->model);
     const airframe::Aircraft start = starting_aircraft(m);
     // Every argument is checked before anything is read or written.
-    if (o->data.empty() == o->db.empty())
-      throw InputError(o->data.empty() ? "data" : "db", o->data.empty() ? "''" : "'" + o->db + "'",
-                       o->data.empty() ? "give --data FILE.csv, or --db SESSION --pass N"
-                                       : "give --data or --db, not both");
-    if (o->db.empty() != o->pass.empty())
-      throw InputError(o->db.empty() ? "pass" : "db", o->db.empty() ? "'" + o->pass + "'" : "'" + o->db + "'",
-                       o->db.empty() ? "--pass belongs with --db" : "--db needs --pass N (record list shows the ids)");
-    record::PassId pass = 0;
-    if (!o->pass.empty()) {
-      const double id = parse_number("pass", o->pass);
-      if (id < 1 || id != std::floor(id) || id > 9e15)
-        throw InputError("pass", "'" + o->pass + "'", "a pass id is a whole number >= 1 (record list shows them)");
-      pass = static_cast<record::PassId>(id);
-    }
-    const identify::FlightData data = o->db.empty() ? identify::load_flight_data_csv(o->data)
-                                                    : identify::load_flight_data_from_session(o->db, pass);
-    const std::string source = o->db.empty() ? o->data : o->db + " pass " + std::to_string(pass);
+    const identify::FlightDataSource from = identify::flight_data_source(o->data, o->db, o->pass);
+    const identify::FlightData data = identify::load_flight_data(from);
+    const std::string source = identify::source_name(from);
     identify::OutputErrorOptions opts;
-    // A station pass's responses are the downlink delay older than its
-    // elevator (session_flight_data.h): the delay is estimated by default.
-    const std::string estimate = o->estimate.empty() && !o->db.empty() ? "default,input_delay" : o->estimate;
-    opts.estimate = identify::parse_parameter_list(estimate, "--estimate", data.has_theta(), data.has_nz());
-    if (!o->db.empty())
-      for (auto p : opts.estimate)
-        if (p == identify::Parameter::nz_bias)
-          throw InputError("nz_g", "not recorded", "the session database holds no normal acceleration (docs/identify.md)");
+    opts.estimate = identify::parse_parameter_list(o->estimate.empty() ? identify::default_estimate_text(from) : o->estimate,
+                                                   "--estimate", data.has_theta(), data.has_nz());
     const identify::OutputErrorResult r = identify::estimate_output_error(start, data, opts);
     std::vector<std::filesystem::path> plots;
     if (!o->plot_dir.empty())
@@ -172,9 +152,8 @@ void register_derivatives(CLI::App* identify) {
           o->model.model_file.empty()
               ? airframe::catalogue_dir() / (o->model.aircraft.substr(0, o->model.aircraft.find(':')) + ".toml")
               : std::filesystem::path(o->model.model_file);
-      std::ofstream out(o->write_aircraft);
-      if (!out) throw InputError("--write-aircraft", o->write_aircraft, "cannot be written");
-      out << identify::identified_aircraft_toml(toml, r, start.name + "-identified", source);
+      write_output_file("--write-aircraft", o->write_aircraft,
+                        identify::identified_aircraft_toml(toml, r, start.name + "-identified", source));
     }
     if (o->json_out) {
       json params = json::array(), names = json::array();
@@ -205,7 +184,7 @@ void register_derivatives(CLI::App* identify) {
                   {"iterations", r.iterations},
                   {"noise_updates", r.noise_updates},
                   {"converged", r.converged}};
-      if (!o->db.empty()) doc["source"] = {{"db", o->db}, {"pass", pass}};
+      if (!from.db_path.empty()) doc["source"] = {{"db", from.db_path}, {"pass", from.pass}};
       if (!plots.empty()) doc["plots"] = plot_names(plots);
       print_json(doc);
       return;

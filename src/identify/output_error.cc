@@ -121,7 +121,9 @@ OutputErrorResult estimate_output_error(const airframe::Aircraft& start, const F
       if (p == Parameter::theta_bias) throw InputError("theta_deg", "absent", "theta_bias needs a theta_deg column");
   if (!data.has_nz())
     for (Parameter p : estimate)
-      if (p == Parameter::nz_bias) throw InputError("nz_g", "absent", "nz_bias needs an nz_g column (n_z measured)");
+      if (p == Parameter::nz_bias) throw InputError("nz_g", "absent",
+                         "nz_bias needs measured n_z: an nz_g column in a CSV (a station session database has "
+                         "not recorded it, docs/identify.md)");
 
   // Biases start at the first sample (the trim the model starts in).
   OutputBiases b0{data.alpha_rad.front(), data.q_rad_s.front(), data.has_theta() ? data.theta_rad.front() : 0.0,
