@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/error.h"
+#include "lti/system_balancing.h"
 
 namespace reckon::hq {
 
@@ -137,6 +138,53 @@ FactoredColumns::FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, con
     for (Eigen::Index j = 0; j < k; ++j) B_[static_cast<std::size_t>(i * k + j)] = b(i, j);
     c_[static_cast<std::size_t>(i)] = cq(0, i);
   }
+  // The partial-fraction form, kept only where the eigenvectors are well
+  // conditioned and the sum agrees with the elimination at each eigenvalue's
+  // own frequency and beyond the spectrum (where any cancellation shows).
+  // In balanced coordinates (TB01ID), where the eigenvectors' condition is
+  // that of the modes rather than of the states' units.
+  lti::Matrix A_bal = A, B_bal = B, c_bal = c;
+  lti::balance_system(A_bal, B_bal, c_bal);
+  const Eigen::EigenSolver<lti::Matrix> es(A_bal, true);
+  if (es.info() != Eigen::Success) return;
+  const Eigen::MatrixXcd V = es.eigenvectors();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
+  const Eigen::MatrixXcd V_inv = lu.inverse();
+  const double cond = V.cwiseAbs().colwise().sum().maxCoeff() * V_inv.cwiseAbs().colwise().sum().maxCoeff();
+  if (!std::isfinite(cond) || cond > kModalMaxCondition) return;
+  const Eigen::RowVectorXcd cv = c_bal.cast<cd>() * V;
+  const Eigen::MatrixXcd wb = V_inv * B_bal.cast<cd>();
+  lambda_.resize(static_cast<std::size_t>(n));
+  residue_.resize(static_cast<std::size_t>(n * k));
+  residue_abs_.resize(static_cast<std::size_t>(n * k));
+  residue_eig_.resize(static_cast<std::size_t>(n * k));
+  const double a_norm = A_bal.norm(), c_norm = c_bal.norm();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    lambda_[static_cast<std::size_t>(j)] = es.eigenvalues()(j);
+    // kappa_j = |v_j| |v^j| (|v_j| = 1): the eigenvalue's condition number.
+    const double kappa = V_inv.row(j).norm() * V.col(j).norm();
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const cd r = cv(j) * wb(j, i);
+      residue_[static_cast<std::size_t>(j * k + i)] = r;
+      residue_abs_[static_cast<std::size_t>(j * k + i)] = kappa * c_norm * B_bal.col(i).norm();
+      residue_eig_[static_cast<std::size_t>(j * k + i)] = kappa * a_norm * std::abs(r);
+    }
+  }
+  round_off_ = std::numeric_limits<double>::epsilon() * static_cast<double>(n);
+  std::vector<cd> modal(static_cast<std::size_t>(k)), eliminated(static_cast<std::size_t>(k));
+  double top = 0.0;
+  for (const cd& l : lambda_) top = std::max(top, std::abs(l));
+  std::vector<double> checks{10.0 * top + 1.0};
+  for (const cd& l : lambda_) checks.push_back(std::max(std::abs(l.imag()), 1e-3 * (top + 1.0)));
+  for (double w : checks) {
+    (*this)(w, modal.data());
+    hessenberg(w, eliminated.data());
+    for (std::size_t i = 0; i < modal.size(); ++i)
+      if (std::abs(modal[i] - eliminated[i]) > 1e-11 * std::abs(eliminated[i])) {
+        lambda_.clear();
+        return;
+      }
+  }
 }
 
 // c (jw I - H)^{-1} b_i as a row solve: the elimination E M = U (adjacent-
@@ -144,6 +192,35 @@ FactoredColumns::FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, con
 // substitution, y' = z' E by replaying the eliminations backwards; then each
 // column costs one dot product y' b_i instead of its own back substitution.
 void FactoredColumns::operator()(double w, cd* out) const {
+  if (lambda_.empty()) return hessenberg(w, out);
+  const int n = n_, k = k_;
+  thread_local std::vector<cd> inverse;
+  thread_local std::vector<double> inverse_abs;
+  if (inverse.size() < static_cast<std::size_t>(n)) {
+    inverse.resize(static_cast<std::size_t>(n));
+    inverse_abs.resize(static_cast<std::size_t>(n));
+  }
+  for (int j = 0; j < n; ++j) {
+    const cd& l = lambda_[static_cast<std::size_t>(j)];
+    const double re = -l.real(), im = w - l.imag(), d = re * re + im * im;
+    inverse[static_cast<std::size_t>(j)] = cd(re / d, -im / d);  // 1 / (jw - lambda_j)
+    inverse_abs[static_cast<std::size_t>(j)] = 1.0 / std::sqrt(d);
+  }
+  for (int i = 0; i < k; ++i) {
+    cd sum = 0.0;
+    double bound = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const auto at = static_cast<std::size_t>(j * k + i);
+      const double ia = inverse_abs[static_cast<std::size_t>(j)];
+      sum += residue_[at] * inverse[static_cast<std::size_t>(j)];
+      bound += (residue_abs_[at] + residue_eig_[at] * ia) * ia;
+    }
+    if (!(round_off_ * bound <= kModalTolerance * std::abs(sum))) return hessenberg(w, out);
+    out[i] = sum;
+  }
+}
+
+void FactoredColumns::hessenberg(double w, cd* out) const {
   const int n = n_, k = k_;
   for (int j = 0; j < k; ++j) out[j] = 0.0;
   if (n == 0) return;

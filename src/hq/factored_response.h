@@ -48,22 +48,43 @@ class FactoredResponse {
   std::vector<Path> paths_;
 };
 
-// c (jw I - A)^{-1} [b_1 .. b_k] for one row c and several columns b_i:
-// one Hessenberg factorisation and one elimination per frequency for all k
+// c (jw I - A)^{-1} [b_1 .. b_k] for one row c and several columns b_i
 // (the OCM's pilot has three responses through one matrix and two through
-// another). Values equal k FactoredResponses' to round-off.
+// another). Where A's eigenvectors are well conditioned each response is its
+// partial-fraction sum, sum_j r_ij / (jw - lambda_j) with r_ij = (c v_j)
+// (v^j b_i): O(n k) per frequency instead of an O(n^2) elimination. A
+// frequency where that sum's round-off bound, eps cond(V) sum_j |r_ij| /
+// |jw - lambda_j|, exceeds kModalTolerance of the response (cancellation
+// among the terms: high above a relative degree above one, or between
+// close modes) is solved by the Hessenberg elimination instead, as is every
+// frequency when cond(V) > kModalMaxCondition. Values equal a dense complex
+// solve's to about 1e-13 relative either way.
 class FactoredColumns {
  public:
   FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, const lti::Matrix& c);
   int columns() const { return k_; }
   // out[i] = c (jw I - A)^{-1} b_i, i < columns().
   void operator()(double w_rad_s, std::complex<double>* out) const;
+  // Whether the partial-fraction form is in use (cond(V) small enough).
+  bool modal() const { return !lambda_.empty(); }
+
+  static constexpr double kModalTolerance = 1e-10;
+  static constexpr double kModalMaxCondition = 1e6;
 
  private:
+  // The elimination in Hessenberg form, used where the modal sum is not.
+  void hessenberg(double w_rad_s, std::complex<double>* out) const;
   int n_ = 0, k_ = 0;
   std::vector<double> H_;  // n x n upper Hessenberg, row-major
   std::vector<double> B_;  // n x k, row-major (Q^T B)
   std::vector<double> c_;  // C Q
+  std::vector<std::complex<double>> lambda_;   // eigenvalues, empty when not modal
+  std::vector<std::complex<double>> residue_;  // n x k, row-major: r_ij at [j * k + i]
+  // Round-off scales of r_ij / (jw - lambda_j): the residue's, kappa_j |c| |b_i|,
+  // and the eigenvalue's, kappa_j |A| |r_ij| (per |jw - lambda_j|), kappa_j the
+  // eigenvalue's condition number.
+  std::vector<double> residue_abs_, residue_eig_;
+  double round_off_ = 0.0;  // n eps
 };
 
 }  // namespace reckon::hq

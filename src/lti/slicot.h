@@ -39,3 +39,10 @@ void dgees_(const char* jobvs, const char* sort, int (*select)(const double*, co
             const int* lda, int* sdim, double* wr, double* wi, double* vs, const int* ldvs, double* work,
             const int* lwork, int* bwork, int* info, std::size_t, std::size_t);
 }
+
+extern "C" {
+// Balancing of the system matrix [A B; C 0] by a diagonal similarity
+// (JOB = 'A': all of A, B and C), in place; SCALE returns D's diagonal.
+void tb01id_(const char* job, const int* n, const int* m, const int* p, double* maxred, double* a, const int* lda,
+             double* b, const int* ldb, double* c, const int* ldc, double* scale, int* info, std::size_t);
+}

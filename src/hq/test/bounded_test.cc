@@ -186,5 +186,44 @@ TEST(FactoredColumns, AgreeWithADenseSolve) {
   }
 }
 
+// The partial-fraction form is used for a well-conditioned A and falls
+// back to the elimination for a defective one (a Jordan block, no basis of
+// eigenvectors) and, frequency by frequency, where its terms cancel (a
+// relative degree of three, far above the spectrum): both agree with a
+// dense complex solve.
+TEST(FactoredColumns, ModalFormWhereWellConditionedEliminationElsewhere) {
+  auto dense = [](const Matrix& A, const Matrix& B, const Matrix& c, double w) {
+    const auto n = A.rows();
+    const Eigen::MatrixXcd M = std::complex<double>(0, w) * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
+    return Eigen::MatrixXcd(c.cast<std::complex<double>>() * M.partialPivLu().solve(B.cast<std::complex<double>>()));
+  };
+  // A chain of three first-order lags (relative degree 3 from b_0) and a
+  // direct path (relative degree 1 from b_1), the states in mixed units.
+  Matrix A(3, 3), B(3, 2), c(1, 3);
+  A << -1, 0, 0, 200, -3, 0, 0, 0.01, -7;
+  B << 1, 0, 0, 0, 0, 5;
+  c << 0, 0, 30;
+  const FactoredColumns chain(A, B, c);
+  EXPECT_TRUE(chain.modal());
+  for (double w : {1e-3, 0.5, 3.0, 20.0, 1e3, 1e5}) {
+    std::complex<double> out[2];
+    chain(w, out);
+    const Eigen::MatrixXcd ref = dense(A, B, c, w);
+    for (int j = 0; j < 2; ++j) EXPECT_LT(std::abs(out[j] - ref(0, j)), 1e-12 * std::abs(ref(0, j))) << w << " " << j;
+  }
+  Matrix J(3, 3), Bj(3, 1), cj(1, 3);
+  J << -2, 1, 0, 0, -2, 1, 0, 0, -2;
+  Bj << 0, 0, 1;
+  cj << 1, 0.5, 0;
+  const FactoredColumns jordan(J, Bj, cj);
+  EXPECT_FALSE(jordan.modal());
+  for (double w : {1e-3, 2.0, 1e3}) {
+    std::complex<double> out[1];
+    jordan(w, out);
+    const Eigen::MatrixXcd ref = dense(J, Bj, cj, w);
+    EXPECT_LT(std::abs(out[0] - ref(0, 0)), 1e-13 * std::abs(ref(0, 0))) << w;
+  }
+}
+
 }  // namespace
 }  // namespace reckon::hq
