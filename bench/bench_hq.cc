@@ -1,14 +1,13 @@
-// Google Benchmark of the handling-qualities criteria (issue 15 item 3): one
-// Bandwidth, Neal-Smith and OCM point, a 41-delay Bandwidth sweep, and the
-// frequency-response evaluation the criteria's walks repeat (the Hessenberg
-// factorisation against lti's dense solve). Results: docs/performance.md.
+// Google Benchmark of the handling-qualities criteria (issue 15 item 3): a
+// 41-delay Bandwidth sweep and the frequency-response evaluation the
+// criteria's walks repeat (the Hessenberg factorisation against lti's dense
+// solve); one point of each criterion is in bench_hq_points.cc. Results:
+// docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include "airframe/catalogue.h"
 #include "hq/bandwidth.h"
 #include "hq/factored_response.h"
-#include "hq/neal_smith.h"
-#include "hq/ocm.h"
 
 namespace {
 using namespace reckon;
@@ -35,12 +34,6 @@ void BM_ResponseFactored(benchmark::State& state) {
 }
 BENCHMARK(BM_ResponseFactored);
 
-void BM_BandwidthPoint(benchmark::State& state) {
-  const lti::DelayedSystem sys(plant("utility-uav"), 0.1);
-  for (auto _ : state) benchmark::DoNotOptimize(hq::bandwidth(sys));
-}
-BENCHMARK(BM_BandwidthPoint)->Unit(benchmark::kMicrosecond);
-
 // 41 delays 0:0.01:0.4 through one hq::BandwidthSweep (one factorisation
 // and one walk, what `reckon hq bandwidth --delays` runs), and the same
 // delays as 41 separate hq::bandwidth calls.
@@ -61,18 +54,6 @@ void BM_BandwidthSeparate41(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 41);
 }
 BENCHMARK(BM_BandwidthSeparate41)->Unit(benchmark::kMillisecond);
-
-void BM_NealSmithPoint(benchmark::State& state) {
-  const lti::DelayedSystem sys(plant("vra-105"), 0.1);
-  for (auto _ : state) benchmark::DoNotOptimize(hq::neal_smith(sys));
-}
-BENCHMARK(BM_NealSmithPoint)->Unit(benchmark::kMillisecond);
-
-void BM_OcmPoint(benchmark::State& state) {
-  const lti::DelayedSystem sys(plant("vra-105"), 0.1);
-  for (auto _ : state) benchmark::DoNotOptimize(hq::ocm(sys));
-}
-BENCHMARK(BM_OcmPoint)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

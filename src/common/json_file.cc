@@ -63,9 +63,21 @@ bool find_non_finite(const json& j, std::string& path) {
   }
   return false;
 }
+
+// The same scan without building the path: every printed document takes
+// it (for a 40-model sweep the path-building scan was an eighth of the
+// command's instructions), the path search only the document that has one.
+bool has_non_finite(const json& j) {
+  if (j.is_number_float()) return !std::isfinite(j.get<double>());
+  if (j.is_structured())
+    for (const json& v : j)
+      if (has_non_finite(v)) return true;
+  return false;
+}
 }  // namespace
 
 std::string first_non_finite(const nlohmann::json& doc) {
+  if (!has_non_finite(doc)) return "";
   std::string path;
   if (!find_non_finite(doc, path)) return "";
   return path.empty() ? "(the result)" : path;

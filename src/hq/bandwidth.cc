@@ -42,7 +42,7 @@ BandwidthSweep::BandwidthSweep(const lti::DelayedSystem& sys, const BandwidthOpt
     throw InputError("model", "unstable", "the Bandwidth criterion is undefined for a plant with right-half-plane "
                                           "poles (free integrators are allowed)");
   common_delay_s_ = min_path_delay_s(sys);
-  g1_ = FactoredResponse(sys).with_extra_delay(-common_delay_s_);
+  g1_ = FactoredResponse(sys, FactoredResponse::Evaluation::partial_fractions).with_extra_delay(-common_delay_s_);
   const double w0 = opts.w_min_rad_s;
   const double anchor = sys.bode({w0}).phase_deg.at(0) + w0 * common_delay_s_ * kDeg;
   // The walk holds its own copy of G1 (not `this`): a sweep may be moved.

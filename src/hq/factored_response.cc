@@ -12,7 +12,84 @@ namespace reckon::hq {
 
 using cd = std::complex<double>;
 
-FactoredResponse::FactoredResponse(const lti::DelayedSystem& sys) {
+PartialFractions::PartialFractions(const lti::Matrix& A, const lti::Matrix& B, const lti::Matrix& c)
+    : n_(static_cast<int>(A.rows())), k_(static_cast<int>(B.cols())) {
+  RECKON_DEMAND(A.cols() == A.rows() && B.rows() == A.rows() && c.rows() == 1 && c.cols() == A.rows(),
+                "PartialFractions: A n x n, B n x k, c 1 x n");
+  if (n_ == 0) return;
+  const auto n = static_cast<Eigen::Index>(n_), k = static_cast<Eigen::Index>(k_);
+  // In balanced coordinates (TB01ID), where the eigenvectors' condition is
+  // that of the modes rather than of the states' units.
+  lti::Matrix A_bal = A, B_bal = B, c_bal = c;
+  lti::balance_system(A_bal, B_bal, c_bal);
+  const Eigen::EigenSolver<lti::Matrix> es(A_bal, true);
+  if (es.info() != Eigen::Success) return;
+  const Eigen::MatrixXcd V = es.eigenvectors();
+  const Eigen::MatrixXcd V_inv = Eigen::PartialPivLU<Eigen::MatrixXcd>(V).inverse();
+  const double cond = V.cwiseAbs().colwise().sum().maxCoeff() * V_inv.cwiseAbs().colwise().sum().maxCoeff();
+  if (!std::isfinite(cond) || cond > kMaxCondition) return;
+  const Eigen::RowVectorXcd cv = c_bal.cast<cd>() * V;
+  const Eigen::MatrixXcd wb = V_inv * B_bal.cast<cd>();
+  lambda_.resize(static_cast<std::size_t>(n));
+  residue_.resize(static_cast<std::size_t>(n * k));
+  residue_abs_.resize(static_cast<std::size_t>(n * k));
+  residue_eig_.resize(static_cast<std::size_t>(n * k));
+  const double a_norm = A_bal.norm(), c_norm = c_bal.norm();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    lambda_[static_cast<std::size_t>(j)] = es.eigenvalues()(j);
+    // kappa_j = |v_j| |v^j| (|v_j| = 1): the eigenvalue's condition number.
+    const double kappa = V_inv.row(j).norm() * V.col(j).norm();
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const cd r = cv(j) * wb(j, i);
+      residue_[static_cast<std::size_t>(j * k + i)] = r;
+      residue_abs_[static_cast<std::size_t>(j * k + i)] = kappa * c_norm * B_bal.col(i).norm();
+      residue_eig_[static_cast<std::size_t>(j * k + i)] = kappa * a_norm * std::abs(r);
+    }
+  }
+  round_off_ = std::numeric_limits<double>::epsilon() * static_cast<double>(n);
+}
+
+std::vector<double> PartialFractions::check_frequencies() const {
+  double top = 0.0;
+  for (const cd& l : lambda_) top = std::max(top, std::abs(l));
+  std::vector<double> out;
+  if (lambda_.empty()) return out;
+  out.push_back(10.0 * top + 1.0);
+  for (const cd& l : lambda_) out.push_back(std::max(std::abs(l.imag()), 1e-3 * (top + 1.0)));
+  return out;
+}
+
+bool PartialFractions::operator()(double w, cd* out) const {
+  if (lambda_.empty()) return false;
+  const int n = n_, k = k_;
+  thread_local std::vector<cd> inverse;
+  thread_local std::vector<double> inverse_abs;
+  if (inverse.size() < static_cast<std::size_t>(n)) {
+    inverse.resize(static_cast<std::size_t>(n));
+    inverse_abs.resize(static_cast<std::size_t>(n));
+  }
+  for (int j = 0; j < n; ++j) {
+    const cd& l = lambda_[static_cast<std::size_t>(j)];
+    const double re = -l.real(), im = w - l.imag(), d = re * re + im * im;
+    inverse[static_cast<std::size_t>(j)] = cd(re / d, -im / d);  // 1 / (jw - lambda_j)
+    inverse_abs[static_cast<std::size_t>(j)] = 1.0 / std::sqrt(d);
+  }
+  for (int i = 0; i < k; ++i) {
+    cd sum = 0.0;
+    double bound = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const auto at = static_cast<std::size_t>(j * k + i);
+      const double ia = inverse_abs[static_cast<std::size_t>(j)];
+      sum += residue_[at] * inverse[static_cast<std::size_t>(j)];
+      bound += (residue_abs_[at] + residue_eig_[at] * ia) * ia;
+    }
+    if (!(round_off_ * bound <= kTolerance * std::abs(sum))) return false;
+    out[i] = sum;
+  }
+  return true;
+}
+
+FactoredResponse::FactoredResponse(const lti::DelayedSystem& sys, Evaluation evaluation) {
   for (const lti::DelayedTerm& t : sys.terms()) {
     Path p;
     p.n = t.sys.n_states();
@@ -32,6 +109,19 @@ FactoredResponse::FactoredResponse(const lti::DelayedSystem& sys) {
       p.cb_norm = b.norm() * c.norm();
       p.b.assign(b.data(), b.data() + n);
       p.c.assign(c.data(), c.data() + n);
+      if (evaluation == Evaluation::partial_fractions)
+        p.fractions = PartialFractions(t.sys.A(), t.sys.B().col(0), t.sys.C().row(0));
+      // The guard of FactoredColumns: the form agrees with the elimination
+      // at each mode's frequency and above, or is not kept.
+      for (double w : p.fractions.check_frequencies()) {
+        cd modal;
+        if (!p.fractions(w, &modal)) continue;
+        const cd eliminated = eliminate(p, w) - p.d;
+        if (std::abs(modal - eliminated) > PartialFractions::kTolerance * std::abs(eliminated)) {
+          p.fractions.clear();
+          break;
+        }
+      }
     }
     paths_.push_back(std::move(p));
   }
@@ -77,6 +167,13 @@ inline double norm2(cd a) { return a.real() * a.real() + a.imag() * a.imag(); }
 }  // namespace
 
 cd FactoredResponse::rational(const Path& p, double w) {
+  if (p.n == 0) return p.d;
+  cd modal;
+  if (p.fractions(w, &modal)) return modal + p.d;
+  return eliminate(p, w);
+}
+
+cd FactoredResponse::eliminate(const Path& p, double w) {
   const int n = p.n;
   if (n == 0) return p.d;
   // Scratch reused per thread: no allocation (and no zero-filling) per point.
@@ -138,88 +235,31 @@ FactoredColumns::FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, con
     for (Eigen::Index j = 0; j < k; ++j) B_[static_cast<std::size_t>(i * k + j)] = b(i, j);
     c_[static_cast<std::size_t>(i)] = cq(0, i);
   }
-  // The partial-fraction form, kept only where the eigenvectors are well
-  // conditioned and the sum agrees with the elimination at each eigenvalue's
-  // own frequency and beyond the spectrum (where any cancellation shows).
-  // In balanced coordinates (TB01ID), where the eigenvectors' condition is
-  // that of the modes rather than of the states' units.
-  lti::Matrix A_bal = A, B_bal = B, c_bal = c;
-  lti::balance_system(A_bal, B_bal, c_bal);
-  const Eigen::EigenSolver<lti::Matrix> es(A_bal, true);
-  if (es.info() != Eigen::Success) return;
-  const Eigen::MatrixXcd V = es.eigenvectors();
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
-  const Eigen::MatrixXcd V_inv = lu.inverse();
-  const double cond = V.cwiseAbs().colwise().sum().maxCoeff() * V_inv.cwiseAbs().colwise().sum().maxCoeff();
-  if (!std::isfinite(cond) || cond > kModalMaxCondition) return;
-  const Eigen::RowVectorXcd cv = c_bal.cast<cd>() * V;
-  const Eigen::MatrixXcd wb = V_inv * B_bal.cast<cd>();
-  lambda_.resize(static_cast<std::size_t>(n));
-  residue_.resize(static_cast<std::size_t>(n * k));
-  residue_abs_.resize(static_cast<std::size_t>(n * k));
-  residue_eig_.resize(static_cast<std::size_t>(n * k));
-  const double a_norm = A_bal.norm(), c_norm = c_bal.norm();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    lambda_[static_cast<std::size_t>(j)] = es.eigenvalues()(j);
-    // kappa_j = |v_j| |v^j| (|v_j| = 1): the eigenvalue's condition number.
-    const double kappa = V_inv.row(j).norm() * V.col(j).norm();
-    for (Eigen::Index i = 0; i < k; ++i) {
-      const cd r = cv(j) * wb(j, i);
-      residue_[static_cast<std::size_t>(j * k + i)] = r;
-      residue_abs_[static_cast<std::size_t>(j * k + i)] = kappa * c_norm * B_bal.col(i).norm();
-      residue_eig_[static_cast<std::size_t>(j * k + i)] = kappa * a_norm * std::abs(r);
-    }
-  }
-  round_off_ = std::numeric_limits<double>::epsilon() * static_cast<double>(n);
+  fractions_ = PartialFractions(A, B, c);
+  // A last guard against a decomposition the bound does not describe: the
+  // form agrees with the elimination at each mode's frequency and above.
   std::vector<cd> modal(static_cast<std::size_t>(k)), eliminated(static_cast<std::size_t>(k));
-  double top = 0.0;
-  for (const cd& l : lambda_) top = std::max(top, std::abs(l));
-  std::vector<double> checks{10.0 * top + 1.0};
-  for (const cd& l : lambda_) checks.push_back(std::max(std::abs(l.imag()), 1e-3 * (top + 1.0)));
-  for (double w : checks) {
-    (*this)(w, modal.data());
+  for (double w : fractions_.check_frequencies()) {
     hessenberg(w, eliminated.data());
+    if (!fractions_(w, modal.data())) continue;
     for (std::size_t i = 0; i < modal.size(); ++i)
-      if (std::abs(modal[i] - eliminated[i]) > 1e-11 * std::abs(eliminated[i])) {
-        lambda_.clear();
+      if (std::abs(modal[i] - eliminated[i]) > PartialFractions::kTolerance * std::abs(eliminated[i])) {
+        fractions_.clear();
         return;
       }
   }
+}
+
+// The partial fractions where their round-off bound allows (header), else
+// the elimination.
+void FactoredColumns::operator()(double w, cd* out) const {
+  if (fractions_.empty() || !fractions_(w, out)) hessenberg(w, out);
 }
 
 // c (jw I - H)^{-1} b_i as a row solve: the elimination E M = U (adjacent-
 // row pivoting, as rational()) is recorded, z' = c' U^{-1} by forward
 // substitution, y' = z' E by replaying the eliminations backwards; then each
 // column costs one dot product y' b_i instead of its own back substitution.
-void FactoredColumns::operator()(double w, cd* out) const {
-  if (lambda_.empty()) return hessenberg(w, out);
-  const int n = n_, k = k_;
-  thread_local std::vector<cd> inverse;
-  thread_local std::vector<double> inverse_abs;
-  if (inverse.size() < static_cast<std::size_t>(n)) {
-    inverse.resize(static_cast<std::size_t>(n));
-    inverse_abs.resize(static_cast<std::size_t>(n));
-  }
-  for (int j = 0; j < n; ++j) {
-    const cd& l = lambda_[static_cast<std::size_t>(j)];
-    const double re = -l.real(), im = w - l.imag(), d = re * re + im * im;
-    inverse[static_cast<std::size_t>(j)] = cd(re / d, -im / d);  // 1 / (jw - lambda_j)
-    inverse_abs[static_cast<std::size_t>(j)] = 1.0 / std::sqrt(d);
-  }
-  for (int i = 0; i < k; ++i) {
-    cd sum = 0.0;
-    double bound = 0.0;
-    for (int j = 0; j < n; ++j) {
-      const auto at = static_cast<std::size_t>(j * k + i);
-      const double ia = inverse_abs[static_cast<std::size_t>(j)];
-      sum += residue_[at] * inverse[static_cast<std::size_t>(j)];
-      bound += (residue_abs_[at] + residue_eig_[at] * ia) * ia;
-    }
-    if (!(round_off_ * bound <= kModalTolerance * std::abs(sum))) return hessenberg(w, out);
-    out[i] = sum;
-  }
-}
-
 void FactoredColumns::hessenberg(double w, cd* out) const {
   const int n = n_, k = k_;
   for (int j = 0; j < k; ++j) out[j] = 0.0;

@@ -186,6 +186,27 @@ TEST(FactoredColumns, AgreeWithADenseSolve) {
   }
 }
 
+// FactoredResponse with partial fractions (what Bandwidth evaluates): on
+// every catalogue aircraft with 0.1 s added, within the form's 1e-10 bound
+// of the elimination it replaces; on a third-order lag cascade (relative
+// degree 3, whose terms cancel far above the spectrum, where the
+// elimination takes over) within 1e-10 of the closed form. 1e-3 to 1e4 rad/s.
+TEST(FactoredResponse, PartialFractionsStayWithinTheirBound) {
+  for (const std::string& name : airframe::catalogue_names()) {
+    const lti::DelayedSystem sys(airframe::load_catalogue_aircraft(name).pilot_model(), 0.1);
+    const FactoredResponse fractions(sys, FactoredResponse::Evaluation::partial_fractions), eliminated(sys);
+    for (double w = 1e-3; w <= 1e4; w *= 1.07)
+      EXPECT_LE(std::abs(fractions(w) - eliminated(w)), 1e-10 * std::abs(eliminated(w))) << name << " " << w;
+  }
+  const lti::DelayedSystem lags = test::delayed({6.0}, {1.0, 6.0, 11.0, 6.0}, 0.05);
+  const FactoredResponse fractions(lags, FactoredResponse::Evaluation::partial_fractions);
+  for (double w = 1e-3; w <= 1e4; w *= 1.07) {
+    const std::complex<double> s(0.0, w);
+    const std::complex<double> exact = 6.0 / ((s + 1.0) * (s + 2.0) * (s + 3.0)) * std::exp(-0.05 * s);
+    EXPECT_LE(std::abs(fractions(w) - exact), 1e-10 * std::abs(exact)) << w;
+  }
+}
+
 // The partial-fraction form is used for a well-conditioned A and falls
 // back to the elimination for a defective one (a Jordan block, no basis of
 // eigenvectors) and, frequency by frequency, where its terms cancel (a
