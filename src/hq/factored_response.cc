@@ -109,18 +109,9 @@ FactoredResponse::FactoredResponse(const lti::DelayedSystem& sys, Evaluation eva
       p.cb_norm = b.norm() * c.norm();
       p.b.assign(b.data(), b.data() + n);
       p.c.assign(c.data(), c.data() + n);
-      if (evaluation == Evaluation::partial_fractions)
+      if (evaluation == Evaluation::partial_fractions) {
         p.fractions = PartialFractions(t.sys.A(), t.sys.B().col(0), t.sys.C().row(0));
-      // The guard of FactoredColumns: the form agrees with the elimination
-      // at each mode's frequency and above, or is not kept.
-      for (double w : p.fractions.check_frequencies()) {
-        cd modal;
-        if (!p.fractions(w, &modal)) continue;
-        const cd eliminated = eliminate(p, w) - p.d;
-        if (std::abs(modal - eliminated) > PartialFractions::kTolerance * std::abs(eliminated)) {
-          p.fractions.clear();
-          break;
-        }
+        p.fractions.keep_if_agrees([&p](double w, cd* out) { *out = eliminate(p, w) - p.d; });
       }
     }
     paths_.push_back(std::move(p));
@@ -236,18 +227,7 @@ FactoredColumns::FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, con
     c_[static_cast<std::size_t>(i)] = cq(0, i);
   }
   fractions_ = PartialFractions(A, B, c);
-  // A last guard against a decomposition the bound does not describe: the
-  // form agrees with the elimination at each mode's frequency and above.
-  std::vector<cd> modal(static_cast<std::size_t>(k)), eliminated(static_cast<std::size_t>(k));
-  for (double w : fractions_.check_frequencies()) {
-    hessenberg(w, eliminated.data());
-    if (!fractions_(w, modal.data())) continue;
-    for (std::size_t i = 0; i < modal.size(); ++i)
-      if (std::abs(modal[i] - eliminated[i]) > PartialFractions::kTolerance * std::abs(eliminated[i])) {
-        fractions_.clear();
-        return;
-      }
-  }
+  fractions_.keep_if_agrees([this](double w, cd* out) { hessenberg(w, out); });
 }
 
 // The partial fractions where their round-off bound allows (header), else

@@ -41,9 +41,12 @@ class PartialFractions {
   // out[i] = c (jw I - A)^{-1} b_i for every column, or false (out then
   // unspecified) where the bound is above kTolerance for any of them.
   bool operator()(double w_rad_s, std::complex<double>* out) const;
-  // Frequencies where a caller should compare the form with its
-  // elimination before keeping it: each mode's own and one above them all.
-  std::vector<double> check_frequencies() const;
+  // A last guard against a decomposition the bound does not describe: at
+  // each mode's own frequency and one above them all, the form must agree
+  // with eliminate(w, out) (the caller's elimination of the same columns)
+  // within kTolerance, or it is cleared.
+  template <class Eliminate>
+  void keep_if_agrees(const Eliminate& eliminate);
 
   static constexpr double kTolerance = 1e-10;
   static constexpr double kMaxCondition = 1e6;
@@ -56,7 +59,22 @@ class PartialFractions {
   // and the eigenvalue's, kappa_j |A| |r_ij| (per |jw - lambda_j|).
   std::vector<double> residue_abs_, residue_eig_;
   double round_off_ = 0.0;  // n eps
+  std::vector<double> check_frequencies() const;
 };
+
+template <class Eliminate>
+void PartialFractions::keep_if_agrees(const Eliminate& eliminate) {
+  std::vector<std::complex<double>> modal(static_cast<std::size_t>(k_)), eliminated(static_cast<std::size_t>(k_));
+  for (double w : check_frequencies()) {
+    if (!(*this)(w, modal.data())) continue;
+    eliminate(w, eliminated.data());
+    for (std::size_t i = 0; i < modal.size(); ++i)
+      if (std::abs(modal[i] - eliminated[i]) > kTolerance * std::abs(eliminated[i])) {
+        clear();
+        return;
+      }
+  }
+}
 
 class FactoredResponse {
  public:
@@ -66,7 +84,7 @@ class FactoredResponse {
   // results are roots of the response (Bandwidth's crossings) takes the
   // second; one that reports where a maximum lies (Neal-Smith's resonance
   // frequency, whose location moves as the square root of the values'
-  // error: 1e-10 in the values moved it by 2e-8) keeps the first.
+  // error: in reproduce hq it moved by up to 1.7e-8) keeps the first.
   enum class Evaluation { elimination, partial_fractions };
   FactoredResponse() = default;
   explicit FactoredResponse(const lti::DelayedSystem& sys, Evaluation evaluation = Evaluation::elimination);
@@ -107,7 +125,7 @@ class FactoredResponse {
 // OCM's pilot has three responses through one matrix and two through
 // another): the partial fractions where their bound allows, else one
 // Hessenberg factorisation and one elimination per frequency for all k.
-// Values equal k FactoredResponses' to round-off.
+// Values equal a dense solve's within PartialFractions::kTolerance.
 class FactoredColumns {
  public:
   FactoredColumns(const lti::Matrix& A, const lti::Matrix& B, const lti::Matrix& c);
