@@ -55,6 +55,26 @@ struct VideoSource::Impl {
   long pulled = 0;
   std::string status;
 
+  // Debian 12's GStreamer (1.22) rtpvrawdepay sets its source caps, drops
+  // its own reference and then configures its buffer pool with them; a
+  // pipeline set to NULL in between clears the pad's reference too, and the
+  // caps are freed twice (abort in free(); 31 of 150 runs of a source torn
+  // down within a millisecond of starting). So a source that started
+  // negotiating is let finish: wait (at most kSettleS) for the caps to reach
+  // the appsink, then the few milliseconds the pool takes. A source whose
+  // caps never come (no data yet, a stream that needs its first frame) is
+  // not negotiating and is torn down after the wait.
+  static constexpr double kSettleS = 0.2;
+  void settle_negotiation() const {
+    GstPad* pad = gst_element_get_static_pad(GST_ELEMENT(sink), "sink");
+    if (!pad) return;
+    bool has_caps = false;
+    for (int i = 0; i < static_cast<int>(kSettleS * 1000) && !(has_caps = gst_pad_has_current_caps(pad)); ++i)
+      g_usleep(1000);
+    gst_object_unref(pad);
+    if (has_caps) g_usleep(20000);
+  }
+
   // Error and end-of-stream messages, without waiting; the first one stays.
   void read_bus() {
     while (GstMessage* msg = gst_bus_pop_filtered(bus, static_cast<GstMessageType>(GST_MESSAGE_ERROR | GST_MESSAGE_EOS))) {
@@ -76,6 +96,7 @@ struct VideoSource::Impl {
   }
 
   void shutdown() {
+    if (pipeline && sink) settle_negotiation();
     if (pipeline) gst_element_set_state(pipeline, GST_STATE_NULL);
     if (bus) gst_object_unref(bus);
     if (sink) gst_object_unref(sink);
