@@ -50,10 +50,10 @@ PartialFractions::PartialFractions(const lti::Matrix& A, const lti::Matrix& B, c
 }
 
 std::vector<double> PartialFractions::check_frequencies() const {
-  double top = 0.0;
-  for (const cd& l : lambda_) top = std::max(top, std::abs(l));
   std::vector<double> out;
   if (lambda_.empty()) return out;
+  double top = 0.0;
+  for (const cd& l : lambda_) top = std::max(top, std::abs(l));
   out.push_back(10.0 * top + 1.0);
   for (const cd& l : lambda_) out.push_back(std::max(std::abs(l.imag()), 1e-3 * (top + 1.0)));
   return out;

@@ -53,6 +53,7 @@ struct VideoSource::Impl {
   GstAppSink* sink = nullptr;
   GstBus* bus = nullptr;
   long pulled = 0;
+  bool playing = false;  // set_state(PLAYING) succeeded: only then can a negotiation be under way
   std::string status;
 
   // Debian 12's GStreamer (1.22) rtpvrawdepay sets its source caps, drops
@@ -96,7 +97,7 @@ struct VideoSource::Impl {
   }
 
   void shutdown() {
-    if (pipeline && sink) settle_negotiation();
+    if (playing) settle_negotiation();
     if (pipeline) gst_element_set_state(pipeline, GST_STATE_NULL);
     if (bus) gst_object_unref(bus);
     if (sink) gst_object_unref(sink);
@@ -104,6 +105,7 @@ struct VideoSource::Impl {
     bus = nullptr;
     sink = nullptr;
     pipeline = nullptr;
+    playing = false;
   }
 };
 
@@ -142,6 +144,7 @@ VideoSource::VideoSource(const std::string& source) : impl_(std::make_unique<Imp
     m.shutdown();
     throw VideoUnavailable("video pipeline \"" + m.description + "\": " + why);
   }
+  m.playing = true;
 }
 
 VideoSource::~VideoSource() { impl_->shutdown(); }
